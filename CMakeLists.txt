@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(fprm VERSION 0.1.0 DESCRIPTION "Path planning for elastic plates" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FPRM_WERROR "Treat compiler warnings as errors" OFF)
+option(FPRM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(FPRM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(cmake/FprmDependencies.cmake)
+include(cmake/FprmModule.cmake)
+
+# Modules in dependency order: each may use only those before it.
+set(FPRM_MODULES geometry mechanics planning io)
+foreach(module ${FPRM_MODULES} apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+# Umbrella target: everything a consumer of the library needs.
+add_library(fprm_fprm INTERFACE)
+set_target_properties(fprm_fprm PROPERTIES EXPORT_NAME fprm)
+foreach(module ${FPRM_MODULES})
+  if(TARGET fprm_${module})
+    target_link_libraries(fprm_fprm INTERFACE fprm_${module})
+  endif()
+endforeach()
+add_library(fprm::fprm ALIAS fprm_fprm)
+install(TARGETS fprm_fprm EXPORT fprmTargets)
+
+if(FPRM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FPRM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+install(EXPORT fprmTargets NAMESPACE fprm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fprm)
+configure_package_config_file(cmake/fprmConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/fprmConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fprm)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fprmConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/fprmConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/fprmConfigVersion.cmake
+  cmake/FindCHOLMOD.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fprm)

@@ -1,0 +1,25 @@
+# fprm_add_module(NAME SOURCES ... HEADERS ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+# Creates the library fprm_NAME with alias fprm::NAME, exported as fprm::NAME. Headers are
+# included as "NAME/file.hpp" from the repository root in-tree and from include/fprm when
+# installed.
+function(fprm_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  set(target fprm_${name})
+  add_library(${target} ${ARG_SOURCES} ${ARG_HEADERS})
+  add_library(fprm::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME fprm_${name}
+    POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fprm>)
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  fprm_set_warnings(${target})
+  install(TARGETS ${target} EXPORT fprmTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(FILES ${ARG_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fprm/${name})
+endfunction()
+
+function(fprm_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra $<$<BOOL:${FPRM_WERROR}>:-Werror>)
+endfunction()

@@ -1,0 +1,28 @@
+#include "geometry/input_error.hpp"
+
+namespace fprm {
+
+namespace {
+std::string compose(const std::string& source, const std::string& field, const std::string& value,
+                    const std::string& reason) {
+  std::string message;
+  if (!source.empty()) message += source + ": ";
+  if (!field.empty()) message += "'" + field + "'";
+  if (!value.empty()) message += " = " + value;
+  if (!field.empty() || !value.empty()) message += ": ";
+  return message + reason;
+}
+}  // namespace
+
+InputError::InputError(std::string source, std::string field, std::string value, std::string reason)
+    : std::runtime_error(compose(source, field, value, reason)),
+      source_(std::move(source)),
+      field_(std::move(field)),
+      value_(std::move(value)),
+      reason_(std::move(reason)) {}
+
+InputError InputError::with_source(std::string source) const {
+  return InputError(std::move(source), field_, value_, reason_);
+}
+
+}  // namespace fprm

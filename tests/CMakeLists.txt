@@ -1,0 +1,27 @@
+include(GoogleTest)
+
+# Shared helpers (approximate Eigen comparison, data paths) for every suite.
+add_library(fprm_test_support INTERFACE)
+target_include_directories(fprm_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(fprm_test_support INTERFACE GTest::gtest GTest::gtest_main Eigen3::Eigen)
+target_compile_definitions(fprm_test_support INTERFACE
+  FPRM_MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes"
+  FPRM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# fprm_add_test_suite(NAME SOURCES ... LIBS ...): one executable per module, each test
+# registered with CTest individually.
+function(fprm_add_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE fprm_test_support ${ARG_LIBS})
+  fprm_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(geometry)
+add_subdirectory(mechanics)
+foreach(module planning io apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
