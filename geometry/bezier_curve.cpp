@@ -42,8 +42,10 @@ Eigen::VectorXd bernstein_basis(int n, double u, int order) {
   return out;
 }
 
-BezierCurve::BezierCurve(ControlPoints control_points) : control_points_(std::move(control_points)) {
-  if (control_points_.cols() < 2) throw std::invalid_argument("BezierCurve needs >= 2 control points");
+BezierCurve::BezierCurve(ControlPoints control_points)
+    : control_points_(std::move(control_points)) {
+  if (control_points_.cols() < 2)
+    throw std::invalid_argument("BezierCurve needs >= 2 control points");
 }
 
 Eigen::Vector2d BezierCurve::evaluate(double u, int order) const {

@@ -11,7 +11,8 @@ void apply_grasp(const Plate& plate, const Grasp& grasp, ControlPoints& points) 
   const double step = plate.length / n;
   points.col(0) << 0.0, 0.0;
   points.col(1) << step, 0.0;
-  points.col(n - 1) << grasp.x1 - step * std::cos(grasp.theta), grasp.x3 - step * std::sin(grasp.theta);
+  points.col(n - 1) << grasp.x1 - step * std::cos(grasp.theta),
+      grasp.x3 - step * std::sin(grasp.theta);
   points.col(n) << grasp.x1, grasp.x3;
 }
 

@@ -24,7 +24,8 @@ void require(bool ok, const char* field, double value, const char* reason) {
 
 double Plate::bending_stiffness() const {
   const double nu = material.poisson_ratio;
-  return material.youngs_modulus * thickness * thickness * thickness * width / (12.0 * (1.0 - nu * nu));
+  return material.youngs_modulus * thickness * thickness * thickness * width /
+         (12.0 * (1.0 - nu * nu));
 }
 
 double Plate::stretching_stiffness() const {
@@ -45,8 +46,7 @@ void validate(const Plate& plate) {
   require(positive(plate.material.youngs_modulus), "youngs_modulus", plate.material.youngs_modulus,
           "must be a positive number of pascals");
   const double nu = plate.material.poisson_ratio;
-  require(std::isfinite(nu) && nu >= 0.0 && nu < 0.5, "poisson_ratio", nu,
-          "must be in [0, 0.5)");
+  require(std::isfinite(nu) && nu >= 0.0 && nu < 0.5, "poisson_ratio", nu, "must be in [0, 0.5)");
   const double yield = plate.material.yield_strain;
   require(std::isfinite(yield) && yield > 0.0 && yield < 1.0, "yield_strain", yield,
           "must be in (0, 1)");

@@ -62,7 +62,8 @@ TEST(BezierCurve, DerivativesMatchCentralDifferences) {
       const double step = 1e-5;
       for (int order = 1; order <= 3; ++order) {
         const Eigen::Vector2d numeric =
-            (curve.evaluate(u + step, order - 1) - curve.evaluate(u - step, order - 1)) / (2 * step);
+            (curve.evaluate(u + step, order - 1) - curve.evaluate(u - step, order - 1)) /
+            (2 * step);
         EXPECT_TRUE(test::relatively_near(curve.evaluate(u, order), numeric, 1e-6, 1.0))
             << "count " << count << " order " << order << " u " << u;
       }

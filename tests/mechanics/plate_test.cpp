@@ -12,9 +12,7 @@
 namespace fprm {
 namespace {
 
-Plate spring_steel_belt() {
-  return Plate{0.5, 0.06, 0.0005, *material_preset("spring_steel"), 8};
-}
+Plate spring_steel_belt() { return Plate{0.5, 0.06, 0.0005, *material_preset("spring_steel"), 8}; }
 
 TEST(Plate, StiffnessesAndCurvatureLimitFollowTheirFormulas) {
   const Plate plate = spring_steel_belt();

@@ -22,7 +22,9 @@ template <typename A, typename B>
   if (worst <= tolerance) return ::testing::AssertionSuccess();
   std::ostringstream out;
   out << "largest deviation " << worst << " > " << tolerance << " at (" << row << ", " << col
-      << ")\nfirst:\n" << a << "\nsecond:\n" << b;
+      << ")\nfirst:\n"
+      << a << "\nsecond:\n"
+      << b;
   return ::testing::AssertionFailure() << out.str();
 }
 
