@@ -1,0 +1,80 @@
+#pragma once
+/// Elastic energy of the Bézier plate (paper eqs. 1–5) and its analytic derivatives.
+
+#include <Eigen/Core>
+
+#include "geometry/bezier_curve.hpp"
+#include "mechanics/plate.hpp"
+
+namespace fprm {
+
+/// The two parts of the elastic energy, J.
+struct EnergyParts {
+  double bending = 0.0;     ///< W L ∫ E h^3 chi^2 / (24 (1 - nu^2)) du (eq. 4)
+  double stretching = 0.0;  ///< W L ∫ E h eps^2 / (2 (1 - nu^2)) du (eq. 5)
+  double total() const { return bending + stretching; }
+};
+
+/// Fraction of the energy stored in stretching, in [0, 1]; 0 for a zero energy. A converged thin
+/// plate stores almost nothing in stretching; a large share means membrane locking.
+double stretching_share(const EnergyParts& parts);
+
+/// U(P) = W L ∫_0^1 [E h^3 chi^2 / (24 (1 - nu^2)) + E h eps^2 / (2 (1 - nu^2))] du over the
+/// midline B(u) = sum_i B_n^i(u) P_i, with eps = (|t| - L)/L (eq. 1), chi^2 = (t × t')^2 / |t|^6
+/// (eq. 2, squared so it stays smooth), t = B', t' = B''. The integral is composite Simpson with
+/// an even number of intervals; the Bernstein derivative weights at the nodes are precomputed.
+///
+/// Free coordinates (paper section 2.5): x1 and x3 of P_2 .. P_{n-2}, ordered all x1 first, then
+/// all x3: q = (x1(P_2), ..., x1(P_{n-2}), x3(P_2), ..., x3(P_{n-2})), size 2(n-3). The x1 block
+/// only enters t_x and the x3 block only t_z, which the Hessian assembly exploits.
+///
+/// Immutable after construction; every const method is thread-safe (per-call scratch only).
+class ElasticEnergy {
+ public:
+  /// Precondition: plate.control_points >= 5; simpson_intervals even and >= 2 (else throws
+  /// std::invalid_argument).
+  ElasticEnergy(const Plate& plate, int simpson_intervals);
+
+  const Plate& plate() const { return plate_; }
+  int simpson_intervals() const { return intervals_; }
+  /// Number of control points n+1.
+  int control_points() const { return plate_.control_points; }
+  /// Size of q, 2(n-3).
+  int free_coordinates() const { return 2 * free_points_; }
+
+  /// Bending and stretching energy, J. `p` is 2 x (n+1).
+  EnergyParts parts(const ControlPoints& p) const;
+
+  /// U in J; optionally the gradient dU/dq (size free_coordinates(), N) and the Hessian d2U/dq2
+  /// (square, N/m) over the free coordinates. Either pointer may be null.
+  double evaluate(const ControlPoints& p, Eigen::VectorXd* gradient,
+                  Eigen::MatrixXd* hessian) const;
+
+  /// dU/dP_i for every control point, 2 x (n+1), N: column i = (dU/dx1_i, dU/dx3_i). Used for
+  /// the forces at the grasped edges.
+  Eigen::Matrix2Xd gradient_all(const ControlPoints& p) const;
+
+  /// q of `p` (gather), in the order documented above.
+  Eigen::VectorXd free_coordinates_of(const ControlPoints& p) const;
+  /// Writes q into the free control points of `p` (scatter); the fixed ones are left alone.
+  void set_free_coordinates(const Eigen::VectorXd& q, ControlPoints& p) const;
+
+ private:
+  // The one integration loop behind every public method: energy parts, and when asked the
+  // gradient (over all control points or only the free ones, as x1 block then x3 block) and the
+  // free-coordinate Hessian.
+  EnergyParts integrate(const ControlPoints& p, Eigen::VectorXd* gradient, bool all_points,
+                        Eigen::MatrixXd* hessian) const;
+
+  Plate plate_;
+  int intervals_;
+  int free_points_;  // n - 3
+  // Row 2j holds d/du B_n^i(u_j), row 2j+1 holds d2/du2 B_n^i(u_j), i = 0..n: (2N) x (n+1),
+  // row-major so one node's two rows are contiguous.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weights_;
+  Eigen::VectorXd node_weights_;  // Simpson weights times W L, size N = intervals + 1
+  double bending_modulus_;        // E h^3 / (24 (1 - nu^2)), J (per unit area per chi^2 in 1/m^2)
+  double stretching_modulus_;     // E h / (2 (1 - nu^2)), J/m^2 (per unit area per eps^2)
+};
+
+}  // namespace fprm
