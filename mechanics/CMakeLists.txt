@@ -4,10 +4,16 @@ fprm_add_module(mechanics
     grasp.cpp
     material.cpp
     plate.cpp
+    reference_energy.cpp
+    reference_model.cpp
+    sparse_newton.cpp
   HEADERS
     elastic_energy.hpp
     grasp.hpp
     material.hpp
     plate.hpp
+    reference_energy.hpp
+    reference_model.hpp
+    sparse_newton.hpp
   PUBLIC_DEPS fprm::geometry
   PRIVATE_DEPS SuiteSparse::CHOLMOD)

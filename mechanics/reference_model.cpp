@@ -1,0 +1,177 @@
+#include "mechanics/reference_model.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "mechanics/reference_energy.hpp"
+#include "mechanics/sparse_newton.hpp"
+
+namespace fprm {
+
+namespace {
+
+// Tuning constants of the reference solve.
+constexpr double kMaxStepFraction = 0.1;       // largest node move per Newton step, fraction of L
+constexpr double kStartTolerance = 1e-12;      // default-start end-point miss, fraction of L
+constexpr int kStartIterations = 60;           // 2-D Newton steps for the default start
+constexpr int kHermiteSamplesPerSegment = 20;  // polyline density of the Hermite fallback
+// First guesses for the default start's b, tried in turn: positive b buckles towards +x3.
+constexpr std::array<double, 3> kStartGuessesB = {0.5, 1.5, 0.1};
+
+/// Cumulative arc length at each point of a polyline.
+Eigen::VectorXd cumulative_length(const Eigen::Matrix2Xd& curve) {
+  Eigen::VectorXd s(curve.cols());
+  s[0] = 0.0;
+  for (Eigen::Index k = 1; k < curve.cols(); ++k)
+    s[k] = s[k - 1] + (curve.col(k) - curve.col(k - 1)).norm();
+  return s;
+}
+
+Eigen::Vector2d point_at_length(const Eigen::Matrix2Xd& curve, const Eigen::VectorXd& s,
+                                double length) {
+  const Eigen::Index last = curve.cols() - 1;
+  const auto it = std::upper_bound(s.data(), s.data() + s.size(), length);
+  const Eigen::Index k = std::clamp<Eigen::Index>(it - s.data() - 1, 0, last - 1);
+  const double piece = s[k + 1] - s[k];
+  const double t = piece > 0.0 ? std::clamp((length - s[k]) / piece, 0.0, 1.0) : 0.0;
+  return (1.0 - t) * curve.col(k) + t * curve.col(k + 1);
+}
+
+/// Nodes of the chain of N equal segments whose tangent angle at segment midpoint s is
+/// theta s/L + a sin(pi s/L) + b sin(2 pi s/L).
+Eigen::Matrix2Xd angle_chain(const Plate& plate, const Grasp& grasp, int segments, double a,
+                             double b) {
+  const double l = plate.length / segments;
+  Eigen::Matrix2Xd nodes(2, segments + 1);
+  nodes.col(0).setZero();
+  for (int i = 0; i < segments; ++i) {
+    const double u = (i + 0.5) / segments;
+    const double angle = grasp.theta * u + a * std::sin(std::numbers::pi * u) +
+                         b * std::sin(2.0 * std::numbers::pi * u);
+    nodes.col(i + 1) = nodes.col(i) + l * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  }
+  return nodes;
+}
+
+/// Solves for (a, b) so that the angle chain ends at the grasp; false if Newton does not get there.
+bool solve_angle_chain(const Plate& plate, const Grasp& grasp, int segments, double b0,
+                       Eigen::Matrix2Xd& nodes) {
+  const Eigen::Vector2d target(grasp.x1, grasp.x3);
+  const double l = plate.length / segments;
+  Eigen::Vector2d ab(0.0, b0);
+  nodes = angle_chain(plate, grasp, segments, ab[0], ab[1]);
+  double miss = (nodes.col(segments) - target).norm();
+  for (int it = 0; it < kStartIterations; ++it) {
+    if (miss <= kStartTolerance * plate.length) return true;
+    Eigen::Matrix2d jacobian = Eigen::Matrix2d::Zero();
+    for (int i = 0; i < segments; ++i) {
+      const double u = (i + 0.5) / segments;
+      const double s1 = std::sin(std::numbers::pi * u), s2 = std::sin(2.0 * std::numbers::pi * u);
+      const double angle = grasp.theta * u + ab[0] * s1 + ab[1] * s2;
+      const Eigen::Vector2d normal(-std::sin(angle), std::cos(angle));
+      jacobian.col(0) += l * s1 * normal;
+      jacobian.col(1) += l * s2 * normal;
+    }
+    if (std::abs(jacobian.determinant()) < 1e-14 * plate.length * plate.length) return false;
+    const Eigen::Vector2d step = jacobian.inverse() * (target - nodes.col(segments));
+    // Damped: halve until the miss shrinks.
+    double t = 1.0;
+    for (; t > 1e-6; t *= 0.5) {
+      const Eigen::Vector2d trial = ab + t * step;
+      Eigen::Matrix2Xd trial_nodes = angle_chain(plate, grasp, segments, trial[0], trial[1]);
+      const double trial_miss = (trial_nodes.col(segments) - target).norm();
+      if (trial_miss < miss) {
+        ab = trial;
+        nodes = std::move(trial_nodes);
+        miss = trial_miss;
+        break;
+      }
+    }
+    if (t <= 1e-6) return false;
+  }
+  return miss <= kStartTolerance * plate.length;
+}
+
+/// Cubic Hermite curve from the origin (tangent L (1, 0)) to the grasp end (tangent L (cos theta,
+/// sin theta)), resampled at uniform arc length.
+Eigen::Matrix2Xd hermite_start(const Plate& plate, const Grasp& grasp, int segments) {
+  const int samples = kHermiteSamplesPerSegment * segments + 1;
+  const Eigen::Vector2d t0(plate.length, 0.0);
+  const Eigen::Vector2d p1(grasp.x1, grasp.x3);
+  const Eigen::Vector2d t1 =
+      plate.length * Eigen::Vector2d(std::cos(grasp.theta), std::sin(grasp.theta));
+  Eigen::Matrix2Xd curve(2, samples);
+  for (int k = 0; k < samples; ++k) {
+    const double u = static_cast<double>(k) / (samples - 1);
+    const double h10 = u * (1 - u) * (1 - u), h01 = u * u * (3 - 2 * u), h11 = u * u * (u - 1);
+    curve.col(k) = h10 * t0 + h01 * p1 + h11 * t1;
+  }
+  return resample_by_arc_length(curve, segments);
+}
+
+}  // namespace
+
+Eigen::Matrix2Xd resample_by_arc_length(const Eigen::Matrix2Xd& curve, int segments) {
+  if (curve.cols() < 2 || segments < 1)
+    throw std::invalid_argument("resample_by_arc_length: need 2 points and 1 segment");
+  const Eigen::VectorXd s = cumulative_length(curve);
+  Eigen::Matrix2Xd out(2, segments + 1);
+  for (int j = 0; j <= segments; ++j)
+    out.col(j) = point_at_length(curve, s, s[s.size() - 1] * j / segments);
+  out.col(0) = curve.col(0);
+  out.col(segments) = curve.col(curve.cols() - 1);
+  return out;
+}
+
+Eigen::Vector2d point_at_arc_fraction(const Eigen::Matrix2Xd& curve, double fraction) {
+  const Eigen::VectorXd s = cumulative_length(curve);
+  return point_at_length(curve, s, fraction * s[s.size() - 1]);
+}
+
+Eigen::Matrix2Xd reference_default_start(const Plate& plate, const Grasp& grasp, int segments) {
+  Eigen::Matrix2Xd nodes;
+  if (grasp_reachable(plate, grasp))
+    for (const double b0 : kStartGuessesB)
+      if (solve_angle_chain(plate, grasp, segments, b0, nodes)) return nodes;
+  return hermite_start(plate, grasp, segments);
+}
+
+ReferenceSolution solve_reference(const Plate& plate, const Grasp& grasp,
+                                  const ReferenceOptions& options,
+                                  const Eigen::Matrix2Xd* start_curve) {
+  const int n = options.segments;
+  const ReferenceEnergy energy(plate, grasp, n);
+  Eigen::Matrix2Xd start = start_curve ? resample_by_arc_length(*start_curve, n)
+                                       : reference_default_start(plate, grasp, n);
+
+  Eigen::VectorXd orientation = Eigen::VectorXd::Zero(energy.free_coordinates());
+  for (int k = 1; k < orientation.size(); k += 2) orientation[k] = 1.0;  // the x3 coordinates
+
+  SparseNewtonOptions newton;
+  newton.decrement_tolerance =
+      options.decrement_tolerance * plate.bending_stiffness() / plate.length;
+  newton.max_iterations = options.max_iterations;
+  newton.max_step = kMaxStepFraction * plate.length;
+  const SparseObjective objective = [&energy](const Eigen::VectorXd& x, Eigen::VectorXd& g,
+                                              Eigen::SparseMatrix<double>* h) {
+    return energy.evaluate(energy.nodes_from_free(x), g, h);
+  };
+  const SparseNewtonResult result = minimize_sparse_newton(
+      objective, ReferenceEnergy::free_from_nodes(start), orientation, newton);
+
+  ReferenceSolution solution;
+  solution.nodes = energy.nodes_from_free(result.x);
+  solution.energy = energy.parts(solution.nodes);
+  solution.max_strain = energy.segment_strains(solution.nodes).cwiseAbs().maxCoeff();
+  solution.max_curvature = energy.node_curvatures(solution.nodes).maxCoeff();
+  solution.converged = result.converged;
+  solution.stable = result.stable;
+  solution.iterations = result.iterations;
+  return solution;
+}
+
+}  // namespace fprm
