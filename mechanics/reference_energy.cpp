@@ -105,10 +105,11 @@ Eigen::VectorXd ReferenceEnergy::node_curvatures(const Eigen::Matrix2Xd& nodes) 
   Eigen::VectorXd curvatures(segments_ + 1);
   const Vector2 start_tangent(1.0, 0.0);
   for (int j = 0; j <= segments_; ++j) {
-    const Vector2 in = j == 0 ? start_tangent : Vector2(nodes.col(j) - nodes.col(j - 1));
-    const Vector2 out = j == segments_ ? end_tangent_ : Vector2(nodes.col(j + 1) - nodes.col(j));
-    const double share = (j == 0 || j == segments_) ? 0.5 * rest_length_ : rest_length_;
-    curvatures[j] = std::abs(std::atan2(cross(in, out), in.dot(out))) / share;
+    const bool a_moves = j > 0, b_moves = j < segments_;
+    const Vector2 a = a_moves ? Vector2(nodes.col(j) - nodes.col(j - 1)) : start_tangent;
+    const Vector2 b = b_moves ? Vector2(nodes.col(j + 1) - nodes.col(j)) : end_tangent_;
+    const double deformed = 0.5 * ((a_moves ? a.norm() : 0.0) + (b_moves ? b.norm() : 0.0));
+    curvatures[j] = std::abs(std::atan2(cross(a, b), a.dot(b))) / deformed;
   }
   return curvatures;
 }
@@ -148,37 +149,57 @@ double ReferenceEnergy::evaluate(const Eigen::Matrix2Xd& nodes, Eigen::VectorXd&
     assembler.add<2>({i, i + 1}, g, h);
   }
 
-  // Bending at node j: B phi^2 / (2 lbar) with phi the angle from the incoming direction a to the
-  // outgoing direction b. a = e_{j-1} = x_j - x_{j-1} (the clamp tangent at j = 0), b = e_j =
-  // x_{j+1} - x_j (the grasp tangent at j = N); the clamp tangents do not move.
+  // Bending at node j: (B/2) lbar (phi / lambda)^2 with phi the angle from the incoming direction
+  // a to the outgoing direction b and lambda = (|a| + |b|) / 2 the deformed length the turn is
+  // spread over (only moving edges count). a = e_{j-1} = x_j - x_{j-1} (the clamp tangent at
+  // j = 0), b = e_j = x_{j+1} - x_j (the grasp tangent at j = N); the clamp tangents do not move.
   const Vector2 start_tangent(1.0, 0.0);
+  Eigen::Matrix<double, 4, 6> to_nodes = Eigen::Matrix<double, 4, 6>::Zero();
+  to_nodes.block<2, 2>(0, 0) = -identity;
+  to_nodes.block<2, 2>(0, 2) = identity;
+  to_nodes.block<2, 2>(2, 2) = -identity;
+  to_nodes.block<2, 2>(2, 4) = identity;
   for (int j = 0; j <= segments_; ++j) {
     const bool a_moves = j > 0, b_moves = j < segments_;
     const Vector2 a = a_moves ? Vector2(nodes.col(j) - nodes.col(j - 1)) : start_tangent;
     const Vector2 b = b_moves ? Vector2(nodes.col(j + 1) - nodes.col(j)) : end_tangent_;
     const double phi = std::atan2(cross(a, b), a.dot(b));
-    const double c = bending_stiffness_ / (a_moves && b_moves ? l : 0.5 * l);
-    energy += 0.5 * c * phi * phi;
+    const double c = 0.5 * bending_stiffness_ * (a_moves && b_moves ? l : 0.5 * l);
 
-    // Derivatives with respect to the edge vectors (a, b), then mapped to nodes (j-1, j, j+1)
-    // through a = x_j - x_{j-1}, b = x_{j+1} - x_j.
-    Eigen::Matrix<double, 4, 1> dphi = Eigen::Matrix<double, 4, 1>::Zero();
-    Eigen::Matrix<double, 4, 4> ddphi = Eigen::Matrix<double, 4, 4>::Zero();
+    // Derivatives of phi and lambda with respect to the edge vectors (a, b), then of
+    // U = c phi^2 lambda^-2, then mapped to nodes (j-1, j, j+1) through a = x_j - x_{j-1},
+    // b = x_{j+1} - x_j.
+    Eigen::Matrix<double, 4, 1> dphi = Eigen::Matrix<double, 4, 1>::Zero(), dlam = dphi;
+    Eigen::Matrix<double, 4, 4> ddphi = Eigen::Matrix<double, 4, 4>::Zero(), ddlam = ddphi;
+    double lambda = 0.0;
     if (a_moves) {
+      const double r = a.norm();
+      const Vector2 u = a / r;
+      lambda += 0.5 * r;
       dphi.head<2>() = -angle_gradient(a);
       ddphi.topLeftCorner<2, 2>() = -angle_hessian(a);
+      dlam.head<2>() = 0.5 * u;
+      ddlam.topLeftCorner<2, 2>() = 0.5 / r * (identity - u * u.transpose());
     }
     if (b_moves) {
+      const double r = b.norm();
+      const Vector2 u = b / r;
+      lambda += 0.5 * r;
       dphi.tail<2>() = angle_gradient(b);
       ddphi.bottomRightCorner<2, 2>() = angle_hessian(b);
+      dlam.tail<2>() = 0.5 * u;
+      ddlam.bottomRightCorner<2, 2>() = 0.5 / r * (identity - u * u.transpose());
     }
-    const Eigen::Matrix<double, 4, 1> g_edges = c * phi * dphi;
-    const Eigen::Matrix<double, 4, 4> h_edges = c * (dphi * dphi.transpose() + phi * ddphi);
-    Eigen::Matrix<double, 4, 6> to_nodes = Eigen::Matrix<double, 4, 6>::Zero();
-    to_nodes.block<2, 2>(0, 0) = -identity;
-    to_nodes.block<2, 2>(0, 2) = identity;
-    to_nodes.block<2, 2>(2, 2) = -identity;
-    to_nodes.block<2, 2>(2, 4) = identity;
+    const double il = 1.0 / lambda, il2 = il * il;
+    energy += c * phi * phi * il2;
+    const Eigen::Matrix<double, 4, 1> g_edges =
+        c * (2 * phi * il2 * dphi - 2 * phi * phi * il2 * il * dlam);
+    const Eigen::Matrix<double, 4, 4> mixed = dphi * dlam.transpose();
+    const Eigen::Matrix<double, 4, 4> h_edges =
+        c *
+        (2 * il2 * (dphi * dphi.transpose() + phi * ddphi) -
+         4 * phi * il2 * il * (mixed + mixed.transpose()) +
+         6 * phi * phi * il2 * il2 * dlam * dlam.transpose() - 2 * phi * phi * il2 * il * ddlam);
     const Eigen::Matrix<double, 6, 1> g = to_nodes.transpose() * g_edges;
     const Eigen::Matrix<double, 6, 6> h = to_nodes.transpose() * h_edges * to_nodes;
     assembler.add<3>({j - 1, j, j + 1}, g, h);

@@ -3,9 +3,12 @@
 /// segments of rest length l = L/N along the plate midline, with the same energy density as the
 /// Bézier model (paper eqs. 3–5, integrated over the undeformed plate):
 ///   stretching  U_s = (S/2) sum_i (|e_i| - l)^2 / l,          S = E h W / (1 - nu^2),
-///   bending     U_b = (B/2) sum_j (phi_j / lbar_j)^2 lbar_j,   B = E h^3 W / (12 (1 - nu^2)),
-/// where e_i = x_{i+1} - x_i, phi_j is the turning angle at node j and lbar_j its share of the
-/// length: l at interior nodes, l/2 at the two ends. At the ends phi_0 is the angle from the
+///   bending     U_b = (B/2) sum_j (phi_j / lambda_j)^2 lbar_j, B = E h^3 W / (12 (1 - nu^2)),
+/// where e_i = x_{i+1} - x_i, phi_j is the turning angle at node j, lbar_j its share of the rest
+/// length (l at interior nodes, l/2 at the two ends) and lambda_j the same share of the deformed
+/// length ((|e_{j-1}| + |e_j|)/2, |e_0|/2, |e_{N-1}|/2). phi_j / lambda_j is the geometric
+/// curvature, as chi of eq. 2 is, so both models have the same continuum limit also when the
+/// plate stretches. At the ends phi_0 is the angle from the
 /// clamped tangent (1, 0) to e_0 and phi_N the angle from e_{N-1} to (cos theta, sin theta), so
 /// the clamps act at the nodes x_0 = (0, 0) and x_N = (x1, x3) themselves. With this split a
 /// polygon of constant turning angle carries exactly the bending energy B k^2 L / 2 of the arc.
@@ -48,7 +51,7 @@ class ReferenceEnergy {
 
   /// Membrane strain (|e_i| - l) / l of each segment, paper eq. 1.
   Eigen::VectorXd segment_strains(const Eigen::Matrix2Xd& nodes) const;
-  /// Curvature |phi_j| / lbar_j at each node, 1/m (the discrete paper eq. 2).
+  /// Curvature |phi_j| / lambda_j at each node, 1/m (the discrete paper eq. 2).
   Eigen::VectorXd node_curvatures(const Eigen::Matrix2Xd& nodes) const;
 
  private:

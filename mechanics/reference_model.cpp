@@ -127,11 +127,6 @@ Eigen::Matrix2Xd resample_by_arc_length(const Eigen::Matrix2Xd& curve, int segme
   return out;
 }
 
-Eigen::Vector2d point_at_arc_fraction(const Eigen::Matrix2Xd& curve, double fraction) {
-  const Eigen::VectorXd s = cumulative_length(curve);
-  return point_at_length(curve, s, fraction * s[s.size() - 1]);
-}
-
 Eigen::Matrix2Xd reference_default_start(const Plate& plate, const Grasp& grasp, int segments) {
   Eigen::Matrix2Xd nodes;
   if (grasp_reachable(plate, grasp))

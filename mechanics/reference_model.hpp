@@ -54,8 +54,4 @@ Eigen::Matrix2Xd reference_default_start(const Plate& plate, const Grasp& grasp,
 /// points, the first and last those of `curve`).
 Eigen::Matrix2Xd resample_by_arc_length(const Eigen::Matrix2Xd& curve, int segments);
 
-/// The point of the polyline `curve` at arc-length fraction `fraction` in [0, 1]; used to compare
-/// two midlines at equal arc length.
-Eigen::Vector2d point_at_arc_fraction(const Eigen::Matrix2Xd& curve, double fraction);
-
 }  // namespace fprm
