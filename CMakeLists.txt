@@ -27,6 +27,9 @@ foreach(module ${FPRM_MODULES} apps)
   endif()
 endforeach()
 
+# The generator of the bundled obstacle assemblies (scripts/generate-meshes).
+add_subdirectory(meshes/generator)
+
 # Umbrella target: everything a consumer of the library needs.
 add_library(fprm_fprm INTERFACE)
 set_target_properties(fprm_fprm PROPERTIES EXPORT_NAME fprm)
