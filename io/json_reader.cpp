@@ -14,6 +14,9 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& error) {
     throw InputError(source, "", "", "not valid JSON (at byte " + std::to_string(error.byte) + ")");
+  } catch (const nlohmann::json::out_of_range&) {
+    // A number literal beyond the range of a double (e.g. 1e999) is rejected by the parser.
+    throw InputError(source, "", "", "holds a number too large for a double");
   }
 }
 
