@@ -1,4 +1,9 @@
 fprm_add_test_suite(fprm_geometry_tests
   SOURCES
     bezier_curve_test.cpp
-  LIBS fprm::geometry)
+    collision_world_test.cpp
+    obstacle_assembly_test.cpp
+    plate_surface_test.cpp
+    rigid_transform_test.cpp
+    triangle_distance_test.cpp
+  LIBS fprm::geometry CGAL::CGAL fcl)

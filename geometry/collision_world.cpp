@@ -1,0 +1,390 @@
+#include "geometry/collision_world.hpp"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "geometry/triangle_distance.hpp"
+
+namespace fprm {
+
+namespace {
+
+// Tuning constants of the trees (measured with bench/geometry on the pipes-like assembly).
+// Obstacle leaves hold up to 4 triangles, the usual BVH trade-off between box tests and exact
+// triangle tests; plate leaves hold 2 (one grid quad), since the plate tree is refitted per pose
+// and tighter plate boxes prune more of the large obstacle tree.
+constexpr int kObstacleLeafSize = 4;
+constexpr int kPlateLeafSize = 2;
+// Ray parity for the inside-a-solid test: a crossing within this barycentric margin of a
+// triangle's edge is ambiguous (the ray may graze an edge shared by two faces and count it twice
+// or not at all), and the test is repeated along the next direction. The directions are fixed,
+// irrational-looking and far from the axes so that axis-aligned CAD faces are never grazed.
+constexpr double kParityMargin = 1e-9;
+const std::array<Eigen::Vector3d, 4> kParityDirections = {
+    Eigen::Vector3d(0.5773502691896258, 0.5773502691896257, 0.5773502691896259).normalized(),
+    Eigen::Vector3d(-0.31622776601683794, 0.8944271909999159, 0.31622776601683794).normalized(),
+    Eigen::Vector3d(0.7071067811865476, -0.1414213562373095, 0.6928203230275509).normalized(),
+    Eigen::Vector3d(-0.2672612419124244, -0.5345224838248488, -0.8017837257372732).normalized()};
+
+using Triangle = std::array<Eigen::Vector3d, 3>;
+
+struct PairItem {
+  int obstacle, plate;
+  double lower;  // squared distance lower bound of the pair's boxes
+};
+
+// The plate under one pose: world vertices, per-face boxes and the refitted tree.
+struct PosedPlate {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::AlignedBox3d> face_boxes;
+  std::vector<TreeNode> tree;
+  Eigen::Matrix3d rotation;
+};
+
+}  // namespace
+
+PlateCollisionModel::PlateCollisionModel(TriangleMesh plate_local)
+    : mesh_(std::move(plate_local)),
+      tree_(build_range_tree(static_cast<int>(mesh_.faces.rows()), kPlateLeafSize)),
+      normals_(Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>::Zero(
+          mesh_.vertices.rows(), 3)) {
+  for (Eigen::Index f = 0; f < mesh_.faces.rows(); ++f) {
+    const Eigen::Vector3d a = mesh_.vertices.row(mesh_.faces(f, 0));
+    const Eigen::Vector3d b = mesh_.vertices.row(mesh_.faces(f, 1));
+    const Eigen::Vector3d c = mesh_.vertices.row(mesh_.faces(f, 2));
+    const Eigen::Vector3d area_normal = (b - a).cross(c - a);  // area-weighted
+    for (int k = 0; k < 3; ++k) normals_.row(mesh_.faces(f, k)) += area_normal.transpose();
+  }
+  for (Eigen::Index v = 0; v < normals_.rows(); ++v)
+    if (normals_.row(v).squaredNorm() > 0.0) normals_.row(v).normalize();
+}
+
+struct CollisionWorld::Impl {
+  std::vector<TreeNode> nodes;
+  std::vector<Triangle> triangles;  // tree order
+  std::vector<Eigen::AlignedBox3d> boxes;
+  std::vector<int> components;  // tree order
+  std::vector<int> closed;      // ids of closed components
+  std::vector<Eigen::AlignedBox3d> component_bounds;
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  mutable std::atomic<std::uint64_t> in_collision_calls{0}, clearance_calls{0},
+      closer_than_calls{0}, ray_calls{0};
+
+  ~Impl() {
+    if (scene) rtcReleaseScene(scene);
+    if (device) rtcReleaseDevice(device);
+  }
+
+  static PosedPlate pose_plate(const TriangleMesh& mesh, const std::vector<TreeNode>& topology,
+                               const Pose& pose) {
+    PosedPlate posed;
+    posed.rotation = rotation_matrix(pose.rotation);
+    posed.vertices.resize(mesh.vertices.rows());
+    for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v)
+      posed.vertices[v] = posed.rotation * mesh.vertices.row(v).transpose() + pose.translation;
+    posed.face_boxes.resize(mesh.faces.rows());
+    for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f) {
+      Eigen::AlignedBox3d& box = posed.face_boxes[f];
+      for (int k = 0; k < 3; ++k) box.extend(posed.vertices[mesh.faces(f, k)]);
+    }
+    posed.tree = topology;
+    refit_tree(posed.tree, posed.face_boxes);
+    return posed;
+  }
+
+  // Ray parity of point p against closed component c: true when p is inside.
+  bool inside_component(const Eigen::Vector3d& p, int c) const {
+    bool inside = false;
+    for (const Eigen::Vector3d& d : kParityDirections) {
+      int crossings = 0;
+      bool ambiguous = false;
+      const Eigen::Vector3d inverse = d.cwiseInverse();
+      std::vector<int> stack = {0};
+      while (!stack.empty() && !ambiguous) {
+        const int n = stack.back();
+        stack.pop_back();
+        const TreeNode& node = nodes[n];
+        // Slab test of the ray p + t d, t >= 0, against the node's box.
+        const Eigen::Vector3d t0 = (node.box.min() - p).cwiseProduct(inverse);
+        const Eigen::Vector3d t1 = (node.box.max() - p).cwiseProduct(inverse);
+        const double enter = t0.cwiseMin(t1).maxCoeff(), leave = t0.cwiseMax(t1).minCoeff();
+        if (leave < std::max(enter, 0.0)) continue;
+        if (node.count == 0) {
+          stack.push_back(n + 1);
+          stack.push_back(node.first);
+          continue;
+        }
+        for (int k = node.first; k < node.first + node.count && !ambiguous; ++k) {
+          if (components[k] != c) continue;
+          // Möller-Trumbore, with barycentric margins flagging edge grazes.
+          const Triangle& t = triangles[k];
+          const Eigen::Vector3d e1 = t[1] - t[0], e2 = t[2] - t[0];
+          const Eigen::Vector3d h = d.cross(e2);
+          const double det = e1.dot(h);
+          const double scale = e1.norm() * e2.norm();
+          if (std::abs(det) <= kParityMargin * scale) {  // ray parallel to the face's plane
+            const Eigen::Vector3d n_face = e1.cross(e2);
+            if (std::abs(n_face.dot(p - t[0])) <= kParityMargin * scale) ambiguous = true;
+            continue;
+          }
+          const Eigen::Vector3d s = p - t[0];
+          const double u = s.dot(h) / det;
+          const Eigen::Vector3d q = s.cross(e1);
+          const double v = d.dot(q) / det;
+          const double along = e2.dot(q) / det;
+          if (u < -kParityMargin || v < -kParityMargin || u + v > 1.0 + kParityMargin) continue;
+          if (along < 0.0) continue;
+          if (u < kParityMargin || v < kParityMargin || u + v > 1.0 - kParityMargin) {
+            ambiguous = true;
+            continue;
+          }
+          ++crossings;
+        }
+      }
+      inside = crossings % 2 == 1;
+      if (!ambiguous) break;
+    }
+    return inside;
+  }
+
+  bool inside_closed_obstacle(const Eigen::Vector3d& p) const {
+    for (int c : closed)
+      if (component_bounds[c].contains(p) && inside_component(p, c)) return true;
+    return false;
+  }
+
+  bool intersects(const PlateCollisionModel& plate, const PosedPlate& posed) const {
+    const auto& faces = plate.mesh().faces;
+    std::vector<std::pair<int, int>> stack;
+    stack.reserve(64);
+    stack.push_back({0, 0});
+    while (!stack.empty()) {
+      const auto [o, p] = stack.back();
+      stack.pop_back();
+      const TreeNode& on = nodes[o];
+      const TreeNode& pn = posed.tree[p];
+      if (!on.box.intersects(pn.box)) continue;
+      if (on.count > 0 && pn.count > 0) {
+        for (int j = pn.first; j < pn.first + pn.count; ++j) {
+          const Eigen::Vector3d& a0 = posed.vertices[faces(j, 0)];
+          const Eigen::Vector3d& a1 = posed.vertices[faces(j, 1)];
+          const Eigen::Vector3d& a2 = posed.vertices[faces(j, 2)];
+          for (int i = on.first; i < on.first + on.count; ++i) {
+            if (!boxes[i].intersects(posed.face_boxes[j])) continue;
+            const Triangle& t = triangles[i];
+            if (triangles_intersect(a0, a1, a2, t[0], t[1], t[2])) return true;
+          }
+        }
+      } else if (pn.count > 0 ||
+                 (on.count == 0 && on.box.sizes().squaredNorm() >= pn.box.sizes().squaredNorm())) {
+        stack.push_back({o + 1, p});
+        stack.push_back({on.first, p});
+      } else {
+        stack.push_back({o, p + 1});
+        stack.push_back({o, pn.first});
+      }
+    }
+    return false;
+  }
+
+  // Least squared triangle distance below `cap2` (cap2 itself when none is); returns as soon as
+  // one below `cap2` is found when `first_below` is set.
+  double min_squared_distance(const PlateCollisionModel& plate, const PosedPlate& posed,
+                              double cap2, bool first_below) const {
+    const auto& faces = plate.mesh().faces;
+    double best = cap2;
+    std::vector<PairItem> stack;
+    stack.reserve(128);
+    stack.push_back({0, 0, box_squared_distance(nodes[0].box, posed.tree[0].box)});
+    while (!stack.empty()) {
+      const PairItem item = stack.back();
+      stack.pop_back();
+      if (item.lower >= best) continue;
+      const TreeNode& on = nodes[item.obstacle];
+      const TreeNode& pn = posed.tree[item.plate];
+      if (on.count > 0 && pn.count > 0) {
+        for (int j = pn.first; j < pn.first + pn.count; ++j) {
+          const Eigen::Vector3d& a0 = posed.vertices[faces(j, 0)];
+          const Eigen::Vector3d& a1 = posed.vertices[faces(j, 1)];
+          const Eigen::Vector3d& a2 = posed.vertices[faces(j, 2)];
+          for (int i = on.first; i < on.first + on.count; ++i) {
+            if (box_squared_distance(boxes[i], posed.face_boxes[j]) >= best) continue;
+            const Triangle& t = triangles[i];
+            const double d2 = triangle_squared_distance(a0, a1, a2, t[0], t[1], t[2]);
+            if (d2 < best) {
+              best = d2;
+              if (first_below || best == 0.0) return best;
+            }
+          }
+        }
+        continue;
+      }
+      PairItem near, far;
+      if (pn.count > 0 ||
+          (on.count == 0 && on.box.sizes().squaredNorm() >= pn.box.sizes().squaredNorm())) {
+        near = {item.obstacle + 1, item.plate, 0.0};
+        far = {on.first, item.plate, 0.0};
+      } else {
+        near = {item.obstacle, item.plate + 1, 0.0};
+        far = {item.obstacle, pn.first, 0.0};
+      }
+      near.lower = box_squared_distance(nodes[near.obstacle].box, posed.tree[near.plate].box);
+      far.lower = box_squared_distance(nodes[far.obstacle].box, posed.tree[far.plate].box);
+      if (near.lower > far.lower) std::swap(near, far);
+      if (far.lower < best) stack.push_back(far);
+      if (near.lower < best) stack.push_back(near);
+    }
+    return best;
+  }
+};
+
+CollisionWorld::CollisionWorld(const ObstacleAssembly& assembly) : impl_(std::make_unique<Impl>()) {
+  const TriangleMesh& mesh = assembly.mesh();
+  const Eigen::Index count = mesh.faces.rows();
+  std::vector<Eigen::AlignedBox3d> boxes(count);
+  for (Eigen::Index f = 0; f < count; ++f)
+    for (int k = 0; k < 3; ++k) boxes[f].extend(mesh.vertices.row(mesh.faces(f, k)).transpose());
+  std::vector<int> order;
+  impl_->nodes = build_median_tree(boxes, kObstacleLeafSize, order);
+  impl_->triangles.resize(count);
+  impl_->boxes.resize(count);
+  impl_->components.resize(count);
+  const auto& component_closed = assembly.component_closed();
+  impl_->component_bounds.resize(component_closed.size());
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const int f = order[k];
+    for (int j = 0; j < 3; ++j)
+      impl_->triangles[k][j] = mesh.vertices.row(mesh.faces(f, j)).transpose();
+    impl_->boxes[k] = boxes[f];
+    impl_->components[k] = assembly.face_components()[f];
+    impl_->component_bounds[impl_->components[k]].extend(boxes[f]);
+  }
+  for (std::size_t c = 0; c < component_closed.size(); ++c)
+    if (component_closed[c]) impl_->closed.push_back(static_cast<int>(c));
+
+  if (count == 0) return;
+  impl_->device = rtcNewDevice(nullptr);
+  if (!impl_->device) throw std::runtime_error("Embree: cannot create a device");
+  impl_->scene = rtcNewScene(impl_->device);
+  RTCGeometry geometry = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * count));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), count));
+  for (Eigen::Index k = 0; k < count; ++k)
+    for (int j = 0; j < 3; ++j) {
+      for (int axis = 0; axis < 3; ++axis)
+        vertices[9 * k + 3 * j + axis] = static_cast<float>(impl_->triangles[k][j][axis]);
+      indices[3 * k + j] = static_cast<unsigned>(3 * k + j);
+    }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(impl_->scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(impl_->scene);
+}
+
+CollisionWorld::~CollisionWorld() = default;
+CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
+CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+
+bool CollisionWorld::in_collision(const PlateCollisionModel& plate, const Pose& pose) const {
+  impl_->in_collision_calls.fetch_add(1, std::memory_order_relaxed);
+  if (impl_->nodes.empty() || plate.tree_.empty()) return false;
+  const PosedPlate posed = Impl::pose_plate(plate.mesh(), plate.tree_, pose);
+  return impl_->intersects(plate, posed) || impl_->inside_closed_obstacle(posed.vertices[0]);
+}
+
+bool CollisionWorld::in_collision(const TriangleMesh& plate_local, const Pose& pose) const {
+  return in_collision(PlateCollisionModel(plate_local), pose);
+}
+
+double CollisionWorld::clearance(const PlateCollisionModel& plate, const Pose& pose) const {
+  impl_->clearance_calls.fetch_add(1, std::memory_order_relaxed);
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  if (impl_->nodes.empty() || plate.tree_.empty()) return kInfinity;
+  const PosedPlate posed = Impl::pose_plate(plate.mesh(), plate.tree_, pose);
+  const double d2 = impl_->min_squared_distance(plate, posed, kInfinity, false);
+  if (d2 == 0.0 || impl_->inside_closed_obstacle(posed.vertices[0])) return 0.0;
+  return std::sqrt(d2);
+}
+
+double CollisionWorld::clearance(const TriangleMesh& plate_local, const Pose& pose) const {
+  return clearance(PlateCollisionModel(plate_local), pose);
+}
+
+bool CollisionWorld::closer_than(const PlateCollisionModel& plate, const Pose& pose,
+                                 double distance) const {
+  if (distance <= 0.0) return in_collision(plate, pose);
+  impl_->closer_than_calls.fetch_add(1, std::memory_order_relaxed);
+  if (impl_->nodes.empty() || plate.tree_.empty()) return false;
+  const PosedPlate posed = Impl::pose_plate(plate.mesh(), plate.tree_, pose);
+  const double cap2 = distance * distance;
+  return impl_->min_squared_distance(plate, posed, cap2, true) < cap2 ||
+         impl_->inside_closed_obstacle(posed.vertices[0]);
+}
+
+double CollisionWorld::ray_clearance(const PlateCollisionModel& plate, const Pose& pose) const {
+  impl_->ray_calls.fetch_add(1, std::memory_order_relaxed);
+  double best2 = std::numeric_limits<double>::infinity();
+  if (!impl_->scene) return best2;
+  const Eigen::Matrix3d rotation = rotation_matrix(pose.rotation);
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  const auto& local = plate.mesh().vertices;
+  for (Eigen::Index v = 0; v < local.rows(); ++v) {
+    const Eigen::Vector3d origin = rotation * local.row(v).transpose() + pose.translation;
+    const Eigen::Vector3d normal = rotation * plate.normals_.row(v).transpose();
+    if (normal.squaredNorm() == 0.0) continue;
+    for (double side : {1.0, -1.0}) {
+      RTCRayHit hit;
+      hit.ray.org_x = static_cast<float>(origin.x());
+      hit.ray.org_y = static_cast<float>(origin.y());
+      hit.ray.org_z = static_cast<float>(origin.z());
+      hit.ray.dir_x = static_cast<float>(side * normal.x());
+      hit.ray.dir_y = static_cast<float>(side * normal.y());
+      hit.ray.dir_z = static_cast<float>(side * normal.z());
+      hit.ray.tnear = 0.0f;
+      hit.ray.tfar = std::numeric_limits<float>::infinity();
+      hit.ray.mask = 0xFFFFFFFFu;
+      hit.ray.flags = 0;
+      hit.ray.time = 0.0f;
+      hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      hit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+      rtcIntersect1(impl_->scene, &context, &hit);
+      if (hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+      // The float ray only picks the triangle; the distance to it is recomputed exactly, so
+      // the result is a true upper bound of the clearance.
+      const Triangle& t = impl_->triangles[hit.hit.primID];
+      best2 = std::min(best2, point_triangle_squared_distance(origin, t[0], t[1], t[2]));
+    }
+  }
+  return std::sqrt(best2);
+}
+
+double CollisionWorld::ray_clearance(const TriangleMesh& plate_local, const Pose& pose) const {
+  return ray_clearance(PlateCollisionModel(plate_local), pose);
+}
+
+std::size_t CollisionWorld::triangle_count() const { return impl_->triangles.size(); }
+
+CollisionCounters CollisionWorld::counters() const {
+  return {impl_->in_collision_calls.load(), impl_->clearance_calls.load(),
+          impl_->closer_than_calls.load(), impl_->ray_calls.load()};
+}
+
+void CollisionWorld::reset_counters() {
+  impl_->in_collision_calls = 0;
+  impl_->clearance_calls = 0;
+  impl_->closer_than_calls = 0;
+  impl_->ray_calls = 0;
+}
+
+}  // namespace fprm

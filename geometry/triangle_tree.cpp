@@ -1,0 +1,82 @@
+#include "geometry/triangle_tree.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace fprm {
+
+namespace {
+
+void build_median(const std::vector<Eigen::AlignedBox3d>& boxes, int leaf_size,
+                  std::vector<int>& order, int begin, int end, std::vector<TreeNode>& nodes) {
+  const int self = static_cast<int>(nodes.size());
+  nodes.emplace_back();
+  Eigen::AlignedBox3d box, centres;
+  for (int k = begin; k < end; ++k) {
+    box.extend(boxes[order[k]]);
+    centres.extend(boxes[order[k]].center());
+  }
+  nodes[self].box = box;
+  if (end - begin <= leaf_size) {
+    nodes[self].first = begin;
+    nodes[self].count = end - begin;
+    return;
+  }
+  Eigen::Index axis = 0;
+  centres.sizes().maxCoeff(&axis);
+  const int middle = begin + (end - begin) / 2;
+  std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
+                   [&](int a, int b) { return boxes[a].center()[axis] < boxes[b].center()[axis]; });
+  build_median(boxes, leaf_size, order, begin, middle, nodes);
+  nodes[self].first = static_cast<int>(nodes.size());
+  build_median(boxes, leaf_size, order, middle, end, nodes);
+}
+
+void build_range(int begin, int end, int leaf_size, std::vector<TreeNode>& nodes) {
+  const int self = static_cast<int>(nodes.size());
+  nodes.emplace_back();
+  if (end - begin <= leaf_size) {
+    nodes[self].first = begin;
+    nodes[self].count = end - begin;
+    return;
+  }
+  const int middle = begin + (end - begin) / 2;
+  build_range(begin, middle, leaf_size, nodes);
+  nodes[self].first = static_cast<int>(nodes.size());
+  build_range(middle, end, leaf_size, nodes);
+}
+
+}  // namespace
+
+std::vector<TreeNode> build_median_tree(const std::vector<Eigen::AlignedBox3d>& boxes,
+                                        int leaf_size, std::vector<int>& order) {
+  order.resize(boxes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<TreeNode> nodes;
+  if (boxes.empty()) return nodes;
+  nodes.reserve(2 * boxes.size() / leaf_size + 2);
+  build_median(boxes, leaf_size, order, 0, static_cast<int>(boxes.size()), nodes);
+  return nodes;
+}
+
+std::vector<TreeNode> build_range_tree(int count, int leaf_size) {
+  std::vector<TreeNode> nodes;
+  if (count <= 0) return nodes;
+  nodes.reserve(2 * count / leaf_size + 2);
+  build_range(0, count, leaf_size, nodes);
+  return nodes;
+}
+
+void refit_tree(std::vector<TreeNode>& nodes, const std::vector<Eigen::AlignedBox3d>& leaf_boxes) {
+  for (int i = static_cast<int>(nodes.size()) - 1; i >= 0; --i) {
+    TreeNode& node = nodes[i];
+    if (node.count > 0) {
+      node.box = leaf_boxes[node.first];
+      for (int k = node.first + 1; k < node.first + node.count; ++k) node.box.extend(leaf_boxes[k]);
+    } else {
+      node.box = nodes[i + 1].box.merged(nodes[node.first].box);
+    }
+  }
+}
+
+}  // namespace fprm
