@@ -38,6 +38,7 @@ using Triangle = std::array<Eigen::Vector3d, 3>;
 struct PairItem {
   int obstacle, plate;
   double lower;  // squared distance lower bound of the pair's boxes
+  double size;   // sum of the boxes' squared diagonals: the tie-break, smaller first
 };
 
 // The plate under one pose: world vertices, per-face boxes and the refitted tree.
@@ -196,18 +197,30 @@ struct CollisionWorld::Impl {
   }
 
   // Least squared triangle distance below `cap2` (cap2 itself when none is); returns as soon as
-  // one below `cap2` is found when `first_below` is set.
+  // one below `cap2` is found when `first_below` is set. Best-first: pairs are expanded in order
+  // of their boxes' distance, ties (overlapping boxes) smallest pair first, so the first leaves
+  // reached are the nearest and the bound prunes the rest early.
   double min_squared_distance(const PlateCollisionModel& plate, const PosedPlate& posed,
                               double cap2, bool first_below) const {
     const auto& faces = plate.mesh().faces;
     double best = cap2;
-    std::vector<PairItem> stack;
-    stack.reserve(128);
-    stack.push_back({0, 0, box_squared_distance(nodes[0].box, posed.tree[0].box)});
-    while (!stack.empty()) {
-      const PairItem item = stack.back();
-      stack.pop_back();
-      if (item.lower >= best) continue;
+    auto make = [&](int o, int p) {
+      const Eigen::AlignedBox3d& a = nodes[o].box;
+      const Eigen::AlignedBox3d& b = posed.tree[p].box;
+      return PairItem{o, p, box_squared_distance(a, b),
+                      a.sizes().squaredNorm() + b.sizes().squaredNorm()};
+    };
+    auto later = [](const PairItem& x, const PairItem& y) {
+      return x.lower != y.lower ? x.lower > y.lower : x.size > y.size;
+    };
+    std::vector<PairItem> heap;
+    heap.reserve(256);
+    heap.push_back(make(0, 0));
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), later);
+      const PairItem item = heap.back();
+      heap.pop_back();
+      if (item.lower >= best) break;  // every pair left is at least as far
       const TreeNode& on = nodes[item.obstacle];
       const TreeNode& pn = posed.tree[item.plate];
       if (on.count > 0 && pn.count > 0) {
@@ -227,20 +240,17 @@ struct CollisionWorld::Impl {
         }
         continue;
       }
-      PairItem near, far;
-      if (pn.count > 0 ||
-          (on.count == 0 && on.box.sizes().squaredNorm() >= pn.box.sizes().squaredNorm())) {
-        near = {item.obstacle + 1, item.plate, 0.0};
-        far = {on.first, item.plate, 0.0};
-      } else {
-        near = {item.obstacle, item.plate + 1, 0.0};
-        far = {item.obstacle, pn.first, 0.0};
+      const bool split_obstacle =
+          pn.count > 0 ||
+          (on.count == 0 && on.box.sizes().squaredNorm() >= pn.box.sizes().squaredNorm());
+      for (const PairItem& child :
+           split_obstacle
+               ? std::array{make(item.obstacle + 1, item.plate), make(on.first, item.plate)}
+               : std::array{make(item.obstacle, item.plate + 1), make(item.obstacle, pn.first)}) {
+        if (child.lower >= best) continue;
+        heap.push_back(child);
+        std::push_heap(heap.begin(), heap.end(), later);
       }
-      near.lower = box_squared_distance(nodes[near.obstacle].box, posed.tree[near.plate].box);
-      far.lower = box_squared_distance(nodes[far.obstacle].box, posed.tree[far.plate].box);
-      if (near.lower > far.lower) std::swap(near, far);
-      if (far.lower < best) stack.push_back(far);
-      if (near.lower < best) stack.push_back(near);
     }
     return best;
   }

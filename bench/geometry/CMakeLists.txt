@@ -1,0 +1,9 @@
+# Geometry hot paths: plate meshing, collision, clearance, rays, assembly load and tree build,
+# and the exact collision backends side by side (fprm's trees, CGAL AABB tree, FCL).
+fprm_add_benchmark(fprm_geometry_bench
+  SOURCES
+    bench_cases.cpp
+    collision_backends_bench.cpp
+    geometry_bench.cpp
+  LIBS fprm::geometry CGAL::CGAL fcl)
+target_include_directories(fprm_geometry_bench PRIVATE ${PROJECT_SOURCE_DIR})
