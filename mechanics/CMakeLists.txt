@@ -4,6 +4,7 @@ fprm_add_module(mechanics
     grasp.cpp
     material.cpp
     plate.cpp
+    control_point_choice.cpp
     reference_comparison.cpp
     reference_energy.cpp
     reference_model.cpp
@@ -13,6 +14,7 @@ fprm_add_module(mechanics
     grasp.hpp
     material.hpp
     plate.hpp
+    control_point_choice.hpp
     reference_comparison.hpp
     reference_energy.hpp
     reference_model.hpp

@@ -19,8 +19,11 @@ constexpr double kMaxStepFraction = 0.1;       // largest node move per Newton s
 constexpr double kStartTolerance = 1e-12;      // default-start end-point miss, fraction of L
 constexpr int kStartIterations = 60;           // 2-D Newton steps for the default start
 constexpr int kHermiteSamplesPerSegment = 20;  // polyline density of the Hermite fallback
-// First guesses for the default start's b, tried in turn: positive b buckles towards +x3.
-constexpr std::array<double, 3> kStartGuessesB = {0.5, 1.5, 0.1};
+// Fallback first guesses (a, b) for the default start, tried in turn after the Hermite fit:
+// positive b buckles towards +x3.
+constexpr std::array<std::array<double, 2>, 3> kStartGuesses = {
+    {{0.0, 0.5}, {0.0, 1.5}, {0.0, 0.1}}};
+constexpr int kFitSamples = 200;  // samples of the Hermite tangent angle for the (a, b) fit
 
 /// Cumulative arc length at each point of a polyline.
 Eigen::VectorXd cumulative_length(const Eigen::Matrix2Xd& curve) {
@@ -58,11 +61,11 @@ Eigen::Matrix2Xd angle_chain(const Plate& plate, const Grasp& grasp, int segment
 }
 
 /// Solves for (a, b) so that the angle chain ends at the grasp; false if Newton does not get there.
-bool solve_angle_chain(const Plate& plate, const Grasp& grasp, int segments, double b0,
-                       Eigen::Matrix2Xd& nodes) {
+bool solve_angle_chain(const Plate& plate, const Grasp& grasp, int segments,
+                       const Eigen::Vector2d& guess, Eigen::Matrix2Xd& nodes) {
   const Eigen::Vector2d target(grasp.x1, grasp.x3);
   const double l = plate.length / segments;
-  Eigen::Vector2d ab(0.0, b0);
+  Eigen::Vector2d ab = guess;
   nodes = angle_chain(plate, grasp, segments, ab[0], ab[1]);
   double miss = (nodes.col(segments) - target).norm();
   for (int it = 0; it < kStartIterations; ++it) {
@@ -94,6 +97,34 @@ bool solve_angle_chain(const Plate& plate, const Grasp& grasp, int segments, dou
     if (t <= 1e-6) return false;
   }
   return miss <= kStartTolerance * plate.length;
+}
+
+/// Tangent of the cubic Hermite curve of the grasp (see hermite_start) at parameter u.
+Eigen::Vector2d hermite_tangent(const Plate& plate, const Grasp& grasp, double u) {
+  const Eigen::Vector2d t0(plate.length, 0.0), p1(grasp.x1, grasp.x3);
+  const Eigen::Vector2d t1 =
+      plate.length * Eigen::Vector2d(std::cos(grasp.theta), std::sin(grasp.theta));
+  return (3 * u * u - 4 * u + 1) * t0 + (6 * u - 6 * u * u) * p1 + (3 * u * u - 2 * u) * t1;
+}
+
+/// Least-squares (a, b) of the Hermite curve's unwrapped tangent angle minus theta u against
+/// sin(pi u), sin(2 pi u): the angle chain closest in shape to the Bézier solver's default start,
+/// so that both models start on the same branch.
+Eigen::Vector2d hermite_angle_fit(const Plate& plate, const Grasp& grasp) {
+  Eigen::MatrixXd basis(kFitSamples, 2);
+  Eigen::VectorXd residual(kFitSamples);
+  double angle = 0.0;
+  Eigen::Vector2d previous = hermite_tangent(plate, grasp, 0.0);
+  for (int k = 0; k < kFitSamples; ++k) {
+    const double u = (k + 0.5) / kFitSamples;
+    const Eigen::Vector2d t = hermite_tangent(plate, grasp, u);
+    angle += std::atan2(previous.x() * t.y() - previous.y() * t.x(), previous.dot(t));
+    previous = t;
+    basis(k, 0) = std::sin(std::numbers::pi * u);
+    basis(k, 1) = std::sin(2.0 * std::numbers::pi * u);
+    residual[k] = angle - grasp.theta * u;
+  }
+  return (basis.transpose() * basis).inverse() * (basis.transpose() * residual);
 }
 
 /// Cubic Hermite curve from the origin (tangent L (1, 0)) to the grasp end (tangent L (cos theta,
@@ -129,9 +160,12 @@ Eigen::Matrix2Xd resample_by_arc_length(const Eigen::Matrix2Xd& curve, int segme
 
 Eigen::Matrix2Xd reference_default_start(const Plate& plate, const Grasp& grasp, int segments) {
   Eigen::Matrix2Xd nodes;
-  if (grasp_reachable(plate, grasp))
-    for (const double b0 : kStartGuessesB)
-      if (solve_angle_chain(plate, grasp, segments, b0, nodes)) return nodes;
+  if (grasp_reachable(plate, grasp)) {
+    if (solve_angle_chain(plate, grasp, segments, hermite_angle_fit(plate, grasp), nodes))
+      return nodes;
+    for (const auto& guess : kStartGuesses)
+      if (solve_angle_chain(plate, grasp, segments, {guess[0], guess[1]}, nodes)) return nodes;
+  }
   return hermite_start(plate, grasp, segments);
 }
 
