@@ -1,0 +1,29 @@
+fprm_add_module(planning
+  SOURCES
+    box_world_validator.cpp
+    configuration.cpp
+    configuration_metric.cpp
+    configuration_validator.cpp
+    flexible_prm.cpp
+    local_planner.cpp
+    nearest_neighbors.cpp
+    planner_options.cpp
+    random_streams.cpp
+    roadmap.cpp
+    shape_solver.cpp
+    termination_condition.cpp
+  HEADERS
+    box_world_validator.hpp
+    configuration.hpp
+    configuration_metric.hpp
+    configuration_validator.hpp
+    flexible_prm.hpp
+    local_planner.hpp
+    nearest_neighbors.hpp
+    planner_options.hpp
+    random_streams.hpp
+    roadmap.hpp
+    shape_solver.hpp
+    termination_condition.hpp
+  PUBLIC_DEPS fprm::mechanics Eigen3::Eigen
+  PRIVATE_DEPS TBB::tbb Boost::boost)

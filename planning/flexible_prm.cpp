@@ -1,0 +1,342 @@
+#include "planning/flexible_prm.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <sstream>
+
+#include "geometry/input_error.hpp"
+#include "planning/random_streams.hpp"
+
+namespace fprm {
+
+namespace {
+
+// Purposes of the random streams (random_stream's second key).
+enum Stream : std::uint64_t { kGraspSample = 1, kWalkSelection = 2, kWalk = 3 };
+
+class PhaseTimer {
+ public:
+  explicit PhaseTimer(double& total) : total_(total), begin_(std::chrono::steady_clock::now()) {}
+  ~PhaseTimer() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin_).count();
+  }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point begin_;
+};
+
+std::string grasp_text(const Grasp& g) {
+  std::ostringstream out;
+  out << "[" << g.x1 << ", " << g.x3 << ", " << g.theta << "]";
+  return out.str();
+}
+
+bool within(const Grasp& g, const GraspBounds& b) {
+  return g.x1 >= b.min.x1 && g.x1 <= b.max.x1 && g.x3 >= b.min.x3 && g.x3 <= b.max.x3 &&
+         g.theta >= b.min.theta && g.theta <= b.max.theta;
+}
+
+}  // namespace
+
+std::string_view to_string(PlannerStatus status) {
+  switch (status) {
+    case PlannerStatus::solved:
+      return "solved";
+    case PlannerStatus::budget_exhausted:
+      return "budget exhausted";
+    case PlannerStatus::no_query:
+      return "no query";
+    case PlannerStatus::goal_infeasible:
+      return "goal infeasible without bending";
+  }
+  return "unknown";
+}
+
+FlexiblePrm::FlexiblePrm(const Plate& plate, const ShapeSolver& solver,
+                         const ConfigurationValidator& validator, const PlannerOptions& options)
+    : plate_(plate),
+      solver_(solver),
+      validator_(validator),
+      options_(resolved(options, plate)),
+      local_planner_(plate, solver, validator, local_planner_options(options_)),
+      roadmap_(ConfigurationMetric(plate.length)) {
+  clear();
+}
+
+Configuration FlexiblePrm::checked_endpoint(const Configuration& given, const char* field) const {
+  const ShapeResult solved =
+      given.shape.cols() > 0 ? solver_.solve(given.grasp, given.shape) : solver_.solve(given.grasp);
+  if (!solved.admissible)
+    throw InputError("", field, grasp_text(given.grasp),
+                     "the equilibrium for this grasp is unstable, did not converge, or exceeds the "
+                     "elastic limits");
+  Configuration out = given;
+  out.shape = solved.shape;
+  if (!validator_.is_valid(out))
+    throw InputError("", field, grasp_text(given.grasp), validator_.explain(out));
+  return out;
+}
+
+void FlexiblePrm::set_query(const Configuration& start, const Configuration& goal) {
+  const Configuration s = checked_endpoint(start, "start");
+  Configuration g = checked_endpoint(goal, "goal");
+  path_.clear();
+  Query query;
+  if (options_.rigid) {
+    g.grasp = s.grasp;
+    g.shape = s.shape;
+    query.goal_infeasible = !validator_.is_valid(g);
+  }
+  query.start = roadmap_.add_node(s);
+  if (query.goal_infeasible) {
+    query_ = query;
+    return;
+  }
+  query.goal = roadmap_.add_node(std::move(g));
+  query_ = query;
+  connect({query.start, query.goal});
+}
+
+void FlexiblePrm::clear_query() {
+  query_.reset();
+  path_.clear();
+}
+
+void FlexiblePrm::clear() {
+  clear_query();
+  roadmap_.clear();
+  next_grasp_sample_ = next_walk_ = 0;
+  counters_ = PlannerStats{};
+  local_plans_ = 0;
+  local_plan_successes_ = 0;
+  solves_at_clear_ = solver_.solves();
+  checks_at_clear_ = validator_.checks();
+}
+
+bool FlexiblePrm::solved() const {
+  return query_ && roadmap_.same_component(query_->start, query_->goal);
+}
+
+PlannerStatus FlexiblePrm::solve(const TerminationCondition& condition) {
+  if (!query_) return PlannerStatus::no_query;
+  if (query_->goal_infeasible) return PlannerStatus::goal_infeasible;
+  path_.clear();
+  for (;;) {
+    if (solved()) {
+      build_path();
+      return PlannerStatus::solved;
+    }
+    if (condition.reached(roadmap_.node_count(), counters_.basic_steps))
+      return PlannerStatus::budget_exhausted;
+    basic_step(condition);
+  }
+}
+
+void FlexiblePrm::basic_step(const TerminationCondition& condition) {
+  ++counters_.basic_steps;
+  std::vector<std::size_t> fresh;
+  {
+    PhaseTimer timer(counters_.sampling_seconds);
+    fresh = sample_nodes();
+  }
+  {
+    PhaseTimer timer(counters_.connection_seconds);
+    connect(fresh);
+  }
+  if (solved() || condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
+  // Step 3 and the query retry.
+  {
+    PhaseTimer timer(counters_.enhancement_seconds);
+    fresh = enhance();
+  }
+  PhaseTimer timer(counters_.connection_seconds);
+  connect(fresh);
+  connect({query_->start, query_->goal});
+}
+
+std::vector<std::size_t> FlexiblePrm::sample_nodes() {
+  const std::size_t count = options_.grasps_per_step;
+  const std::uint64_t first = next_grasp_sample_;
+  next_grasp_sample_ += count;
+  const Configuration& start = roadmap_.node(query_->start).configuration;
+  std::vector<std::vector<Configuration>> found(count);
+  std::vector<char> admissible(count, 0);
+  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
+    std::mt19937_64 engine = random_stream(options_.seed, kGraspSample, first + i);
+    Configuration sample;
+    if (options_.rigid) {
+      sample.grasp = start.grasp;
+      sample.shape = start.shape;
+    } else {
+      const GraspBounds& b = options_.grasp_bounds;
+      sample.grasp = Grasp{uniform(engine, b.min.x1, b.max.x1), uniform(engine, b.min.x3, b.max.x3),
+                           uniform(engine, b.min.theta, b.max.theta)};
+      ShapeResult solved = solver_.solve(sample.grasp);
+      if (!solved.admissible) return;
+      sample.shape = std::move(solved.shape);
+    }
+    admissible[i] = 1;
+    std::vector<Pose> poses(options_.poses_per_grasp);
+    for (Pose& pose : poses) {
+      const Eigen::AlignedBox3d& w = options_.workspace;
+      for (int d = 0; d < 3; ++d) pose.translation[d] = uniform(engine, w.min()[d], w.max()[d]);
+      pose.rotation = uniform_rotation_vector(engine);
+    }
+    const std::vector<bool> valid = validator_.valid_poses(sample.shape, poses);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      if (!valid[k]) continue;
+      found[i].push_back(sample);
+      found[i].back().pose = poses[k];
+    }
+  });
+  counters_.grasps_sampled += count;
+  std::vector<std::size_t> added;
+  for (std::size_t i = 0; i < count; ++i) {
+    counters_.grasps_admissible += admissible[i];
+    for (Configuration& c : found[i]) added.push_back(roadmap_.add_node(std::move(c)));
+  }
+  return added;
+}
+
+LocalPath FlexiblePrm::local_path(std::size_t from, std::size_t to) const {
+  local_plans_.fetch_add(1, std::memory_order_relaxed);
+  LocalPath path =
+      local_planner_.plan(roadmap_.node(from).configuration, roadmap_.node(to).configuration);
+  if (path.success()) local_plan_successes_.fetch_add(1, std::memory_order_relaxed);
+  return path;
+}
+
+void FlexiblePrm::connect(const std::vector<std::size_t>& nodes) {
+  // Candidate pairs in a fixed order, filtered against the components as they stand before this
+  // batch, so the set of pairs does not depend on evaluation order.
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (const std::size_t v : nodes) {
+    for (const std::size_t u :
+         roadmap_.nearest(roadmap_.node(v).configuration, options_.neighbors, v)) {
+      if (roadmap_.same_component(u, v)) continue;
+      if (roadmap_.mark_tried(u, v)) pairs.emplace_back(v, u);
+    }
+  }
+  std::vector<char> success(pairs.size(), 0);
+  tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t i) {
+    success[i] = local_path(pairs[i].first, pairs[i].second).success();
+  });
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    roadmap_.record_attempt(pairs[i].first, pairs[i].second, success[i]);
+    if (success[i]) roadmap_.add_edge(pairs[i].first, pairs[i].second);
+  }
+}
+
+std::vector<std::size_t> FlexiblePrm::enhance() {
+  const std::size_t count = options_.enhancement_nodes;
+  if (count == 0) return {};
+  std::vector<double> difficulty(roadmap_.node_count());
+  for (std::size_t i = 0; i < difficulty.size(); ++i) {
+    const RoadmapNode& node = roadmap_.node(i);
+    difficulty[i] = double(node.failures) / double(node.attempts + 1);
+  }
+  if (std::accumulate(difficulty.begin(), difficulty.end(), 0.0) <= 0.0) return {};
+  std::mt19937_64 selection = random_stream(options_.seed, kWalkSelection, counters_.basic_steps);
+  std::discrete_distribution<std::size_t> pick(difficulty.begin(), difficulty.end());
+  std::vector<std::size_t> origins(count);
+  for (std::size_t& origin : origins) origin = pick(selection);
+  const std::uint64_t first = next_walk_;
+  next_walk_ += count;
+  std::vector<std::optional<Configuration>> ends(count);
+  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t j) {
+    std::mt19937_64 engine = random_stream(options_.seed, kWalk, first + j);
+    ends[j] = random_walk(roadmap_.node(origins[j]).configuration, engine);
+  });
+  counters_.walks += count;
+  std::vector<std::size_t> added;
+  for (std::optional<Configuration>& end : ends)
+    if (end) added.push_back(roadmap_.add_node(std::move(*end)));
+  return added;
+}
+
+std::optional<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
+                                                      std::mt19937_64& engine) const {
+  // Direction in metric coordinates: translation (3), rotation vector scaled by L (3), grasp
+  // (x1, x3, L theta). A step of `step` metres moves every term comparably (ConfigurationMetric).
+  const double L = plate_.length;
+  const double step = planner_tuning::kWalkStepFraction * options_.resolution;
+  const int dimension = options_.rigid ? 6 : 9;
+  Configuration current = origin;
+  bool moved = false;
+  Eigen::VectorXd direction = uniform_direction(engine, dimension);
+  for (std::size_t leg = 0; leg <= options_.max_reflections; ++leg) {
+    for (std::size_t k = 0; k < options_.max_walk_steps; ++k) {
+      Configuration next = current;
+      next.pose.translation += step * direction.head<3>();
+      next.pose.rotation = rotation_vector(rotation_matrix(step / L * direction.segment<3>(3)) *
+                                           rotation_matrix(current.pose.rotation));
+      bool free = true;
+      if (dimension == 9) {
+        next.grasp.x1 += step * direction[6];
+        next.grasp.x3 += step * direction[7];
+        next.grasp.theta += step / L * direction[8];
+        free = within(next.grasp, options_.grasp_bounds);
+        if (free) {
+          ShapeResult solved = solver_.solve(next.grasp, current.shape);
+          free = solved.admissible;
+          next.shape = std::move(solved.shape);
+        }
+      }
+      free = free && displacement_bound(plate_, current, next) <= options_.resolution &&
+             validator_.is_valid(next);
+      if (!free) break;
+      current = std::move(next);
+      moved = true;
+    }
+    // Reflect: a fresh random direction, mirrored into the half-space away from the last one.
+    Eigen::VectorXd fresh = uniform_direction(engine, dimension);
+    const double along = fresh.dot(direction);
+    if (along > 0.0) fresh -= 2.0 * along * direction;
+    direction = fresh.normalized();
+  }
+  if (!moved) return std::nullopt;
+  return current;
+}
+
+void FlexiblePrm::build_path() {
+  PhaseTimer timer(counters_.path_seconds);
+  const std::optional<std::vector<RoadmapEdge>> edges =
+      roadmap_.shortest_path(query_->start, query_->goal);
+  if (!edges) throw std::logic_error("FlexiblePrm: start and goal share a component but no path");
+  std::vector<std::size_t> sequence{query_->start};
+  for (const RoadmapEdge& e : *edges) sequence.push_back(e.from == sequence.back() ? e.to : e.from);
+  // Local paths are not stored; they are recomputed, bit for bit as when the edge was validated.
+  std::vector<LocalPath> pieces(edges->size());
+  tbb::parallel_for(std::size_t{0}, edges->size(), [&](std::size_t i) {
+    const RoadmapEdge& e = (*edges)[i];
+    pieces[i] = local_path(e.from, e.to);
+    if (e.from != sequence[i])
+      std::reverse(pieces[i].configurations.begin(), pieces[i].configurations.end());
+  });
+  path_.clear();
+  path_.push_back(roadmap_.node(query_->start).configuration);
+  for (const LocalPath& piece : pieces) {
+    if (!piece.success()) throw std::logic_error("FlexiblePrm: a roadmap edge failed on replay");
+    path_.insert(path_.end(), piece.configurations.begin() + 1, piece.configurations.end());
+  }
+}
+
+PlannerStats FlexiblePrm::stats() const {
+  PlannerStats out = counters_;
+  out.nodes = roadmap_.node_count();
+  out.edges = roadmap_.edge_count();
+  out.components = roadmap_.component_count();
+  out.local_plans = local_plans_.load();
+  out.local_plan_successes = local_plan_successes_.load();
+  out.equilibria = solver_.solves() - solves_at_clear_;
+  out.collision_checks = validator_.checks() - checks_at_clear_;
+  return out;
+}
+
+}  // namespace fprm

@@ -1,0 +1,116 @@
+#pragma once
+/// f-PRM (paper section 3): a probabilistic roadmap of equilibrium configurations of the grasped
+/// plate, with quasi-static local paths, enhancement by random walks in difficult regions, and
+/// queries answered by shortest paths.
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string_view>
+#include <vector>
+
+#include "planning/local_planner.hpp"
+#include "planning/planner_options.hpp"
+#include "planning/roadmap.hpp"
+#include "planning/termination_condition.hpp"
+
+namespace fprm {
+
+/// After OMPL's PlannerStatus.
+enum class PlannerStatus {
+  solved,            ///< start and goal connected; path() holds the dense path
+  budget_exhausted,  ///< the termination condition was reached first
+  no_query,          ///< solve() called before set_query()
+  goal_infeasible,   ///< rigid baseline: the goal pose with the start's shape is not valid
+};
+
+std::string_view to_string(PlannerStatus status);
+
+/// Counters and phase times (seconds) since the last clear().
+struct PlannerStats {
+  std::size_t nodes = 0, edges = 0, components = 0, basic_steps = 0;
+  std::uint64_t local_plans = 0, local_plan_successes = 0;
+  std::uint64_t equilibria = 0;        ///< solves by the ShapeSolver (all of its calls)
+  std::uint64_t collision_checks = 0;  ///< configurations checked by the validator (all its calls)
+  std::size_t grasps_sampled = 0, grasps_admissible = 0, walks = 0;
+  double sampling_seconds = 0.0, connection_seconds = 0.0, enhancement_seconds = 0.0,
+         path_seconds = 0.0;
+};
+
+/// The planner. Each basic step (section 3.1): sample grasps_per_step grasps, solve each
+/// equilibrium cold, keep admissible ones and the valid ones of N random poses each (step 1);
+/// connect every new node to its K nearest nodes outside its component (step 2); then run M
+/// random walks with reflections from nodes picked with probability proportional to
+/// failures/(attempts+1), add the walk ends and connect them (step 3); finally retry the query's
+/// start and goal against their K nearest. Repeats until start and goal share a component.
+///
+/// Multi-threaded with TBB (the caller bounds the threads with tbb::global_control) and
+/// deterministic: every random choice comes from a stream keyed by (seed, purpose, index), work is
+/// evaluated in parallel and merged in index order, and edges are tried in a fixed order, so the
+/// same seed gives the same roadmap and path for any thread count (when the time budget does not
+/// cut a run short). Not itself thread-safe.
+class FlexiblePrm {
+ public:
+  /// The referenced plate, solver and validator must outlive the planner. Throws
+  /// std::invalid_argument for bad options (see resolved()).
+  FlexiblePrm(const Plate& plate, const ShapeSolver& solver,
+              const ConfigurationValidator& validator, const PlannerOptions& options);
+
+  /// Sets start and goal. Each is re-solved warm-started from its shape (or cold if the shape has
+  /// no columns) and the result is what the path starts or ends with. Throws InputError (field
+  /// "start" or "goal") if that equilibrium is not admissible or the configuration is not valid,
+  /// saying why. The two become roadmap nodes and stay in the roadmap after clear_query().
+  /// Rigid baseline: the goal is the goal's pose with the start's grasp and shape; if that is not
+  /// valid, solve() returns goal_infeasible.
+  void set_query(const Configuration& start, const Configuration& goal);
+
+  /// Grows the roadmap until the query is solved or `condition` is reached.
+  PlannerStatus solve(const TerminationCondition& condition);
+
+  /// Dense path of the last successful solve(): start to goal, consecutive configurations at most
+  /// the resolution apart (displacement_bound), every one checked valid and admissible.
+  const std::vector<Configuration>& path() const { return path_; }
+
+  /// Forgets start, goal and path; keeps the roadmap for new queries (OMPL PRM::clearQuery).
+  void clear_query();
+  /// Forgets everything, roadmap included.
+  void clear();
+
+  PlannerStats stats() const;
+  const Roadmap& roadmap() const { return roadmap_; }
+  const PlannerOptions& options() const { return options_; }
+  const LocalPlanner& local_planner() const { return local_planner_; }
+
+ private:
+  struct Query {
+    std::size_t start = 0, goal = 0;
+    bool goal_infeasible = false;  ///< rigid baseline only
+  };
+
+  Configuration checked_endpoint(const Configuration& given, const char* field) const;
+  void basic_step(const TerminationCondition& condition);
+  std::vector<std::size_t> sample_nodes();
+  std::vector<std::size_t> enhance();
+  std::optional<Configuration> random_walk(const Configuration& origin,
+                                           std::mt19937_64& engine) const;
+  void connect(const std::vector<std::size_t>& nodes);
+  LocalPath local_path(std::size_t from, std::size_t to) const;
+  void build_path();
+  bool solved() const;
+
+  const Plate& plate_;
+  const ShapeSolver& solver_;
+  const ConfigurationValidator& validator_;
+  PlannerOptions options_;
+  LocalPlanner local_planner_;
+  Roadmap roadmap_;
+  std::optional<Query> query_;
+  std::vector<Configuration> path_;
+  std::uint64_t next_grasp_sample_ = 0, next_walk_ = 0;
+  mutable std::atomic<std::uint64_t> local_plans_{0}, local_plan_successes_{0};
+  PlannerStats counters_;  ///< fields other than the atomics and the live sizes
+  std::uint64_t solves_at_clear_ = 0, checks_at_clear_ = 0;
+};
+
+}  // namespace fprm

@@ -1,0 +1,110 @@
+#include "planning/local_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fprm {
+
+std::string_view to_string(LocalPlanOutcome outcome) {
+  switch (outcome) {
+    case LocalPlanOutcome::success:
+      return "success";
+    case LocalPlanOutcome::rigid_motion_invalid:
+      return "rigid motion invalid";
+    case LocalPlanOutcome::inadmissible:
+      return "inadmissible equilibrium";
+    case LocalPlanOutcome::deformation_invalid:
+      return "deformation invalid";
+    case LocalPlanOutcome::snap_through:
+      return "snap-through";
+    case LocalPlanOutcome::shape_mismatch:
+      return "shape mismatch";
+  }
+  return "unknown";
+}
+
+LocalPlanner::LocalPlanner(const Plate& plate, const ShapeSolver& solver,
+                           const ConfigurationValidator& validator, LocalPlannerOptions options)
+    : plate_(plate), solver_(solver), validator_(validator), options_(options) {}
+
+LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to) const {
+  LocalPath path;
+  path.configurations.push_back(from);
+  path.outcome = rigid_phase(from, to.pose, path.configurations);
+  if (path.outcome == LocalPlanOutcome::success)
+    path.outcome = grasp_phase(to, path.configurations);
+  return path;
+}
+
+LocalPlanOutcome LocalPlanner::rigid_phase(const Configuration& from, const Pose& target,
+                                           std::vector<Configuration>& out) const {
+  Configuration end = from;
+  end.pose = target;
+  const double total = displacement_bound(plate_, from, end);
+  if (total == 0.0) return LocalPlanOutcome::success;
+  // Uniform steps from the end-to-end bound; the bound is not exactly linear along the motion
+  // (rotation chords), so refine until every consecutive pair satisfies it.
+  auto steps = static_cast<std::size_t>(std::ceil(total / options_.resolution));
+  std::vector<Pose> poses;
+  for (;;) {
+    poses.clear();
+    Configuration previous = from;
+    bool fine = true;
+    for (std::size_t k = 1; k <= steps && fine; ++k) {
+      Configuration next = from;
+      next.pose = k == steps ? target : interpolate(from.pose, target, double(k) / double(steps));
+      fine = displacement_bound(plate_, previous, next) <= options_.resolution;
+      poses.push_back(next.pose);
+      previous = std::move(next);
+    }
+    if (fine) break;
+    steps *= 2;
+  }
+  const std::size_t valid = validator_.valid_prefix(from.shape, poses);
+  for (std::size_t k = 0; k < valid; ++k) {
+    out.push_back(from);
+    out.back().pose = poses[k];
+  }
+  return valid == poses.size() ? LocalPlanOutcome::success : LocalPlanOutcome::rigid_motion_invalid;
+}
+
+LocalPlanOutcome LocalPlanner::grasp_phase(const Configuration& to,
+                                           std::vector<Configuration>& out) const {
+  const Configuration start = out.back();  // the shape of `from`, at the pose of `to`
+  const double L = plate_.length;
+  const double grasp_length = std::sqrt(std::pow(to.grasp.x1 - start.grasp.x1, 2) +
+                                        std::pow(to.grasp.x3 - start.grasp.x3, 2) +
+                                        std::pow(L * (to.grasp.theta - start.grasp.theta), 2));
+  if (grasp_length > 0.0) {
+    double s = 0.0;
+    double h = std::min(1.0, options_.resolution / grasp_length);
+    while (s < 1.0) {
+      const Configuration& current = out.back();
+      const double s_next = std::min(1.0, s + h);
+      Configuration candidate;
+      candidate.grasp = s_next == 1.0 ? to.grasp : interpolate(start.grasp, to.grasp, s_next);
+      candidate.pose = to.pose;
+      ShapeResult solved = solver_.solve(candidate.grasp, current.shape);
+      if (!solved.admissible) return LocalPlanOutcome::inadmissible;
+      candidate.shape = std::move(solved.shape);
+      const double moved = displacement_bound(plate_, current, candidate);
+      if (moved > options_.resolution) {
+        if (0.5 * h * grasp_length < options_.min_grasp_step) return LocalPlanOutcome::snap_through;
+        h *= 0.5;
+        continue;
+      }
+      if (!validator_.is_valid(candidate)) return LocalPlanOutcome::deformation_invalid;
+      out.push_back(std::move(candidate));
+      s = s_next;
+      if (moved <= 0.5 * options_.resolution) h = std::min(1.0, 2.0 * h);
+    }
+  }
+  const Configuration& reached = out.back();
+  if (max_control_point_distance(reached.shape, to.shape) > options_.shape_match_tolerance ||
+      displacement_bound(plate_, reached, to) > options_.resolution)
+    return LocalPlanOutcome::shape_mismatch;
+  if (displacement_bound(plate_, reached, to) > 0.0) out.push_back(to);
+  return LocalPlanOutcome::success;
+}
+
+}  // namespace fprm

@@ -1,0 +1,42 @@
+#include "planning/planner_options.hpp"
+
+#include <stdexcept>
+
+namespace fprm {
+
+GraspBounds default_grasp_bounds(const Plate& plate) {
+  using namespace planner_tuning;
+  const double L = plate.length;
+  return GraspBounds{Grasp{kGraspX1Min * L, -kGraspX3Abs * L, -kGraspThetaAbs},
+                     Grasp{kGraspX1Max * L, kGraspX3Abs * L, kGraspThetaAbs}};
+}
+
+namespace {
+
+bool is_empty(const GraspBounds& b) {
+  return b.min.x1 == b.max.x1 && b.min.x3 == b.max.x3 && b.min.theta == b.max.theta;
+}
+
+}  // namespace
+
+PlannerOptions resolved(const PlannerOptions& options, const Plate& plate) {
+  using namespace planner_tuning;
+  PlannerOptions out = options;
+  if (out.resolution <= 0.0) out.resolution = kResolutionFraction * plate.length;
+  if (out.shape_match_tolerance <= 0.0)
+    out.shape_match_tolerance = kShapeMatchFraction * plate.length;
+  if (is_empty(out.grasp_bounds)) out.grasp_bounds = default_grasp_bounds(plate);
+  if (out.workspace.isEmpty())
+    throw std::invalid_argument("PlannerOptions: the workspace box is empty");
+  if (out.grasps_per_step == 0 || out.poses_per_grasp == 0 || out.neighbors == 0)
+    throw std::invalid_argument(
+        "PlannerOptions: grasps_per_step, poses_per_grasp and neighbors must be > 0");
+  return out;
+}
+
+LocalPlannerOptions local_planner_options(const PlannerOptions& o) {
+  return LocalPlannerOptions{o.resolution, o.shape_match_tolerance,
+                             planner_tuning::kMinGraspStepFraction * o.resolution};
+}
+
+}  // namespace fprm

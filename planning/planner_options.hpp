@@ -1,0 +1,85 @@
+#pragma once
+/// Options of the f-PRM planner with their documented defaults, and the planner's tuning
+/// constants (one place, each with where its value comes from).
+
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
+
+#include "mechanics/grasp.hpp"
+#include "mechanics/plate.hpp"
+
+namespace fprm {
+
+/// Tuning constants of the planner, after OMPL's `magic` namespace in PRM.cpp.
+namespace planner_tuning {
+/// Default planner.resolution as a fraction of L (FORMATS.md: default L/100).
+inline constexpr double kResolutionFraction = 0.01;
+/// An edge's end shape must match the target node's within this fraction of L (FORMATS.md's
+/// equilibrium tolerance 1e-3 L).
+inline constexpr double kShapeMatchFraction = 1e-3;
+/// Snap-through test: if halving the grasp step down to this length (metres, as a fraction of the
+/// resolution, in the metric of ConfigurationMetric) still moves the plate by more than the
+/// resolution, the equilibrium branch is discontinuous there. A continuous branch moves a point
+/// by a bounded multiple of the grasp step; 1/64 allows a sixty-fold amplification near a fold.
+inline constexpr double kMinGraspStepFraction = 1.0 / 64.0;
+/// Nearest-neighbour candidates fetched in the R^15 embedding per neighbour wanted before
+/// reranking by the true metric (the embedding distorts distances by at most pi/2).
+inline constexpr std::size_t kNeighborOversampling = 2;
+/// Random-walk step (enhancement), as a fraction of the resolution: half, so that a step passes
+/// the displacement check unless the shape jumps.
+inline constexpr double kWalkStepFraction = 0.5;
+/// Default grasp bounds as fractions of L (for x1, x3) and radians (theta): x1 in [0.2 L, L]
+/// covers flat to strongly bowed plates; |x3| <= 0.5 L and |theta| <= pi/2 cover the reachable
+/// grasps of section 2.1 except those turning the second edge backwards.
+inline constexpr double kGraspX1Min = 0.2, kGraspX1Max = 1.0, kGraspX3Abs = 0.5;
+inline constexpr double kGraspThetaAbs = 1.5707963267948966;
+}  // namespace planner_tuning
+
+/// Box of grasp parameters (x1, x3 in metres, theta in radians) sampled by the planner.
+struct GraspBounds {
+  Grasp min;
+  Grasp max;
+};
+
+/// Default grasp bounds for a plate of length L (see planner_tuning).
+GraspBounds default_grasp_bounds(const Plate& plate);
+
+/// Options of the local planner (paper section 3.1).
+struct LocalPlannerOptions {
+  double resolution = 0.0;  ///< m; no plate point moves more between checked configurations
+  double shape_match_tolerance = 0.0;  ///< m; end shape vs target node's shape
+  double min_grasp_step = 0.0;         ///< m (metric units); below it a jump is a snap-through
+};
+
+/// Options of FlexiblePrm. Zero-valued lengths mean "derive from the plate" (documented per
+/// field); counts default to the paper's experiments (section 4).
+struct PlannerOptions {
+  std::uint64_t seed = 1;
+  /// Grasps sampled per basic step (step 1 of section 3.1); each gets poses_per_grasp poses.
+  std::size_t grasps_per_step = 4;
+  std::size_t poses_per_grasp = 200;    ///< N (paper: 200)
+  std::size_t enhancement_nodes = 100;  ///< M (paper: 100): random walks per basic step
+  std::size_t neighbors = 20;           ///< K (paper: 20)
+  std::size_t max_reflections = 10;     ///< per random walk (paper and its reference [9])
+  std::size_t max_walk_steps = 100;     ///< per straight leg of a random walk
+  double resolution = 0.0;              ///< m; 0: L/100
+  double shape_match_tolerance = 0.0;   ///< m; 0: 1e-3 L
+  /// Sampled grasps; an empty box (min == max everywhere) means default_grasp_bounds(plate).
+  GraspBounds grasp_bounds;
+  /// The translation of the plate frame is sampled in this box. Required (non-empty).
+  Eigen::AlignedBox3d workspace;
+  /// Rigid baseline ("can the plate get there without bending?"): every node keeps the start's
+  /// grasp and shape, random walks move the pose only, and the goal is the goal's pose with the
+  /// start's shape.
+  bool rigid = false;
+};
+
+/// PlannerOptions with every derived field filled in for `plate`. Throws std::invalid_argument
+/// for an empty workspace or non-positive counts.
+PlannerOptions resolved(const PlannerOptions& options, const Plate& plate);
+
+/// The local planner's options implied by resolved planner options.
+LocalPlannerOptions local_planner_options(const PlannerOptions& resolved_options);
+
+}  // namespace fprm

@@ -1,0 +1,43 @@
+#pragma once
+/// The planner's view of the mechanics: equilibrium shapes for grasps, through a small abstract
+/// interface so that the planner never depends on which solver answers (like OMPL's
+/// StateValidityChecker).
+
+#include <atomic>
+#include <cstdint>
+
+#include "geometry/bezier_curve.hpp"
+#include "mechanics/grasp.hpp"
+
+namespace fprm {
+
+/// An equilibrium shape and whether the planner may use it.
+struct ShapeResult {
+  ControlPoints shape;      ///< 2 x (n+1) control points in the plate frame
+  bool admissible = false;  ///< converged, stable, and within the elastic limits (paper 3.1)
+};
+
+/// Computes the equilibrium of the plate for a grasp (paper section 2.5). Implementations must be
+/// deterministic and safe to call concurrently from several threads. Every call is counted.
+class ShapeSolver {
+ public:
+  virtual ~ShapeSolver() = default;
+
+  /// Equilibrium from the implementation's documented default initial shape.
+  ShapeResult solve(const Grasp& grasp) const;
+  /// Equilibrium reached from `warm_start` (2 x (n+1)): the branch the plate is on when the grasp
+  /// moves there quasi-statically from a nearby grasp with that shape.
+  ShapeResult solve(const Grasp& grasp, const ControlPoints& warm_start) const;
+
+  /// Number of solves so far (thread-safe).
+  std::uint64_t solves() const { return solves_.load(std::memory_order_relaxed); }
+
+ protected:
+  /// `warm_start` is null for a cold solve.
+  virtual ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const = 0;
+
+ private:
+  mutable std::atomic<std::uint64_t> solves_{0};
+};
+
+}  // namespace fprm

@@ -1,0 +1,192 @@
+#include "planning/flexible_prm.hpp"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "geometry/input_error.hpp"
+#include "planning/box_world_validator.hpp"
+#include "tests/planning/slot_world.hpp"
+#include "tests/planning/toy_shape_solver.hpp"
+#include "tests/support/eigen_compare.hpp"
+
+namespace fprm {
+namespace {
+
+// Small per-step counts keep the suite fast; the paper's N, M, K are the defaults otherwise.
+PlannerOptions test_options(std::uint64_t seed, const BoxWorld& world) {
+  PlannerOptions options;
+  options.seed = seed;
+  options.grasps_per_step = 4;
+  options.poses_per_grasp = 100;
+  options.neighbors = 10;
+  options.enhancement_nodes = 10;
+  options.max_reflections = 4;
+  options.max_walk_steps = 30;
+  options.workspace = world.workspace;
+  return options;
+}
+
+class FlexiblePrmTest : public ::testing::Test {
+ protected:
+  Plate plate = test::test_plate();
+  test::ToyShapeSolver solver{plate};
+  BoxWorld world = test::slot_world();
+  BoxWorldValidator validator{plate, world};
+
+  // Every property fprm-path promises: ends, density, validity, equilibrium on one branch.
+  void expect_valid_path(const FlexiblePrm& planner) const {
+    const std::vector<Configuration>& path = planner.path();
+    ASSERT_GE(path.size(), 2u);
+    EXPECT_TRUE(
+        test::near(path.front().pose.translation, test::slot_start().pose.translation, 0.0));
+    EXPECT_TRUE(test::near(path.back().pose.translation, test::slot_goal().pose.translation, 0.0));
+    EXPECT_EQ(path.back().grasp.theta, test::slot_goal().grasp.theta);
+    const double resolution = planner.options().resolution;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      ASSERT_TRUE(validator.is_valid(path[i])) << "waypoint " << i;
+      const ShapeResult again = solver.solve(path[i].grasp, path[i].shape);
+      ASSERT_TRUE(again.admissible) << "waypoint " << i;
+      ASSERT_TRUE(test::near(again.shape, path[i].shape, 1e-3 * plate.length)) << "waypoint " << i;
+      if (i > 0) {
+        ASSERT_LE(displacement_bound(plate, path[i - 1], path[i]), resolution) << "waypoint " << i;
+      }
+    }
+  }
+};
+
+TEST_F(FlexiblePrmTest, SolvesSlotWorldForMostSeeds) {
+  const std::uint64_t seeds = 10;
+  std::uint64_t solved = 0;
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    FlexiblePrm planner(plate, solver, validator, test_options(seed, world));
+    planner.set_query(test::slot_start(), test::slot_goal());
+    const PlannerStatus status = planner.solve(TerminationCondition().with_max_steps(40));
+    if (status != PlannerStatus::solved) continue;
+    ++solved;
+    expect_valid_path(planner);
+  }
+  EXPECT_GE(solved, 9u) << "of " << seeds << " seeds";
+}
+
+std::vector<Configuration> plan_with_threads(const Plate& plate, const ShapeSolver& solver,
+                                             const ConfigurationValidator& validator,
+                                             const BoxWorld& world, int threads) {
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  FlexiblePrm planner(plate, solver, validator, test_options(3, world));
+  planner.set_query(test::slot_start(), test::slot_goal());
+  EXPECT_EQ(planner.solve(TerminationCondition().with_max_steps(40)), PlannerStatus::solved);
+  return planner.path();
+}
+
+TEST_F(FlexiblePrmTest, SameSeedSamePathForOneAndTwoThreads) {
+  const std::vector<Configuration> one = plan_with_threads(plate, solver, validator, world, 1);
+  const std::vector<Configuration> two = plan_with_threads(plate, solver, validator, world, 2);
+  ASSERT_EQ(one.size(), two.size());
+  ASSERT_FALSE(one.empty());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    ASSERT_TRUE(test::near(one[i].pose.translation, two[i].pose.translation, 0.0)) << i;
+    ASSERT_TRUE(test::near(one[i].pose.rotation, two[i].pose.rotation, 0.0)) << i;
+    ASSERT_TRUE(test::near(one[i].shape, two[i].shape, 0.0)) << i;
+    ASSERT_EQ(one[i].grasp.x1, two[i].grasp.x1) << i;
+  }
+}
+
+TEST_F(FlexiblePrmTest, UnreachableGoalExhaustsTheBudget) {
+  // Close the hole: the +x side cannot be reached.
+  BoxWorld closed = world;
+  closed.obstacles.emplace_back(Eigen::Vector3d(-0.02, -1, -1), Eigen::Vector3d(0.02, 1, 1));
+  const BoxWorldValidator closed_validator(plate, closed);
+  FlexiblePrm planner(plate, solver, closed_validator, test_options(1, closed));
+  EXPECT_EQ(planner.solve(TerminationCondition()), PlannerStatus::no_query);
+  planner.set_query(test::slot_start(), test::slot_goal());
+  EXPECT_EQ(planner.solve(TerminationCondition().with_max_steps(3)),
+            PlannerStatus::budget_exhausted);
+  EXPECT_TRUE(planner.path().empty());
+  const PlannerStats stats = planner.stats();
+  EXPECT_EQ(stats.basic_steps, 3u);
+  EXPECT_GT(stats.nodes, 2u);
+  EXPECT_GT(stats.local_plans, 0u);
+  EXPECT_GT(stats.collision_checks, 0u);
+  EXPECT_GE(stats.components, 2u);
+  const std::size_t nodes = stats.nodes;
+  EXPECT_EQ(planner.solve(TerminationCondition().with_max_nodes(nodes)),
+            PlannerStatus::budget_exhausted);
+  EXPECT_EQ(planner.stats().nodes, nodes);
+}
+
+TEST_F(FlexiblePrmTest, BadStartOrGoalIsReportedBeforePlanning) {
+  FlexiblePrm planner(plate, solver, validator, test_options(1, world));
+  Configuration in_wall = test::slot_start();
+  in_wall.pose.translation << -0.1, 0.0, 0.15;  // crosses the wall above the hole
+  try {
+    planner.set_query(in_wall, test::slot_goal());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "start");
+    EXPECT_NE(e.reason().find("collision"), std::string::npos) << e.reason();
+  }
+  Configuration too_bent = test::slot_goal();
+  too_bent.grasp.theta = 1.4;  // beyond the toy's limit
+  try {
+    planner.set_query(test::slot_start(), too_bent);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "goal");
+  }
+  Configuration outside = test::slot_goal();
+  outside.pose.translation.x() = 0.32;
+  try {
+    planner.set_query(test::slot_start(), outside);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "goal");
+    EXPECT_NE(e.reason().find("workspace"), std::string::npos) << e.reason();
+  }
+  EXPECT_EQ(planner.stats().nodes, 0u);
+}
+
+TEST_F(FlexiblePrmTest, RoadmapServesANewQueryAfterClearQuery) {
+  FlexiblePrm planner(plate, solver, validator, test_options(2, world));
+  planner.set_query(test::slot_start(), test::slot_goal());
+  ASSERT_EQ(planner.solve(TerminationCondition().with_max_steps(40)), PlannerStatus::solved);
+  const std::size_t nodes = planner.stats().nodes;
+  planner.clear_query();
+  EXPECT_TRUE(planner.path().empty());
+  Configuration goal = test::slot_goal();
+  goal.pose.translation.y() = 0.03;
+  planner.set_query(test::slot_start(), goal);
+  ASSERT_EQ(planner.solve(TerminationCondition().with_max_steps(40)), PlannerStatus::solved);
+  EXPECT_GE(planner.stats().nodes, nodes + 2);
+  planner.clear();
+  EXPECT_EQ(planner.stats().nodes, 0u);
+  EXPECT_EQ(planner.stats().local_plans, 0u);
+}
+
+TEST_F(FlexiblePrmTest, RigidBaselineCannotEnterThePocket) {
+  PlannerOptions options = test_options(1, world);
+  options.rigid = true;
+  FlexiblePrm planner(plate, solver, validator, options);
+  planner.set_query(test::slot_start(), test::slot_goal());
+  EXPECT_EQ(planner.solve(TerminationCondition().with_max_steps(10)),
+            PlannerStatus::goal_infeasible);
+}
+
+TEST_F(FlexiblePrmTest, RigidBaselineWithoutPocketKeepsTheStartShape) {
+  BoxWorld open = world;
+  open.obstacles.pop_back();  // the back wall
+  const BoxWorldValidator open_validator(plate, open);
+  PlannerOptions options = test_options(4, open);
+  options.rigid = true;
+  FlexiblePrm planner(plate, solver, open_validator, options);
+  planner.set_query(test::slot_start(), test::slot_goal());
+  ASSERT_EQ(planner.solve(TerminationCondition().with_max_steps(40)), PlannerStatus::solved);
+  for (const Configuration& c : planner.path()) {
+    ASSERT_EQ(c.grasp.x1, test::slot_start().grasp.x1);
+    ASSERT_TRUE(open_validator.is_valid(c));
+  }
+  EXPECT_TRUE(
+      test::near(planner.path().back().pose.translation, test::slot_goal().pose.translation, 0.0));
+}
+
+}  // namespace
+}  // namespace fprm

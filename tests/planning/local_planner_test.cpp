@@ -1,0 +1,127 @@
+#include "planning/local_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include "planning/box_world_validator.hpp"
+#include "tests/planning/toy_shape_solver.hpp"
+#include "tests/support/eigen_compare.hpp"
+
+namespace fprm {
+namespace {
+
+class LocalPlannerTest : public ::testing::Test {
+ protected:
+  Plate plate = test::test_plate();
+  test::ToyShapeSolver solver{plate};
+  LocalPlannerOptions options{0.004, 4e-4, 0.004 / 64};
+
+  Configuration node(Grasp grasp, Eigen::Vector3d translation, Eigen::Vector3d rotation,
+                     const ControlPoints* branch_from = nullptr) const {
+    Configuration c;
+    c.grasp = grasp;
+    c.pose.translation = translation;
+    c.pose.rotation = rotation;
+    c.shape = branch_from ? solver.solve(grasp, *branch_from).shape : solver.solve(grasp).shape;
+    return c;
+  }
+
+  static BoxWorld open_world() {
+    BoxWorld world;
+    world.workspace =
+        Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2));
+    return world;
+  }
+
+  void expect_dense_and_valid(const LocalPath& path, const ConfigurationValidator& validator,
+                              const Configuration& from, const Configuration& to) const {
+    ASSERT_GE(path.configurations.size(), 2u);
+    EXPECT_TRUE(test::near(path.configurations.front().shape, from.shape, 0.0));
+    EXPECT_TRUE(test::near(path.configurations.back().shape, to.shape, 0.0));
+    EXPECT_TRUE(test::near(path.configurations.back().pose.translation, to.pose.translation, 0.0));
+    for (std::size_t i = 1; i < path.configurations.size(); ++i) {
+      EXPECT_LE(displacement_bound(plate, path.configurations[i - 1], path.configurations[i]),
+                options.resolution);
+      EXPECT_TRUE(validator.is_valid(path.configurations[i]));
+    }
+  }
+};
+
+TEST_F(LocalPlannerTest, FreeSpaceSucceedsWithinResolution) {
+  const BoxWorldValidator validator(plate, open_world());
+  const LocalPlanner planner(plate, solver, validator, options);
+  const Configuration from = node({0.38, 0.0, 0.0}, {0, 0, 0}, {0, 0, 0});
+  const Configuration to = node({0.30, 0.05, 0.4}, {0.1, -0.05, 0.2}, {0.3, -0.2, 0.5});
+  const LocalPath path = planner.plan(from, to);
+  ASSERT_TRUE(path.success()) << to_string(path.outcome);
+  expect_dense_and_valid(path, validator, from, to);
+  // The rigid phase comes first: the grasp does not change before the pose has arrived.
+  for (const Configuration& c : path.configurations) {
+    if (c.grasp.x1 != from.grasp.x1) {
+      EXPECT_TRUE(test::near(c.pose.rotation, to.pose.rotation, 1e-12));
+    }
+  }
+  // Reversed, the path is a valid path from `to` to `from` as well (same bound).
+  const LocalPath back = planner.plan(to, from);
+  ASSERT_TRUE(back.success()) << to_string(back.outcome);
+  expect_dense_and_valid(back, validator, to, from);
+}
+
+TEST_F(LocalPlannerTest, RigidMotionThroughWallFailsBeforeAnyMechanics) {
+  BoxWorld world = open_world();
+  world.obstacles.emplace_back(Eigen::Vector3d(0.6, -1, -1), Eigen::Vector3d(0.65, 1, 1));
+  const BoxWorldValidator validator(plate, world);
+  const LocalPlanner planner(plate, solver, validator, options);
+  const Configuration from = node({0.38, 0.0, 0.0}, {0, 0, 0}, {0, 0, 0});
+  const Configuration to = node({0.30, 0.0, 0.3}, {0.8, 0, 0}, {0, 0, 0});
+  ASSERT_TRUE(validator.is_valid(from));
+  ASSERT_TRUE(validator.is_valid(to));
+  const std::uint64_t solves = solver.solves();
+  const LocalPath path = planner.plan(from, to);
+  EXPECT_EQ(path.outcome, LocalPlanOutcome::rigid_motion_invalid);
+  EXPECT_EQ(solver.solves(), solves);  // no equilibrium computed
+  // What was validated stops just short of the wall: the plate's far end at x < 0.6.
+  EXPECT_LT(path.configurations.back().pose.translation.x() + from.shape(0, 7), 0.6);
+  EXPECT_GT(path.configurations.back().pose.translation.x() + from.shape(0, 7), 0.6 - 0.005);
+}
+
+TEST_F(LocalPlannerTest, DeformationIntoObstacleFails) {
+  BoxWorld world = open_world();
+  // A block above the plate that only the bent plate (x3 up to ~0.1) reaches.
+  world.obstacles.emplace_back(Eigen::Vector3d(0.1, -1, 0.05), Eigen::Vector3d(0.3, 1, 0.3));
+  const BoxWorldValidator validator(plate, world);
+  const LocalPlanner planner(plate, solver, validator, options);
+  const Configuration from = node({0.399, 0.0, 0.0}, {0, 0, 0}, {0, 0, 0});
+  const Configuration to = node({0.25, 0.0, 0.0}, {0, 0, 0}, {0, 0, 0});
+  ASSERT_TRUE(validator.is_valid(from));
+  EXPECT_EQ(planner.plan(from, to).outcome, LocalPlanOutcome::deformation_invalid);
+}
+
+TEST_F(LocalPlannerTest, DetectsSnapThroughAndBranchMismatch) {
+  const BoxWorldValidator validator(plate, open_world());
+  const LocalPlanner planner(plate, solver, validator, options);
+  // Bowed left at theta = 0.5; at theta = 0.7 the left branch is gone, the plate bows right.
+  const Configuration left = node({0.3, 0.0, 0.5}, {0, 0, 0}, {0, 0, 0});
+  const Configuration right = node({0.3, 0.0, 0.7}, {0, 0, 0}, {0, 0, 0});
+  ASSERT_GT(test::ToyShapeSolver::branch_of(left.shape), 0.0);
+  ASSERT_LT(test::ToyShapeSolver::branch_of(right.shape), 0.0);
+  EXPECT_EQ(planner.plan(left, right).outcome, LocalPlanOutcome::snap_through);
+  // Going back, the right branch continues smoothly to theta = 0.5, but that is not `left`.
+  EXPECT_EQ(planner.plan(right, left).outcome, LocalPlanOutcome::shape_mismatch);
+  // On one branch, the same grasp change is fine.
+  const Configuration right_low = node({0.3, 0.0, 0.5}, {0, 0, 0}, {0, 0, 0}, &right.shape);
+  EXPECT_EQ(planner.plan(right, right_low).outcome, LocalPlanOutcome::success);
+}
+
+TEST_F(LocalPlannerTest, InadmissibleGraspOnTheWayFails) {
+  const BoxWorldValidator validator(plate, open_world());
+  const LocalPlanner planner(plate, solver, validator, options);
+  // Both ends keep the chord above the toy's minimum (0.14 m); halfway it is 0.12 m, too tight.
+  const Configuration a = node({0.12, 0.10, 0.0}, {0, 0, 0}, {0, 0, 0});
+  const Configuration b = node({0.12, -0.10, 0.0}, {0, 0, 0}, {0, 0, 0});
+  ASSERT_TRUE(solver.solve(a.grasp).admissible);
+  ASSERT_TRUE(solver.solve(b.grasp).admissible);
+  EXPECT_EQ(planner.plan(a, b).outcome, LocalPlanOutcome::inadmissible);
+}
+
+}  // namespace
+}  // namespace fprm
