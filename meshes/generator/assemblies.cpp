@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 
 #include "meshes/generator/arc_shape.hpp"
 #include "meshes/generator/primitives.hpp"
@@ -89,6 +90,19 @@ ordered_json scene_json(const SceneDescription& d, const std::vector<Piece>& pie
           {"planner", {{"seed", 1}, {"max_time", 60}, {"resolution", plate.length / 100.0}}}};
 }
 
+// The claims the scenes rest on, checked whenever the assemblies are generated: a cavity whose
+// diagonal is shorter than the plate holds no flat plate, and an opening whose diagonal is
+// shorter than the plate lets a flat plate through only edge-first.
+void require_no_flat_fit(const Vector3d& cavity_lo, const Vector3d& cavity_hi, double length) {
+  if ((cavity_hi - cavity_lo).norm() >= length)
+    throw std::logic_error("a flat plate would fit in the cavity");
+}
+
+void require_narrower(const RectYZ& opening, double length) {
+  if ((opening.hi - opening.lo).norm() >= length)
+    throw std::logic_error("a flat plate would pass the opening broadside");
+}
+
 std::string numbered(const char* stem, int index) {
   return std::string(stem) + (index < 10 ? "_0" : "_") + std::to_string(index);
 }
@@ -104,7 +118,7 @@ Assembly pipes_assembly() {
   const Vector3d centre(0.0, 0.0, radius);
   // The channel: pipes along y on both sides of the arc, leaving `gap` between their surfaces
   // and the belt's midline, so the belt fits bent but never flat.
-  const double gap = 0.022;
+  const double gap = 0.03;
   const double outer_pipe = 0.016, inner_pipe = 0.012;
   const double outer_ring = radius + gap + outer_pipe, inner_ring = radius - gap - inner_pipe;
   // The outer pipe whose centre lies on z = 0, the line a flat belt at the goal pose would follow.
@@ -174,22 +188,26 @@ Assembly box_assembly() {
 }
 
 Assembly slot_assembly() {
-  // The belt passes a wall with a 0.12 m x 0.22 m opening into a chamber with cavity
-  // x in [0.01, 0.26], y in [-0.07, 0.07], z in [0, 0.38]: depth 0.25 m < L and diagonal
-  // 0.476 m < L, so the belt stays bent inside.
+  // The belt passes a wall with a 0.11 m x 0.37 m opening into a chamber with cavity
+  // x in [0.01, 0.26], y in [-0.065, 0.065], z in [0, 0.40]: depth 0.25 m and diagonal
+  // 0.489 m are shorter than L, so the belt stays bent inside. The opening is narrower than L
+  // (a flat belt passes it only edge-first) but lets the goal U through unchanged, 26 mm from
+  // its rim, so a planner can solve this scene in CI time.
   const PlateDescription belt{0.5, 0.06, 0.0005, 10, "spring_steel"};
-  const RectYZ opening{{-0.06, 0.08}, {0.06, 0.30}};
+  const RectYZ opening{{-0.055, 0.015}, {0.055, 0.385}};
   const double wall = 0.01;
-  const Vector3d chamber_lo(0.0, -0.08, -0.01), chamber_hi(0.27, 0.08, 0.39);
+  const Vector3d chamber_lo(0.0, -0.075, -0.01), chamber_hi(0.27, 0.075, 0.41);
   std::vector<Piece> pieces{
       {"wall", slab_with_hole({-wall, -0.3, -0.15}, {0.0, 0.3, 0.55}, opening)},
       {"chamber", hollow_box(chamber_lo, chamber_hi, wall, opening)}};
+  const Vector3d cavity_lo = chamber_lo + Vector3d::Constant(wall);
+  const Vector3d cavity_hi = chamber_hi - Vector3d::Constant(wall);
+  require_no_flat_fit(cavity_lo, cavity_hi, belt.length);
+  require_narrower(opening, belt.length);
   // Goal: an upright U (R = L/pi = 0.159 m), first edge at the bottom heading into the chamber,
   // centred in the cavity.
   const double turning = kPi;
   const double radius = belt.length / turning;
-  const Vector3d cavity_lo = chamber_lo + Vector3d::Constant(wall);
-  const Vector3d cavity_hi = chamber_hi - Vector3d::Constant(wall);
   const Vector3d goal(cavity_lo.x() + 0.5 * (cavity_hi.x() - cavity_lo.x() - radius), 0.0,
                       cavity_lo.z() + 0.5 * (cavity_hi.z() - cavity_lo.z() - 2.0 * radius));
   const SceneDescription scene{
