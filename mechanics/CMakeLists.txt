@@ -1,6 +1,17 @@
 fprm_add_module(mechanics
   SOURCES
+    conjugate_gradient_minimizer.cpp
+    default_start.cpp
+    default_start.hpp
     elastic_energy.cpp
+    equilibrium.cpp
+    hessian_modification.cpp
+    hessian_modification.hpp
+    line_search.cpp
+    line_search.hpp
+    minimizer.hpp
+    newton_minimizer.cpp
+    solver_tuning.hpp
     grasp.cpp
     material.cpp
     plate.cpp
@@ -11,6 +22,7 @@ fprm_add_module(mechanics
     sparse_newton.cpp
   HEADERS
     elastic_energy.hpp
+    equilibrium.hpp
     grasp.hpp
     material.hpp
     plate.hpp

@@ -64,13 +64,6 @@ NodeDensity node_density(double tx, double dx, double tz, double dz, double leng
   return out;
 }
 
-// Rows 2j, 2j+1 of out = block (2x2) times rows 2j, 2j+1 of g: one node's share of D·G.
-template <typename Block, typename In, typename Out>
-void apply_block(const Block& block, const In& g, int j, Out& out) {
-  out.row(2 * j) = block(0, 0) * g.row(2 * j) + block(0, 1) * g.row(2 * j + 1);
-  out.row(2 * j + 1) = block(1, 0) * g.row(2 * j) + block(1, 1) * g.row(2 * j + 1);
-}
-
 }  // namespace
 
 double stretching_share(const EnergyParts& parts) {
@@ -111,64 +104,81 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
   if (p.cols() != plate_.control_points)
     throw std::invalid_argument("ElasticEnergy: expected " + std::to_string(plate_.control_points) +
                                 " control points, got " + std::to_string(p.cols()));
+  // One fused pass over the nodes, on raw arrays: this is the planner's hot path, and for the
+  // small sizes here (m = 4 .. 47 free points) loops the compiler vectorizes beat Eigen's GEMM
+  // with its packing overhead several times over.
   const int nodes = intervals_ + 1;
   const int m = free_points_;
-  // Column 0 holds (t_x, t'_x) of node j in rows 2j, 2j+1; column 1 holds (t_z, t'_z).
-  const Eigen::Matrix<double, Eigen::Dynamic, 2> t = weights_ * p.transpose();
-  const auto free_weights = weights_.middleCols(2, m);
-
-  Eigen::VectorXd node_grad_x, node_grad_z;
+  const int count = plate_.control_points;
+  const int size = 2 * m;
+  // Gradient entries are accumulated over all control points or the free ones only; `first`
+  // is the first point whose derivative is kept.
+  const int kept = all_points ? count : m;
+  const int first = all_points ? 0 : 2;
+  double* grad_x = nullptr;
+  double* grad_z = nullptr;
   if (gradient) {
-    node_grad_x.resize(2 * nodes);
-    node_grad_z.resize(2 * nodes);
+    gradient->setZero(2 * kept);
+    grad_x = gradient->data();
+    grad_z = grad_x + kept;
   }
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajor dxx_g, dxz_g, dzz_g;  // block-diagonal node Hessians times the free weights
+  double* h = nullptr;
   if (hessian) {
-    dxx_g.resize(2 * nodes, m);
-    dxz_g.resize(2 * nodes, m);
-    dzz_g.resize(2 * nodes, m);
+    hessian->setZero(size, size);
+    h = hessian->data();  // column-major: H(r, c) = h[c * size + r]
   }
-
-  EnergyParts parts;
+  const double* x = p.data();  // column-major 2 x (n+1): x1 of P_i at x[2i], x3 at x[2i+1]
   const double length = plate_.length;
+  EnergyParts parts;
   for (int j = 0; j < nodes; ++j) {
+    const double* a = weights_.data() + (2 * j) * count;  // d/du B_n^i(u_j)
+    const double* b = a + count;                          // d2/du2 B_n^i(u_j)
+    double tx = 0.0, tz = 0.0, dx = 0.0, dz = 0.0;
+    for (int i = 0; i < count; ++i) {
+      tx += a[i] * x[2 * i];
+      tz += a[i] * x[2 * i + 1];
+      dx += b[i] * x[2 * i];
+      dz += b[i] * x[2 * i + 1];
+    }
     const double w = node_weights_[j];
-    const NodeDensity d = node_density(t(2 * j, 0), t(2 * j + 1, 0), t(2 * j, 1), t(2 * j + 1, 1),
-                                       length, bending_modulus_, stretching_modulus_,
-                                       gradient != nullptr, hessian != nullptr);
+    const NodeDensity d =
+        node_density(tx, dx, tz, dz, length, bending_modulus_, stretching_modulus_,
+                     gradient != nullptr, hessian != nullptr);
     parts.bending += w * bending_modulus_ * d.bending;
     parts.stretching += w * stretching_modulus_ * d.stretching;
     if (gradient) {
-      node_grad_x.segment<2>(2 * j) = w * d.gradient.head<2>();
-      node_grad_z.segment<2>(2 * j) = w * d.gradient.tail<2>();
+      const Vector4 g = w * d.gradient;
+      const double* ak = a + first;
+      const double* bk = b + first;
+      for (int k = 0; k < kept; ++k) {
+        grad_x[k] += g[0] * ak[k] + g[1] * bk[k];
+        grad_z[k] += g[2] * ak[k] + g[3] * bk[k];
+      }
     }
     if (hessian) {
-      const Matrix4 h = w * d.hessian;
-      apply_block(h.block<2, 2>(0, 0), free_weights, j, dxx_g);
-      apply_block(h.block<2, 2>(0, 2), free_weights, j, dxz_g);
-      apply_block(h.block<2, 2>(2, 2), free_weights, j, dzz_g);
+      // H_{rs}(k, l) = sum over node variables (v, w) of basis_v(k) h_vw basis_w(l), with basis
+      // a for t and b for t'. Columns l of the x1 block get the xx and zx blocks, columns of
+      // the x3 block the zz block; xz is zx transposed at the end.
+      const Matrix4 hn = w * d.hessian;
+      const double* af = a + 2;
+      const double* bf = b + 2;
+      for (int l = 0; l < m; ++l) {
+        const double al = af[l], bl = bf[l];
+        // Coefficients of a_k and b_k in column l of each block.
+        const double xx_a = hn(0, 0) * al + hn(0, 1) * bl, xx_b = hn(1, 0) * al + hn(1, 1) * bl;
+        const double zx_a = hn(2, 0) * al + hn(2, 1) * bl, zx_b = hn(3, 0) * al + hn(3, 1) * bl;
+        const double zz_a = hn(2, 2) * al + hn(2, 3) * bl, zz_b = hn(3, 2) * al + hn(3, 3) * bl;
+        double* column_x = h + l * size;
+        double* column_z = h + (m + l) * size + m;
+        for (int k = 0; k < m; ++k) {
+          column_x[k] += af[k] * xx_a + bf[k] * xx_b;
+          column_x[m + k] += af[k] * zx_a + bf[k] * zx_b;
+          column_z[k] += af[k] * zz_a + bf[k] * zz_b;
+        }
+      }
     }
   }
-
-  if (gradient) {
-    const int points = all_points ? plate_.control_points : m;
-    gradient->resize(2 * points);
-    if (all_points) {
-      gradient->head(points).noalias() = weights_.transpose() * node_grad_x;
-      gradient->tail(points).noalias() = weights_.transpose() * node_grad_z;
-    } else {
-      gradient->head(m).noalias() = free_weights.transpose() * node_grad_x;
-      gradient->tail(m).noalias() = free_weights.transpose() * node_grad_z;
-    }
-  }
-  if (hessian) {
-    hessian->resize(2 * m, 2 * m);
-    hessian->topLeftCorner(m, m).noalias() = free_weights.transpose() * dxx_g;
-    hessian->topRightCorner(m, m).noalias() = free_weights.transpose() * dxz_g;
-    hessian->bottomLeftCorner(m, m) = hessian->topRightCorner(m, m).transpose();
-    hessian->bottomRightCorner(m, m).noalias() = free_weights.transpose() * dzz_g;
-  }
+  if (hessian) hessian->topRightCorner(m, m) = hessian->bottomLeftCorner(m, m).transpose();
   return parts;
 }
 

@@ -1,0 +1,19 @@
+#pragma once
+/// The solver's documented deterministic default start (internal header).
+
+#include "geometry/bezier_curve.hpp"
+#include "mechanics/grasp.hpp"
+#include "mechanics/plate.hpp"
+
+namespace fprm {
+
+/// The cubic Hermite curve from (0, 0) with tangent (L, 0) to (x1, x3) with tangent
+/// L (cos theta, sin theta) — in Bézier form (P0, P0 + t0/3, P3 - t3/3, P3) — degree-elevated to
+/// n = plate.control_points - 1, so it meets all four grasp constraints exactly. For pure
+/// end-shortening it is the straight compressed plate, a saddle the solver then leaves.
+ControlPoints hermite_default_start(const Plate& plate, const Grasp& grasp);
+
+/// Degree elevation of a Bézier curve by one (same curve, one more control point).
+ControlPoints elevate_degree(const ControlPoints& points);
+
+}  // namespace fprm

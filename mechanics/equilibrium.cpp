@@ -1,0 +1,90 @@
+#include "mechanics/equilibrium.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "geometry/input_error.hpp"
+#include "mechanics/default_start.hpp"
+#include "mechanics/minimizer.hpp"
+#include "mechanics/solver_tuning.hpp"
+
+namespace fprm {
+
+namespace {
+
+const Plate& validated(const Plate& plate) {
+  validate(plate);
+  return plate;
+}
+
+int intervals_for(const Plate& plate, const SolveOptions& options) {
+  return options.simpson_intervals > 0 ? options.simpson_intervals
+                                       : default_simpson_intervals(plate.control_points);
+}
+
+}  // namespace
+
+int default_simpson_intervals(int control_points) { return std::max(64, 12 * control_points); }
+
+EquilibriumSolver::EquilibriumSolver(const Plate& plate, SolveOptions options)
+    : plate_(validated(plate)), options_(options), energy_(plate, intervals_for(plate, options)) {}
+
+ControlPoints EquilibriumSolver::default_start(const Grasp& grasp) const {
+  return hermite_default_start(plate_, grasp);
+}
+
+Equilibrium EquilibriumSolver::solve(const Grasp& grasp) const {
+  return solve(grasp, default_start(grasp));
+}
+
+Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& warm_start) const {
+  if (warm_start.cols() != plate_.control_points)
+    throw InputError("", "control_points", std::to_string(warm_start.cols()),
+                     "expected " + std::to_string(plate_.control_points) +
+                         " control points (the plate's count)");
+  Equilibrium result;
+  result.grasp = grasp;
+  result.control_points = warm_start;
+  apply_grasp(plate_, grasp, result.control_points);
+
+  const bool newton = options_.method == Minimizer::newton;
+  MinimizerSettings settings;
+  settings.max_iterations =
+      options_.max_iterations > 0
+          ? options_.max_iterations
+          : (newton ? tuning::kNewtonMaxIterations : tuning::kConjugateGradientMaxIterations);
+  const double length = plate_.length;
+  settings.gradient_tolerance =
+      options_.gradient_tolerance * plate_.bending_stiffness() / (length * length);
+  settings.step_tolerance = options_.step_tolerance * length;
+  const MinimizerOutcome outcome =
+      newton ? newton_minimize(energy_, settings, result.control_points)
+             : conjugate_gradient_minimize(energy_, settings, result.control_points);
+
+  result.energy = energy_.parts(result.control_points);
+  result.converged = outcome.converged;
+  result.iterations = outcome.iterations;
+  result.gradient_norm = outcome.gradient.lpNorm<Eigen::Infinity>();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(outcome.hessian,
+                                                                Eigen::EigenvaluesOnly);
+  const Eigen::VectorXd& lambda = spectrum.eigenvalues();
+  result.min_hessian_eigenvalue = lambda[0];
+  result.stable = lambda[0] > tuning::kEigenvalueFloor * lambda.cwiseAbs().maxCoeff();
+  return result;
+}
+
+Eigen::Vector3d EquilibriumSolver::grasp_gradient(const Equilibrium& equilibrium) const {
+  const Eigen::Matrix2Xd g = energy_.gradient_all(equilibrium.control_points);
+  const int n = plate_.degree();
+  const double step = plate_.length / n;
+  const double theta = equilibrium.grasp.theta;
+  // Pn = (x1, x3) and P(n-1) = (x1 - s cos theta, x3 - s sin theta) both follow x1 and x3;
+  // only P(n-1) turns with theta: dP(n-1)/dtheta = s (sin theta, -cos theta).
+  const Eigen::Vector2d ends = g.col(n) + g.col(n - 1);
+  return {ends.x(), ends.y(),
+          step * (std::sin(theta) * g(0, n - 1) - std::cos(theta) * g(1, n - 1))};
+}
+
+}  // namespace fprm

@@ -1,0 +1,88 @@
+#pragma once
+/// Equilibrium shapes of the grasped plate (paper section 2.5): stable minima of the elastic
+/// energy over the free control points.
+
+#include <Eigen/Core>
+
+#include "geometry/bezier_curve.hpp"
+#include "mechanics/elastic_energy.hpp"
+#include "mechanics/grasp.hpp"
+#include "mechanics/plate.hpp"
+
+namespace fprm {
+
+/// Minimization method. `newton` (default): modified Newton with backtracking line search and a
+/// negative-curvature escape from saddles. `conjugate_gradient`: the paper's method,
+/// Polak–Ribière+ nonlinear CG with a Wolfe line search, kept to compare against.
+enum class Minimizer { newton, conjugate_gradient };
+
+/// Solver options; every default is documented here.
+struct SolveOptions {
+  Minimizer method = Minimizer::newton;
+  /// Even number of Simpson intervals; 0 (default) picks default_simpson_intervals(n+1).
+  int simpson_intervals = 0;
+  /// Iteration cap; 0 (default) is 200 for Newton and 200000 for CG.
+  int max_iterations = 0;
+  /// Stop when max_k |dU/dq_k| <= gradient_tolerance * B / L^2 (B = bending stiffness of the
+  /// whole width, so B/L^2 is the force scale of bending; the Euler load is 4 pi^2 B / L^2).
+  double gradient_tolerance = 1e-8;
+  /// Newton also stops when its step moves no free coordinate by more than step_tolerance * L
+  /// at a positive-definite Hessian (the step is then the distance to the minimum, to first
+  /// order); this is what ends the iteration once the gradient sits at its roundoff floor.
+  double step_tolerance = 1e-9;
+};
+
+/// The Simpson rule used when SolveOptions::simpson_intervals is 0: 8 (n+1) intervals, at least
+/// 64. Measured on the spring-steel belt (L = 0.5, h = 0.5 mm) for 8..24 control points over
+/// arcs, S-shapes, end-shortening and U-turns: the minimum then moves by < 1e-6 L and its energy
+/// by < 1e-7 relative against Simpson with 1024 intervals.
+int default_simpson_intervals(int control_points);
+
+/// One equilibrium.
+struct Equilibrium {
+  Grasp grasp;
+  ControlPoints control_points;         ///< 2 x (n+1), the four grasped points exact
+  EnergyParts energy;                   ///< J
+  bool converged = false;               ///< the stopping rule of SolveOptions was met
+  int iterations = 0;                   ///< Newton or CG iterations taken
+  double gradient_norm = 0.0;           ///< max |dU/dq| at the result, N
+  double min_hessian_eigenvalue = 0.0;  ///< smallest eigenvalue of d2U/dq2 at the result, N/m
+  bool stable = false;  ///< Hessian positive definite (min eigenvalue above roundoff)
+};
+
+/// Solves for equilibria of one plate. Immutable after construction; const methods are
+/// thread-safe, so planner threads may share one solver.
+class EquilibriumSolver {
+ public:
+  /// Throws InputError if the plate is not valid (see validate()); std::invalid_argument for an
+  /// odd explicit simpson_intervals.
+  explicit EquilibriumSolver(const Plate& plate, SolveOptions options = {});
+
+  const Plate& plate() const { return plate_; }
+  const SolveOptions& options() const { return options_; }
+  const ElasticEnergy& energy() const { return energy_; }
+
+  /// Deterministic default start: the cubic Hermite curve between the grasped ends with end
+  /// tangents of length L, degree-elevated to n (so the grasp's four control points hold).
+  ControlPoints default_start(const Grasp& grasp) const;
+
+  /// Equilibrium from default_start(grasp). Straight compressed starts (pure end-shortening)
+  /// are saddles; the solver leaves them deterministically so the midpoint moves to +x3.
+  Equilibrium solve(const Grasp& grasp) const;
+  /// Equilibrium from `warm_start` (2 x (n+1); its four grasped points are overwritten), for
+  /// continuation along a path: the result stays on the branch of the start. Throws InputError
+  /// if the column count is not n+1.
+  Equilibrium solve(const Grasp& grasp, const ControlPoints& warm_start) const;
+
+  /// dU/d(x1, x3, theta) of the grasp at an equilibrium (N, N, N·m), by the envelope theorem:
+  /// the gradient over P(n-1) and Pn (gradient_all) times their derivatives w.r.t. the grasp.
+  /// The force the plate exerts on the second gripper along x1 is -dU/dx1.
+  Eigen::Vector3d grasp_gradient(const Equilibrium& equilibrium) const;
+
+ private:
+  Plate plate_;
+  SolveOptions options_;
+  ElasticEnergy energy_;
+};
+
+}  // namespace fprm

@@ -1,0 +1,39 @@
+#pragma once
+// Common settings and outcome of the equilibrium minimizers (internal header, not installed).
+
+#include <Eigen/Core>
+
+#include "geometry/bezier_curve.hpp"
+#include "mechanics/elastic_energy.hpp"
+
+namespace fprm {
+
+/// Absolute stopping rules, derived from SolveOptions by EquilibriumSolver.
+struct MinimizerSettings {
+  int max_iterations = 0;
+  double gradient_tolerance = 0.0;  ///< N: stop when max |dU/dq| is at most this
+  double step_tolerance = 0.0;      ///< m: Newton only, stop when the Newton step is this short
+};
+
+/// What a minimizer returns besides the control points it moved; the gradient and Hessian are
+/// those of the final point, so the caller need not evaluate them again.
+struct MinimizerOutcome {
+  int iterations = 0;
+  bool converged = false;
+  double energy = 0.0;
+  Eigen::VectorXd gradient;
+  Eigen::MatrixXd hessian;
+};
+
+/// Modified Newton with backtracking line search and negative-curvature escape. `points` holds
+/// the start (its four fixed control points already set) and receives the result.
+MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSettings& settings,
+                                 ControlPoints& points);
+
+/// The paper's method (section 2.5): nonlinear conjugate gradients, Polak–Ribière+ with a strong
+/// Wolfe line search, restarted along a negative-curvature direction when it stops at a saddle.
+MinimizerOutcome conjugate_gradient_minimize(const ElasticEnergy& energy,
+                                             const MinimizerSettings& settings,
+                                             ControlPoints& points);
+
+}  // namespace fprm

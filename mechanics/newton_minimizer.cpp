@@ -1,0 +1,120 @@
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "mechanics/hessian_modification.hpp"
+#include "mechanics/minimizer.hpp"
+#include "mechanics/solver_tuning.hpp"
+
+namespace fprm {
+
+namespace {
+
+// The trust-region step of Moré & Sorensen from the eigendecomposition H = V diag(lambda) V^T:
+// d(mu) = -V diag(1 / (lambda + mu)) V^T g with mu >= max(0, -lambda_min) chosen so that
+// |d| = radius (or mu = 0 if the Newton step of a convex model fits). In the "hard case" (g has
+// no component along the most negative modes, as at the straight compressed plate) the step is
+// completed along the deterministic negative-curvature direction up to the radius.
+Eigen::VectorXd trust_region_step(const ElasticEnergy& energy, const HessianSpectrum& spectrum,
+                                  const Eigen::VectorXd& gradient, double radius) {
+  const Eigen::VectorXd& lambda = spectrum.eigenvalues();
+  const Eigen::MatrixXd& v = spectrum.eigenvectors();
+  const Eigen::VectorXd gamma = v.transpose() * gradient;
+  const double floor = eigenvalue_floor(spectrum);
+  const auto step_at = [&](double mu) -> Eigen::VectorXd {
+    return -(v * gamma.cwiseQuotient((lambda.array() + mu).matrix()));
+  };
+  const double mu_low = std::max(0.0, -lambda[0]) + std::max(floor, 1e-300);
+  Eigen::VectorXd step = step_at(mu_low);
+  if (step.norm() <= radius) {
+    if (lambda[0] >= -floor) return step;  // the (regularized) Newton step fits
+    if (const auto escape = negative_curvature_direction(energy, spectrum, gradient)) {
+      // Hard case: go to the boundary along the escape direction, tau >= 0 solving
+      // |step + tau e| = radius.
+      const Eigen::VectorXd e = escape->normalized();
+      const double b = step.dot(e), c = step.squaredNorm() - radius * radius;
+      const double tau = -b + std::sqrt(b * b - c);
+      return step + tau * e;
+    }
+    return step;
+  }
+  // |d(mu)| decreases monotonically in mu; bisect (geometrically) for |d| in [0.9, 1] radius.
+  double lo = mu_low, hi = mu_low + gradient.norm() / radius + lambda.cwiseAbs().maxCoeff();
+  for (int i = 0; i < 100; ++i) {
+    const double mu = std::sqrt(lo * hi);
+    step = step_at(mu);
+    const double length = step.norm();
+    if (length > radius) {
+      lo = mu;
+    } else if (length < 0.9 * radius) {
+      hi = mu;
+    } else {
+      return step;
+    }
+  }
+  return step_at(hi);
+}
+
+}  // namespace
+
+MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSettings& settings,
+                                 ControlPoints& points) {
+  const double length = energy.plate().length;
+  MinimizerOutcome out;
+  Eigen::VectorXd q = energy.free_coordinates_of(points);
+  out.energy = energy.evaluate(points, &out.gradient, &out.hessian);
+  Eigen::LLT<Eigen::MatrixXd> cholesky(q.size());
+  HessianSpectrum spectrum(q.size());
+  ControlPoints trial_points = points;
+  Eigen::VectorXd step, trial_gradient;
+  Eigen::MatrixXd trial_hessian;
+  double radius = tuning::kInitialTrustRadius * length;
+  for (;;) {
+    // The plain Newton step when the Hessian is positive definite and the step fits the trust
+    // region; else the trust-region step from the eigendecomposition.
+    cholesky.compute(out.hessian);
+    const bool convex = cholesky.info() == Eigen::Success;
+    bool newton = false;
+    if (convex) {
+      step = -cholesky.solve(out.gradient);
+      newton = step.norm() <= radius;
+      if (newton && (out.gradient.lpNorm<Eigen::Infinity>() <= settings.gradient_tolerance ||
+                     step.lpNorm<Eigen::Infinity>() <= settings.step_tolerance)) {
+        out.converged = true;
+        break;
+      }
+    }
+    if (out.iterations >= settings.max_iterations) break;
+    if (!newton) {
+      spectrum.compute(out.hessian);
+      step = trust_region_step(energy, spectrum, out.gradient, radius);
+    }
+
+    energy.set_free_coordinates(q + step, trial_points);
+    const double predicted = out.gradient.dot(step) + 0.5 * step.dot(out.hessian * step);
+    const double trial_energy = energy.evaluate(trial_points, &trial_gradient, &trial_hessian);
+    // Short Newton steps are taken on trust: the iteration is quadratic there and the energy
+    // change they predict is below the roundoff of U, so the ratio test would be noise.
+    const bool short_newton =
+        newton && step.lpNorm<Eigen::Infinity>() <= tuning::kFullStepLength * length;
+    const double ratio = (trial_energy - out.energy) / std::min(predicted, -1e-300);
+    if (!std::isfinite(trial_energy) || (!short_newton && ratio < 0.25)) {
+      radius = 0.25 * std::min(radius, step.norm());
+    } else if (ratio > 0.75 && step.norm() >= 0.8 * radius) {
+      radius = std::min(2.0 * radius, tuning::kMaxTrustRadius * length);
+    }
+    if (short_newton || (std::isfinite(trial_energy) && ratio > tuning::kAcceptRatio)) {
+      q += step;
+      points = trial_points;
+      out.energy = trial_energy;
+      out.gradient.swap(trial_gradient);
+      out.hessian.swap(trial_hessian);
+    } else if (radius < 1e-15 * length) {
+      break;  // no model step decreases the energy: stalled at roundoff
+    }
+    ++out.iterations;
+  }
+  return out;
+}
+
+}  // namespace fprm

@@ -1,0 +1,51 @@
+#pragma once
+// Tuning constants of the equilibrium solvers, in one place (internal header, not installed).
+
+namespace fprm::tuning {
+
+// Armijo sufficient-decrease constant and backtracking factor: the textbook values of Nocedal &
+// Wright, "Numerical Optimization", 2nd ed., section 3.1 (c1 = 1e-4, halving).
+inline constexpr double kArmijo = 1e-4;
+inline constexpr double kBacktrackFactor = 0.5;
+// 2^-50 ~ 1e-15: beyond this the step is below the roundoff of the coordinates.
+inline constexpr int kMaxBacktracks = 50;
+
+// Wolfe curvature constant for the conjugate-gradient line search: 0.1, the value Nocedal & Wright
+// (section 5.2) recommend for nonlinear CG; the bracketing/zoom gets at most this many trials.
+inline constexpr double kWolfeCurvature = 0.1;
+inline constexpr int kMaxWolfeTrials = 40;
+// Relative roundoff of an energy evaluation (a sum of ~100 node terms of similar size, each to
+// ~1e-15): energy differences below this times |U| are noise.
+inline constexpr double kEnergyNoise = 1e-13;
+
+// Trust region of the Newton minimizer (Nocedal & Wright algorithm 4.1: shrink by 4 below a
+// ratio of 1/4, double above 3/4 at the boundary, accept above kAcceptRatio), in units of L:
+// start at 0.1 L (a typical shape change between the default start and the minimum), never
+// beyond L (a larger change of a control point is no longer a shape of this plate).
+inline constexpr double kInitialTrustRadius = 0.1;
+inline constexpr double kMaxTrustRadius = 1.0;
+inline constexpr double kAcceptRatio = 1e-4;
+// Newton steps shorter than this fraction of L are taken whole, without a line search: there the
+// iteration is quadratic and the energy decrease they promise is below the roundoff of U
+// (measured: on the spring-steel belt the last useful steps are 1e-6 L .. 1e-9 L).
+inline constexpr double kFullStepLength = 1e-4;
+
+// Hessian eigenvalues within this fraction of the largest |eigenvalue| count as zero. Assembly
+// roundoff is ~1e-16 of the largest entry times a few node sums; genuine small eigenvalues go
+// far lower than one might expect: thin-plate bending modes sit ~1e-9 below the stretching
+// modes (h/L = 1e-3), and high-degree Bernstein bases add near-null directions (24 control
+// points: 1.4e-13 measured). 1e-14 keeps a 10x margin above roundoff.
+inline constexpr double kEigenvalueFloor = 1e-14;
+
+// Length (fraction of L, largest control-point move) of the first trial step along a direction
+// of negative curvature: the clamped–clamped buckle amplitude is (2/pi) sqrt(delta) L, 0.02 L at
+// 0.1 % end-shortening and 0.2 L at 10 %, so 0.05 L is of the right size and the line search
+// shortens it when needed.
+inline constexpr double kEscapeStepLength = 0.05;
+
+// Default iteration caps: Newton converges in 5-30 iterations from the default start on every
+// grasp of the tests; CG needs up to ~1e5 on a locked thin plate (condition number ~1e8).
+inline constexpr int kNewtonMaxIterations = 200;
+inline constexpr int kConjugateGradientMaxIterations = 200000;
+
+}  // namespace fprm::tuning

@@ -1,0 +1,256 @@
+#include "mechanics/equilibrium.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "geometry/input_error.hpp"
+#include "tests/support/eigen_compare.hpp"
+
+namespace fprm {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Plate belt(int control_points) {
+  return Plate{0.5, 0.06, 0.0005, *material_preset("spring_steel"), control_points};
+}
+
+double midpoint_height(const Equilibrium& e) {
+  return BezierCurve(e.control_points).evaluate(0.5).y();
+}
+
+// The grasp that puts the free end on the circular arc of curvature k through the origin,
+// tangent to x1 there: end (sin kL / k, (1 - cos kL) / k), theta = kL.
+Grasp arc_grasp(double length, double k) {
+  return {std::sin(k * length) / k, (1.0 - std::cos(k * length)) / k, k * length};
+}
+
+// Largest distance of the midline from that circle (centre (0, 1/k), radius 1/k), over 401
+// samples.
+double distance_to_arc(const Equilibrium& e, double k) {
+  const Eigen::Matrix2Xd curve = BezierCurve(e.control_points).sample(401);
+  double worst = 0.0;
+  for (int j = 0; j < curve.cols(); ++j)
+    worst =
+        std::max(worst, std::abs((curve.col(j) - Eigen::Vector2d(0.0, 1.0 / k)).norm() - 1.0 / k));
+  return worst;
+}
+
+struct ArcCase {
+  int control_points;
+  double shape_tolerance;   // max distance to the circle / L
+  double energy_tolerance;  // |U_bending - B k^2 L / 2| / (B k^2 L / 2)
+};
+
+// No polynomial traces a circle at constant speed, so the optimum trades a little stretching
+// (~1e-6 J) against bending: beyond 10 points the residual sits at ~1e-6 relative in energy and
+// ~5e-7 L in shape for any count (measured; it is set by that trade and the quadrature, not by
+// the degree). At 8 points the degree itself limits the shape at kL = 3 (4.9e-5 L measured).
+// Tolerances are ~3x the worst measured value over kL = 0.5, 1.5, 3.
+class Arcs : public ::testing::TestWithParam<ArcCase> {};
+
+TEST_P(Arcs, GraspOnAnArcGivesThatArcWithItsBendingEnergy) {
+  const ArcCase c = GetParam();
+  const Plate plate = belt(c.control_points);
+  const EquilibriumSolver solver(plate);
+  const double bending = plate.bending_stiffness();
+  for (const double turning : {0.5, 1.5, 3.0}) {
+    const double k = turning / plate.length;
+    const Equilibrium e = solver.solve(arc_grasp(plate.length, k));
+    EXPECT_TRUE(e.converged && e.stable) << "kL " << turning;
+    const double shape = distance_to_arc(e, k) / plate.length;
+    const double expected = 0.5 * bending * k * k * plate.length;
+    const double energy = std::abs(e.energy.bending - expected) / expected;
+    std::printf("arc n+1=%d kL=%.1f: distance/L %.2e, bending energy error %.2e, stretch %.2e J\n",
+                c.control_points, turning, shape, energy, e.energy.stretching);
+    EXPECT_LT(shape, c.shape_tolerance) << "kL " << turning;
+    EXPECT_LT(energy, c.energy_tolerance) << "kL " << turning;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Counts, Arcs,
+                         ::testing::Values(ArcCase{8, 1.5e-4, 2e-6}, ArcCase{10, 2e-6, 5e-6},
+                                           ArcCase{16, 2e-6, 5e-6}, ArcCase{24, 2e-6, 5e-6}));
+
+TEST(EulerBuckling, EndShorteningBucklesUpStablyWithTheClampedEulerLoad) {
+  const Plate plate = belt(16);
+  const EquilibriumSolver solver(plate);
+  const double euler = 4.0 * kPi * kPi * plate.bending_stiffness() / (plate.length * plate.length);
+  double previous_error = 1.0;
+  for (const double delta : {1e-2, 3e-3, 1e-3}) {
+    const Equilibrium e = solver.solve(Grasp{plate.length * (1.0 - delta), 0.0, 0.0});
+    EXPECT_TRUE(e.converged);
+    EXPECT_TRUE(e.stable);
+    EXPECT_GT(e.min_hessian_eigenvalue, 0.0);
+    // Buckled towards +x3 (the documented sign), with the clamped–clamped amplitude
+    // 2 L sqrt(delta) / pi of the small-deflection mode 1 - cos(2 pi x / L), within 10 %.
+    const double amplitude = 2.0 * plate.length * std::sqrt(delta) / kPi;
+    EXPECT_NEAR(midpoint_height(e), amplitude, 0.1 * amplitude) << "delta " << delta;
+    const double force = -solver.grasp_gradient(e).x();
+    const double error = std::abs(force / euler - 1.0);
+    std::printf("buckling delta=%.0e: end force %.4f N, 4 pi^2 B / L^2 = %.4f N, error %.2e\n",
+                delta, force, euler, error);
+    EXPECT_LT(error, previous_error) << "the end force must tend to the Euler load";
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 0.02);
+}
+
+TEST(EulerBuckling, TenPercentShorteningBucklesUpFromTheStraightSaddle) {
+  for (const int count : {8, 10, 16}) {
+    const EquilibriumSolver solver(belt(count));
+    const Equilibrium e = solver.solve(Grasp{0.45, 0.0, 0.0});
+    EXPECT_TRUE(e.converged && e.stable) << count;
+    EXPECT_GT(midpoint_height(e), 0.05) << count;
+  }
+}
+
+TEST(WarmStart, StaysOnTheBranchOfTheStartInFewIterations) {
+  const EquilibriumSolver solver(belt(16));
+  const Equilibrium up = solver.solve(Grasp{0.45, 0.0, 0.0});
+  ControlPoints down_points = up.control_points;
+  down_points.row(1) *= -1.0;  // the mirror image: the same energy, buckled down
+  const Equilibrium down = solver.solve(Grasp{0.45, 0.0, 0.0}, down_points);
+  ASSERT_TRUE(down.converged && down.stable);
+  EXPECT_LT(midpoint_height(down), -0.05);
+  EXPECT_NEAR(down.energy.total(), up.energy.total(), 1e-9 * up.energy.total());
+
+  const Grasp stepped{0.449, 0.0, 0.01};  // the local planner's step: 1 mm, 0.01 rad
+  const Equilibrium next = solver.solve(stepped, down.control_points);
+  EXPECT_TRUE(next.converged && next.stable);
+  EXPECT_LT(midpoint_height(next), -0.05);
+  // Measured: 13 iterations at 16 points (near-null high-degree modes make the trust region
+  // cautious), 3 at the paper's 8.
+  EXPECT_LE(next.iterations, 16);
+  const EquilibriumSolver paper(belt(8));
+  const Equilibrium start = paper.solve(Grasp{0.4, 0.05, 0.5});
+  const Equilibrium warm = paper.solve(Grasp{0.401, 0.05, 0.51}, start.control_points);
+  EXPECT_TRUE(warm.converged && warm.stable);
+  EXPECT_LE(warm.iterations, 5);
+}
+
+TEST(EquilibriumAccuracy, ReminimizingAConvergedResultMovesNothing) {
+  for (const int count : {8, 10, 16}) {
+    const Plate plate = belt(count);
+    const EquilibriumSolver solver(plate);
+    for (const Grasp& grasp : {Grasp{0.4, 0.05, 0.5}, Grasp{0.15, 0.16, kPi}}) {
+      const Equilibrium first = solver.solve(grasp);
+      ASSERT_TRUE(first.converged && first.stable);
+      const Equilibrium again = solver.solve(grasp, first.control_points);
+      EXPECT_TRUE(again.converged);
+      EXPECT_LT((again.control_points - first.control_points).cwiseAbs().maxCoeff(),
+                1e-6 * plate.length)
+          << count;
+    }
+  }
+}
+
+// Simpson converges as h^4, but the integrand of a 16-point optimum is a high-degree rational
+// function of u and the optimum partly adapts to the nodes (its strain vanishes near them), so
+// 64 intervals resolve the energy only to ~2e-5 (measured); the default rule (12 (n+1) = 192
+// intervals) agrees with a 1024-interval evaluation to 1e-6.
+TEST(EquilibriumAccuracy, AccurateQuadraturesAgreeOnConvergedShapes) {
+  const Plate plate = belt(16);
+  const EquilibriumSolver solver(plate);
+  const ElasticEnergy coarse(plate, 64), fine(plate, 256), finest(plate, 1024);
+  for (const Grasp& grasp : {Grasp{0.4, 0.05, 0.5}, Grasp{0.45, 0.0, 0.0}, Grasp{0.15, 0.16, kPi},
+                             arc_grasp(0.5, 3.0)}) {
+    const Equilibrium e = solver.solve(grasp);
+    const double u64 = coarse.parts(e.control_points).total();
+    const double u256 = fine.parts(e.control_points).total();
+    const double u1024 = finest.parts(e.control_points).total();
+    std::printf("quadrature: |U64/U256 - 1| = %.1e, |U_default/U1024 - 1| = %.1e\n",
+                std::abs(u64 / u256 - 1.0), std::abs(e.energy.total() / u1024 - 1.0));
+    EXPECT_NEAR(u64, u256, 5e-5 * u256);
+    EXPECT_NEAR(e.energy.total(), u1024, 1e-6 * u1024);
+  }
+}
+
+TEST(Solver, NewtonAndConjugateGradientsFindTheSameMinimum) {
+  const Plate plate = belt(8);
+  const EquilibriumSolver newton(plate);
+  SolveOptions options;
+  options.method = Minimizer::conjugate_gradient;
+  const EquilibriumSolver cg(plate, options);
+  for (const Grasp& grasp : {Grasp{0.4, 0.05, 0.5}, Grasp{0.45, 0.0, 0.0}, Grasp{0.15, 0.16, kPi},
+                             arc_grasp(0.5, 3.0)}) {
+    const Equilibrium a = newton.solve(grasp), b = cg.solve(grasp);
+    EXPECT_TRUE(a.converged && a.stable && b.converged && b.stable);
+    EXPECT_NEAR(a.energy.total(), b.energy.total(), 1e-8 * a.energy.total());
+    EXPECT_LT((a.control_points - b.control_points).cwiseAbs().maxCoeff(), 1e-5 * plate.length);
+  }
+}
+
+TEST(Solver, GraspGradientMatchesDifferencesOfTheEquilibriumEnergy) {
+  const EquilibriumSolver solver(belt(10));
+  const Grasp grasp{0.4, 0.05, 0.5};
+  const Equilibrium e = solver.solve(grasp);
+  const Eigen::Vector3d g = solver.grasp_gradient(e);
+  Eigen::Vector3d numeric;
+  const double steps[3] = {1e-6, 1e-6, 1e-5};
+  for (int axis = 0; axis < 3; ++axis) {
+    Grasp plus = grasp, minus = grasp;
+    double* p = axis == 0 ? &plus.x1 : axis == 1 ? &plus.x3 : &plus.theta;
+    double* m = axis == 0 ? &minus.x1 : axis == 1 ? &minus.x3 : &minus.theta;
+    *p += steps[axis];
+    *m -= steps[axis];
+    numeric[axis] = (solver.solve(plus, e.control_points).energy.total() -
+                     solver.solve(minus, e.control_points).energy.total()) /
+                    (2.0 * steps[axis]);
+  }
+  EXPECT_TRUE(test::relatively_near(g, numeric, 1e-5));
+}
+
+TEST(Solver, DefaultStartMeetsTheGraspAndColdSolvesOfTypicalGraspsAreStable) {
+  const Plate plate = belt(10);
+  const EquilibriumSolver solver(plate);
+  for (const Grasp& grasp : {Grasp{0.4, 0.05, 0.5}, Grasp{0.45, 0.0, 0.0}, Grasp{0.15, 0.16, kPi},
+                             Grasp{0.4, 0.1, 0.0}, Grasp{0.3, 0.2, 2.0}}) {
+    const ControlPoints start = solver.default_start(grasp);
+    ControlPoints expected = start;
+    apply_grasp(plate, grasp, expected);
+    EXPECT_TRUE(test::near(start, expected, 1e-15));
+    EXPECT_TRUE(test::near(solver.default_start(grasp), start, 0.0));  // deterministic
+    const Equilibrium e = solver.solve(grasp);
+    EXPECT_TRUE(e.converged && e.stable) << grasp.x1 << " " << grasp.x3 << " " << grasp.theta;
+    EXPECT_GT(e.min_hessian_eigenvalue, 0.0);
+  }
+}
+
+TEST(Solver, WarmStartWithTheWrongPointCountIsBadInput) {
+  const EquilibriumSolver solver(belt(8));
+  EXPECT_THROW(solver.solve(Grasp{0.4, 0.0, 0.0}, ControlPoints::Zero(2, 7)), InputError);
+}
+
+// The issue's locking observation, reproduced: minimum energies (J) for 8 / 10 / 16 / 24 control
+// points. They match the issue's numbers to their printed digits with the default quadrature.
+TEST(Locking, MinimumEnergiesMatchTheIndependentCheck) {
+  struct Row {
+    Grasp grasp;
+    double energies[4];
+    double half_units[4];  // half a unit in the last digit the issue prints
+  };
+  const Row rows[] = {
+      {{0.4, 0.05, 0.5}, {26.1, 1.62, 1.484, 1.483}, {0.05, 0.005, 0.0005, 0.0005}},
+      {{0.45, 0.0, 0.0}, {4.71, 1.27, 1.106, 1.106}, {0.005, 0.005, 0.0005, 0.0005}},
+      {{0.15, 0.16, kPi}, {3.44, 2.34, 2.263, 2.263}, {0.005, 0.005, 0.0005, 0.0005}}};
+  const int counts[4] = {8, 10, 16, 24};
+  for (const Row& row : rows) {
+    for (int c = 0; c < 4; ++c) {
+      const Equilibrium e = EquilibriumSolver(belt(counts[c])).solve(row.grasp);
+      std::printf(
+          "locking n+1=%d grasp (%.2f, %.2f, %.2f): U = %.4f J (issue %.4g), stretching "
+          "share %.2e\n",
+          counts[c], row.grasp.x1, row.grasp.x3, row.grasp.theta, e.energy.total(), row.energies[c],
+          stretching_share(e.energy));
+      EXPECT_TRUE(e.converged && e.stable);
+      EXPECT_NEAR(e.energy.total(), row.energies[c], row.half_units[c]);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fprm
