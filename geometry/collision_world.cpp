@@ -41,12 +41,80 @@ struct PairItem {
   double size;   // sum of the boxes' squared diagonals: the tie-break, smaller first
 };
 
-// The plate under one pose: world vertices, per-face boxes and the refitted tree.
-struct PosedPlate {
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<Eigen::AlignedBox3d> face_boxes;
-  std::vector<TreeNode> tree;
-  Eigen::Matrix3d rotation;
+// The plate under one pose, evaluated lazily: a query touches only the plate nodes and
+// vertices its traversal reaches. A node's world box is the box of its plate-frame box after
+// the rigid motion (centre R c + t, half-sizes |R| h): conservative, and O(1) without its
+// descendants; a leaf's is the exact box of its moved faces. Memoised per query by generation
+// stamps; one per thread, reused (no allocation once grown).
+class PosedPlate {
+ public:
+  void reset(const TriangleMesh& mesh, const std::vector<TreeNode>& tree, const Pose& pose) {
+    mesh_ = &mesh;
+    tree_ = &tree;
+    rotation_ = rotation_matrix(pose.rotation);
+    abs_rotation_ = rotation_.cwiseAbs();
+    translation_ = pose.translation;
+    if (++generation_ == 0) {  // wrapped: forget every stamp
+      std::fill(vertex_stamp_.begin(), vertex_stamp_.end(), 0u);
+      std::fill(node_stamp_.begin(), node_stamp_.end(), 0u);
+      generation_ = 1;
+    }
+    if (vertices_.size() < static_cast<std::size_t>(mesh.vertices.rows())) {
+      vertices_.resize(mesh.vertices.rows());
+      vertex_stamp_.resize(mesh.vertices.rows(), 0u);
+    }
+    if (node_boxes_.size() < tree.size()) {
+      node_boxes_.resize(tree.size());
+      node_stamp_.resize(tree.size(), 0u);
+    }
+  }
+
+  const Eigen::Vector3d& vertex(int v) {
+    if (vertex_stamp_[v] != generation_) {
+      vertices_[v] = rotation_ * mesh_->vertices.row(v).transpose() + translation_;
+      vertex_stamp_[v] = generation_;
+    }
+    return vertices_[v];
+  }
+
+  const Eigen::AlignedBox3d& node_box(int n) {
+    if (node_stamp_[n] != generation_ && (*tree_)[n].count > 0) {
+      // Leaves (a few faces whose vertices the leaf test needs anyway) get their exact box.
+      const TreeNode& leaf = (*tree_)[n];
+      Eigen::AlignedBox3d box;
+      for (int f = leaf.first; f < leaf.first + leaf.count; ++f)
+        for (int k = 0; k < 3; ++k) box.extend(vertex(mesh_->faces(f, k)));
+      node_boxes_[n] = box;
+      node_stamp_[n] = generation_;
+    } else if (node_stamp_[n] != generation_) {
+      const Eigen::AlignedBox3d& local = (*tree_)[n].box;
+      const Eigen::Vector3d centre = rotation_ * local.center() + translation_;
+      const Eigen::Vector3d half = abs_rotation_ * (0.5 * local.sizes());
+      node_boxes_[n] = Eigen::AlignedBox3d(centre - half, centre + half);
+      node_stamp_[n] = generation_;
+    }
+    return node_boxes_[n];
+  }
+
+  // The world triangle of face f and its box.
+  void face(int f, const Eigen::Vector3d*& a, const Eigen::Vector3d*& b, const Eigen::Vector3d*& c,
+            Eigen::AlignedBox3d& box) {
+    a = &vertex(mesh_->faces(f, 0));
+    b = &vertex(mesh_->faces(f, 1));
+    c = &vertex(mesh_->faces(f, 2));
+    box = Eigen::AlignedBox3d(a->cwiseMin(*b).cwiseMin(*c), a->cwiseMax(*b).cwiseMax(*c));
+  }
+
+ private:
+  const TriangleMesh* mesh_ = nullptr;
+  const std::vector<TreeNode>* tree_ = nullptr;
+  Eigen::Matrix3d rotation_, abs_rotation_;
+  Eigen::Vector3d translation_;
+  unsigned generation_ = 0;
+  std::vector<Eigen::Vector3d> vertices_;
+  std::vector<unsigned> vertex_stamp_;
+  std::vector<Eigen::AlignedBox3d> node_boxes_;
+  std::vector<unsigned> node_stamp_;
 };
 
 }  // namespace
@@ -65,6 +133,12 @@ PlateCollisionModel::PlateCollisionModel(TriangleMesh plate_local)
   }
   for (Eigen::Index v = 0; v < normals_.rows(); ++v)
     if (normals_.row(v).squaredNorm() > 0.0) normals_.row(v).normalize();
+  std::vector<Eigen::AlignedBox3d> face_boxes(mesh_.faces.rows()), node_boxes;
+  for (Eigen::Index f = 0; f < mesh_.faces.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      face_boxes[f].extend(mesh_.vertices.row(mesh_.faces(f, k)).transpose());
+  refit_boxes(tree_, face_boxes, node_boxes);
+  for (std::size_t n = 0; n < tree_.size(); ++n) tree_[n].box = node_boxes[n];
 }
 
 struct CollisionWorld::Impl {
@@ -84,20 +158,9 @@ struct CollisionWorld::Impl {
     if (device) rtcReleaseDevice(device);
   }
 
-  static PosedPlate pose_plate(const TriangleMesh& mesh, const std::vector<TreeNode>& topology,
-                               const Pose& pose) {
-    PosedPlate posed;
-    posed.rotation = rotation_matrix(pose.rotation);
-    posed.vertices.resize(mesh.vertices.rows());
-    for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v)
-      posed.vertices[v] = posed.rotation * mesh.vertices.row(v).transpose() + pose.translation;
-    posed.face_boxes.resize(mesh.faces.rows());
-    for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f) {
-      Eigen::AlignedBox3d& box = posed.face_boxes[f];
-      for (int k = 0; k < 3; ++k) box.extend(posed.vertices[mesh.faces(f, k)]);
-    }
-    posed.tree = topology;
-    refit_tree(posed.tree, posed.face_boxes);
+  static PosedPlate& pose_plate(const PlateCollisionModel& plate, const Pose& pose) {
+    thread_local PosedPlate posed;
+    posed.reset(plate.mesh(), plate.tree_, pose);
     return posed;
   }
 
@@ -162,8 +225,7 @@ struct CollisionWorld::Impl {
     return false;
   }
 
-  bool intersects(const PlateCollisionModel& plate, const PosedPlate& posed) const {
-    const auto& faces = plate.mesh().faces;
+  bool intersects(const PlateCollisionModel& plate, PosedPlate& posed) const {
     std::vector<std::pair<int, int>> stack;
     stack.reserve(64);
     stack.push_back({0, 0});
@@ -171,21 +233,22 @@ struct CollisionWorld::Impl {
       const auto [o, p] = stack.back();
       stack.pop_back();
       const TreeNode& on = nodes[o];
-      const TreeNode& pn = posed.tree[p];
-      if (!on.box.intersects(pn.box)) continue;
+      const TreeNode& pn = plate.tree_[p];
+      const Eigen::AlignedBox3d& pbox = posed.node_box(p);
+      if (!on.box.intersects(pbox)) continue;
       if (on.count > 0 && pn.count > 0) {
         for (int j = pn.first; j < pn.first + pn.count; ++j) {
-          const Eigen::Vector3d& a0 = posed.vertices[faces(j, 0)];
-          const Eigen::Vector3d& a1 = posed.vertices[faces(j, 1)];
-          const Eigen::Vector3d& a2 = posed.vertices[faces(j, 2)];
+          const Eigen::Vector3d *a0, *a1, *a2;
+          Eigen::AlignedBox3d face_box;
+          posed.face(j, a0, a1, a2, face_box);
           for (int i = on.first; i < on.first + on.count; ++i) {
-            if (!boxes[i].intersects(posed.face_boxes[j])) continue;
+            if (!boxes[i].intersects(face_box)) continue;
             const Triangle& t = triangles[i];
-            if (triangles_intersect(a0, a1, a2, t[0], t[1], t[2])) return true;
+            if (triangles_intersect(*a0, *a1, *a2, t[0], t[1], t[2])) return true;
           }
         }
       } else if (pn.count > 0 ||
-                 (on.count == 0 && on.box.sizes().squaredNorm() >= pn.box.sizes().squaredNorm())) {
+                 (on.count == 0 && on.box.sizes().squaredNorm() >= pbox.sizes().squaredNorm())) {
         stack.push_back({o + 1, p});
         stack.push_back({on.first, p});
       } else {
@@ -200,13 +263,12 @@ struct CollisionWorld::Impl {
   // one below `cap2` is found when `first_below` is set. Best-first: pairs are expanded in order
   // of their boxes' distance, ties (overlapping boxes) smallest pair first, so the first leaves
   // reached are the nearest and the bound prunes the rest early.
-  double min_squared_distance(const PlateCollisionModel& plate, const PosedPlate& posed,
-                              double cap2, bool first_below) const {
-    const auto& faces = plate.mesh().faces;
+  double min_squared_distance(const PlateCollisionModel& plate, PosedPlate& posed, double cap2,
+                              bool first_below) const {
     double best = cap2;
     auto make = [&](int o, int p) {
       const Eigen::AlignedBox3d& a = nodes[o].box;
-      const Eigen::AlignedBox3d& b = posed.tree[p].box;
+      const Eigen::AlignedBox3d& b = posed.node_box(p);
       return PairItem{o, p, box_squared_distance(a, b),
                       a.sizes().squaredNorm() + b.sizes().squaredNorm()};
     };
@@ -222,16 +284,17 @@ struct CollisionWorld::Impl {
       heap.pop_back();
       if (item.lower >= best) break;  // every pair left is at least as far
       const TreeNode& on = nodes[item.obstacle];
-      const TreeNode& pn = posed.tree[item.plate];
+      const TreeNode& pn = plate.tree_[item.plate];
+      const Eigen::AlignedBox3d& pbox = posed.node_box(item.plate);
       if (on.count > 0 && pn.count > 0) {
         for (int j = pn.first; j < pn.first + pn.count; ++j) {
-          const Eigen::Vector3d& a0 = posed.vertices[faces(j, 0)];
-          const Eigen::Vector3d& a1 = posed.vertices[faces(j, 1)];
-          const Eigen::Vector3d& a2 = posed.vertices[faces(j, 2)];
+          const Eigen::Vector3d *a0, *a1, *a2;
+          Eigen::AlignedBox3d face_box;
+          posed.face(j, a0, a1, a2, face_box);
           for (int i = on.first; i < on.first + on.count; ++i) {
-            if (box_squared_distance(boxes[i], posed.face_boxes[j]) >= best) continue;
+            if (box_squared_distance(boxes[i], face_box) >= best) continue;
             const Triangle& t = triangles[i];
-            const double d2 = triangle_squared_distance(a0, a1, a2, t[0], t[1], t[2]);
+            const double d2 = triangle_squared_distance(*a0, *a1, *a2, t[0], t[1], t[2]);
             if (d2 < best) {
               best = d2;
               if (first_below || best == 0.0) return best;
@@ -240,9 +303,8 @@ struct CollisionWorld::Impl {
         }
         continue;
       }
-      const bool split_obstacle =
-          pn.count > 0 ||
-          (on.count == 0 && on.box.sizes().squaredNorm() >= pn.box.sizes().squaredNorm());
+      const bool split_obstacle = pn.count > 0 || (on.count == 0 && on.box.sizes().squaredNorm() >=
+                                                                        pbox.sizes().squaredNorm());
       for (const PairItem& child :
            split_obstacle
                ? std::array{make(item.obstacle + 1, item.plate), make(on.first, item.plate)}
@@ -308,8 +370,8 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 bool CollisionWorld::in_collision(const PlateCollisionModel& plate, const Pose& pose) const {
   impl_->in_collision_calls.fetch_add(1, std::memory_order_relaxed);
   if (impl_->nodes.empty() || plate.tree_.empty()) return false;
-  const PosedPlate posed = Impl::pose_plate(plate.mesh(), plate.tree_, pose);
-  return impl_->intersects(plate, posed) || impl_->inside_closed_obstacle(posed.vertices[0]);
+  PosedPlate& posed = Impl::pose_plate(plate, pose);
+  return impl_->intersects(plate, posed) || impl_->inside_closed_obstacle(posed.vertex(0));
 }
 
 bool CollisionWorld::in_collision(const TriangleMesh& plate_local, const Pose& pose) const {
@@ -320,9 +382,9 @@ double CollisionWorld::clearance(const PlateCollisionModel& plate, const Pose& p
   impl_->clearance_calls.fetch_add(1, std::memory_order_relaxed);
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
   if (impl_->nodes.empty() || plate.tree_.empty()) return kInfinity;
-  const PosedPlate posed = Impl::pose_plate(plate.mesh(), plate.tree_, pose);
+  PosedPlate& posed = Impl::pose_plate(plate, pose);
   const double d2 = impl_->min_squared_distance(plate, posed, kInfinity, false);
-  if (d2 == 0.0 || impl_->inside_closed_obstacle(posed.vertices[0])) return 0.0;
+  if (d2 == 0.0 || impl_->inside_closed_obstacle(posed.vertex(0))) return 0.0;
   return std::sqrt(d2);
 }
 
@@ -335,10 +397,10 @@ bool CollisionWorld::closer_than(const PlateCollisionModel& plate, const Pose& p
   if (distance <= 0.0) return in_collision(plate, pose);
   impl_->closer_than_calls.fetch_add(1, std::memory_order_relaxed);
   if (impl_->nodes.empty() || plate.tree_.empty()) return false;
-  const PosedPlate posed = Impl::pose_plate(plate.mesh(), plate.tree_, pose);
+  PosedPlate& posed = Impl::pose_plate(plate, pose);
   const double cap2 = distance * distance;
   return impl_->min_squared_distance(plate, posed, cap2, true) < cap2 ||
-         impl_->inside_closed_obstacle(posed.vertices[0]);
+         impl_->inside_closed_obstacle(posed.vertex(0));
 }
 
 double CollisionWorld::ray_clearance(const PlateCollisionModel& plate, const Pose& pose) const {

@@ -13,8 +13,8 @@
 namespace fprm {
 
 /// One plate shape (its mesh in the plate frame) prepared for queries under many poses: the
-/// topology of its box tree and its vertex normals are computed once here, and each query only
-/// transforms the vertices and refits the boxes (O(plate triangles)). Build one per equilibrium
+/// box tree (in the plate frame) and its vertex normals are computed once here, and each query
+/// only moves the boxes and vertices its traversal reaches. Build one per equilibrium
 /// shape and reuse it for every pose of that shape (the N poses per shape of the paper's
 /// sampling, the rigid phase of a local path). Cheap to build (O(triangles), no sorting); faces
 /// should be ordered so that neighbours are close in space, as triangulate_plate does (only the
@@ -28,7 +28,7 @@ class PlateCollisionModel {
  private:
   friend class CollisionWorld;
   TriangleMesh mesh_;
-  std::vector<TreeNode> tree_;  // boxes unused: refitted per pose
+  std::vector<TreeNode> tree_;                                         // boxes in the plate frame
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> normals_;  // unit, per vertex
 };
 

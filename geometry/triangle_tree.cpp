@@ -67,14 +67,18 @@ std::vector<TreeNode> build_range_tree(int count, int leaf_size) {
   return nodes;
 }
 
-void refit_tree(std::vector<TreeNode>& nodes, const std::vector<Eigen::AlignedBox3d>& leaf_boxes) {
-  for (int i = static_cast<int>(nodes.size()) - 1; i >= 0; --i) {
-    TreeNode& node = nodes[i];
+void refit_boxes(const std::vector<TreeNode>& topology,
+                 const std::vector<Eigen::AlignedBox3d>& leaf_boxes,
+                 std::vector<Eigen::AlignedBox3d>& node_boxes) {
+  node_boxes.resize(topology.size());
+  for (int i = static_cast<int>(topology.size()) - 1; i >= 0; --i) {
+    const TreeNode& node = topology[i];
+    Eigen::AlignedBox3d& box = node_boxes[i];
     if (node.count > 0) {
-      node.box = leaf_boxes[node.first];
-      for (int k = node.first + 1; k < node.first + node.count; ++k) node.box.extend(leaf_boxes[k]);
+      box = leaf_boxes[node.first];
+      for (int k = node.first + 1; k < node.first + node.count; ++k) box.extend(leaf_boxes[k]);
     } else {
-      node.box = nodes[i + 1].box.merged(nodes[node.first].box);
+      box = node_boxes[i + 1].merged(node_boxes[node.first]);
     }
   }
 }

@@ -25,13 +25,16 @@ std::vector<TreeNode> build_median_tree(const std::vector<Eigen::AlignedBox3d>& 
                                         int leaf_size, std::vector<int>& order);
 
 /// Builds the topology of a tree over triangles 0..count-1 in their given order, splitting index
-/// ranges in halves (leaves of at most `leaf_size`); boxes are left empty for refit_tree. O(N),
+/// ranges in halves (leaves of at most `leaf_size`); boxes are left empty (see refit_boxes). O(N),
 /// tight when consecutive triangles are close in space (as in triangulate_plate's grid).
 std::vector<TreeNode> build_range_tree(int count, int leaf_size);
 
-/// Recomputes every box bottom-up from `leaf_boxes[k]`, the box of the k-th triangle in tree
-/// order. O(nodes + triangles).
-void refit_tree(std::vector<TreeNode>& nodes, const std::vector<Eigen::AlignedBox3d>& leaf_boxes);
+/// The boxes of the nodes of `topology` for new triangle positions, bottom-up from
+/// `leaf_boxes[k]`, the box of the k-th triangle in tree order, into `node_boxes` (resized to
+/// the node count; the topology's own boxes are ignored). O(nodes + triangles).
+void refit_boxes(const std::vector<TreeNode>& topology,
+                 const std::vector<Eigen::AlignedBox3d>& leaf_boxes,
+                 std::vector<Eigen::AlignedBox3d>& node_boxes);
 
 /// Squared distance between two boxes (0 when they overlap).
 inline double box_squared_distance(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {

@@ -113,6 +113,15 @@ std::unique_ptr<BenchCase> make_case(std::string name, std::vector<ObstacleMesh>
 
 }  // namespace
 
+TriangleMesh plate_mesh(const BezierCurve& shape, double width, int resolution) {
+  PlateMeshOptions options;
+  if (resolution == 1) {
+    options.width_segments = 8;
+    options.chordal_tolerance = 5e-5;
+  }
+  return triangulate_plate(shape, width, options);
+}
+
 BezierCurve arc_shape(double length, double turning) {
   ControlPoints p(2, 8);
   const double radius = length / turning;

@@ -29,6 +29,11 @@ struct BenchCase {
 /// twelve tubes, ~50k triangles, the size the measurements used.
 const BenchCase& bench_case(int index);
 
+/// The plate mesh of `shape` at resolution 0 (PlateMeshOptions defaults: ~100 triangles) or 1
+/// (8 width segments, 0.05 mm chordal tolerance: ~550 triangles, the size of the issue's
+/// 512-triangle measurements).
+TriangleMesh plate_mesh(const BezierCurve& shape, double width, int resolution);
+
 /// An 8-control-point arc of `length` turning by `turning` rad (control points on the arc).
 BezierCurve arc_shape(double length, double turning);
 

@@ -117,7 +117,7 @@ std::vector<Pose> comparable(const BenchCase& c, const PlateCollisionModel& mode
 void BM_CgalAabbSameShape(benchmark::State& state) {
   const int index = static_cast<int>(state.range(0));
   const BenchCase& c = bench_case(index);
-  const PlateCollisionModel model(triangulate_plate(c.shape, c.width));
+  const PlateCollisionModel model(plate_mesh(c.shape, c.width, static_cast<int>(state.range(2))));
   const bool colliding = state.range(1) != 0;
   const std::vector<Pose> set = comparable(c, model, colliding);
   std::size_t i = 0, mismatches = 0;
@@ -131,7 +131,7 @@ void BM_CgalAabbSameShape(benchmark::State& state) {
 void BM_FclSameShape(benchmark::State& state) {
   const int index = static_cast<int>(state.range(0));
   const BenchCase& c = bench_case(index);
-  const PlateCollisionModel model(triangulate_plate(c.shape, c.width));
+  const PlateCollisionModel model(plate_mesh(c.shape, c.width, static_cast<int>(state.range(2))));
   const auto plate = fcl_model(model.mesh());
   const bool colliding = state.range(1) != 0;
   const std::vector<Pose> set = comparable(c, model, colliding);
@@ -145,11 +145,12 @@ void BM_FclSameShape(benchmark::State& state) {
 void BM_FclNewShape(benchmark::State& state) {
   const int index = static_cast<int>(state.range(0));
   const BenchCase& c = bench_case(index);
-  const PlateCollisionModel model(triangulate_plate(c.shape, c.width));
+  const int resolution = static_cast<int>(state.range(2));
+  const PlateCollisionModel model(plate_mesh(c.shape, c.width, resolution));
   const std::vector<Pose> set = comparable(c, model, state.range(1) != 0);
   std::size_t i = 0;
   for (auto _ : state) {
-    const auto plate = fcl_model(triangulate_plate(c.shapes[i % c.shapes.size()], c.width));
+    const auto plate = fcl_model(plate_mesh(c.shapes[i % c.shapes.size()], c.width, resolution));
     benchmark::DoNotOptimize(fcl_collide(*backends(index).fcl, *plate, set[i++ % set.size()]));
   }
   state.SetLabel(c.name);
@@ -174,9 +175,11 @@ void BM_FclDistance(benchmark::State& state) {
   label(state, c, mismatches);
 }
 
-BENCHMARK(BM_CgalAabbSameShape)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FclSameShape)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FclNewShape)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CgalAabbSameShape)
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FclSameShape)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FclNewShape)->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FclDistance)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -43,7 +43,8 @@ const std::vector<Pose>& poses(const BenchCase& c, bool colliding) {
 void BM_InCollisionSameShape(benchmark::State& state) {
   const BenchCase& c = bench_case(static_cast<int>(state.range(0)));
   const std::vector<Pose>& set = poses(c, state.range(1) != 0);
-  const PlateCollisionModel model(triangulate_plate(c.shape, c.width));
+  const int resolution = static_cast<int>(state.range(2));
+  const PlateCollisionModel model(plate_mesh(c.shape, c.width, resolution));
   std::size_t i = 0, hits = 0;
   for (auto _ : state) hits += c.world.in_collision(model, set[i++ % set.size()]);
   label(state, c, model.mesh());
@@ -51,13 +52,14 @@ void BM_InCollisionSameShape(benchmark::State& state) {
 }
 
 // (shape, pose) pairs of one verdict, shapes cycled through the pose pool.
-std::vector<std::pair<int, Pose>> shape_pose_pairs(const BenchCase& c, bool colliding) {
+std::vector<std::pair<int, Pose>> shape_pose_pairs(const BenchCase& c, bool colliding,
+                                                   int resolution) {
   std::vector<std::pair<int, Pose>> pairs;
   int shape = 0;
   for (const std::vector<Pose>* pool : {&c.free_poses, &c.colliding_poses})
     for (const Pose& pose : *pool) {
       const int s = shape++ % static_cast<int>(c.shapes.size());
-      if (c.world.in_collision(triangulate_plate(c.shapes[s], c.width), pose) == colliding)
+      if (c.world.in_collision(plate_mesh(c.shapes[s], c.width, resolution), pose) == colliding)
         pairs.push_back({s, pose});
     }
   return pairs;
@@ -66,14 +68,15 @@ std::vector<std::pair<int, Pose>> shape_pose_pairs(const BenchCase& c, bool coll
 // New shape: meshing + model + query, every call a different shape.
 void BM_InCollisionNewShape(benchmark::State& state) {
   const BenchCase& c = bench_case(static_cast<int>(state.range(0)));
-  const auto pairs = shape_pose_pairs(c, state.range(1) != 0);
+  const int resolution = static_cast<int>(state.range(2));
+  const auto pairs = shape_pose_pairs(c, state.range(1) != 0, resolution);
   std::size_t i = 0, hits = 0;
   for (auto _ : state) {
     const auto& [s, pose] = pairs[i++ % pairs.size()];
-    hits +=
-        c.world.in_collision(PlateCollisionModel(triangulate_plate(c.shapes[s], c.width)), pose);
+    hits += c.world.in_collision(PlateCollisionModel(plate_mesh(c.shapes[s], c.width, resolution)),
+                                 pose);
   }
-  label(state, c, triangulate_plate(c.shape, c.width));
+  label(state, c, plate_mesh(c.shape, c.width, resolution));
   state.counters["colliding_fraction"] = static_cast<double>(hits) / state.iterations();
 }
 
@@ -133,11 +136,16 @@ void BM_BuildWorld(benchmark::State& state) {  // trees + Embree scene
   state.SetLabel(c.name);
 }
 
-// Args: case (0 pipes, 1 tubes50k), then verdict (0 free, 1 colliding) where it applies.
+// Args: case (0 pipes, 1 tubes50k), then verdict (0 free, 1 colliding) and plate resolution
+// (0 default, 1 ~550 triangles; see plate_mesh) where they apply.
 BENCHMARK(BM_PlateMeshing)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlateModel)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_InCollisionSameShape)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_InCollisionNewShape)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InCollisionSameShape)
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InCollisionNewShape)
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Clearance)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CloserThan5mm)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RayClearance)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
