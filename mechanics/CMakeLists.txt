@@ -4,6 +4,7 @@ fprm_add_module(mechanics
     default_start.cpp
     default_start.hpp
     elastic_energy.cpp
+    elastic_limits.cpp
     equilibrium.cpp
     hessian_modification.cpp
     hessian_modification.hpp
@@ -22,6 +23,7 @@ fprm_add_module(mechanics
     sparse_newton.cpp
   HEADERS
     elastic_energy.hpp
+    elastic_limits.hpp
     equilibrium.hpp
     grasp.hpp
     material.hpp

@@ -1,0 +1,82 @@
+#include "mechanics/elastic_limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+namespace fprm {
+
+namespace {
+
+// Point at u of the Bézier curve with control points `points` (2 x (k+1)), by de Casteljau
+// (numerically stable at any degree); `scratch` holds k+1 columns.
+Eigen::Vector2d de_casteljau(const Eigen::Matrix2Xd& points, double u, Eigen::Matrix2Xd& scratch) {
+  scratch = points;
+  for (Eigen::Index level = points.cols() - 1; level > 0; --level)
+    for (Eigen::Index i = 0; i < level; ++i)
+      scratch.col(i) = (1.0 - u) * scratch.col(i) + u * scratch.col(i + 1);
+  return scratch.col(0);
+}
+
+// Control points of the derivative curve: k (P_{i+1} - P_i).
+Eigen::Matrix2Xd hodograph(const Eigen::Matrix2Xd& points) {
+  const Eigen::Index k = points.cols() - 1;
+  return static_cast<double>(k) * (points.rightCols(k) - points.leftCols(k));
+}
+
+std::string format(const char* pattern, double a, double b) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof buffer, pattern, a, b);
+  return buffer;
+}
+
+}  // namespace
+
+ElasticCheck check_elastic_limits(const Plate& plate, const Grasp& grasp,
+                                  const ControlPoints& points, int samples) {
+  if (samples < 2) throw std::invalid_argument("check_elastic_limits: need at least 2 samples");
+  if (points.cols() < 3) throw std::invalid_argument("check_elastic_limits: need >= 3 points");
+  ElasticCheck check;
+  check.strain_limit = plate.material.yield_strain;
+  check.curvature_limit = plate.curvature_limit();
+  check.reachable = grasp_reachable(plate, grasp);
+
+  const Eigen::Matrix2Xd tangent = hodograph(points);
+  const Eigen::Matrix2Xd second = hodograph(tangent);
+  Eigen::Matrix2Xd scratch;
+  const double length = plate.length;
+  for (int j = 0; j < samples; ++j) {
+    const double u = static_cast<double>(j) / (samples - 1);
+    const Eigen::Vector2d t = de_casteljau(tangent, u, scratch);
+    const Eigen::Vector2d d = de_casteljau(second, u, scratch);
+    const double speed = t.norm();
+    check.max_strain = std::max(check.max_strain, std::abs(speed - length) / length);
+    const double cross = t.x() * d.y() - t.y() * d.x();
+    check.max_curvature = std::max(check.max_curvature, std::abs(cross) / (speed * speed * speed));
+  }
+
+  std::vector<std::string> reasons;
+  if (!check.reachable)
+    reasons.push_back(
+        format("the grasped edges are %.4g m apart, more than the plate length %.4g m",
+               std::hypot(grasp.x1, grasp.x3), length));
+  if (!(check.max_strain <= check.strain_limit))
+    reasons.push_back(
+        format("strain %.3g exceeds the yield strain %.3g", check.max_strain, check.strain_limit));
+  if (!(check.max_curvature <= check.curvature_limit))
+    reasons.push_back(format("curvature %.3g 1/m exceeds the limit %.3g 1/m", check.max_curvature,
+                             check.curvature_limit));
+  check.admissible = reasons.empty();
+  for (const std::string& reason : reasons)
+    check.reason += (check.reason.empty() ? "" : "; ") + reason;
+  return check;
+}
+
+bool locking_suspected(const Plate& plate, const Equilibrium& equilibrium) {
+  return grasp_reachable(plate, equilibrium.grasp) &&
+         stretching_share(equilibrium.energy) > kLockingStretchingShare;
+}
+
+}  // namespace fprm

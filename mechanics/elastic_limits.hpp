@@ -1,0 +1,51 @@
+#pragma once
+/// Elasticity limits of a deformation (paper section 3.1) and the membrane-locking indicator.
+
+#include <string>
+
+#include "geometry/bezier_curve.hpp"
+#include "mechanics/equilibrium.hpp"
+#include "mechanics/grasp.hpp"
+#include "mechanics/plate.hpp"
+
+namespace fprm {
+
+/// Result of check_elastic_limits. Strains are dimensionless, curvatures in 1/m.
+struct ElasticCheck {
+  double max_strain = 0.0;       ///< max over u of |eps(u)| (eq. 1), the midline strain
+  double max_curvature = 0.0;    ///< max over u of chi(u) (eq. 2)
+  double strain_limit = 0.0;     ///< epsilon_max of the material (plane strain limit)
+  double curvature_limit = 0.0;  ///< 2 epsilon_max / h (curvature limit)
+  bool reachable = false;        ///< grasp_reachable(): the chord is at most L
+  /// reachable && max_strain <= strain_limit && max_curvature <= curvature_limit.
+  bool admissible = false;
+  /// Empty when admissible; else each violated limit in plain words, joined by "; ", e.g.
+  /// "curvature 31.2 1/m exceeds the limit 24 1/m".
+  std::string reason;
+};
+
+/// Default number of samples along u for check_elastic_limits: 257 (u = j/256). Curvature and
+/// strain of a degree-n Bézier curve vary on a scale ~1/n in u, so this is several samples per
+/// feature up to the paper's 50 control points.
+inline constexpr int kElasticLimitSamples = 257;
+
+/// Checks the deformation `points` (2 x (n+1)) of `plate` under `grasp` against the elastic
+/// limits, evaluating eps and chi at `samples` >= 2 uniform parameters (ends included) by
+/// de Casteljau on the hodographs. Thread-safe; no precomputation needed.
+ElasticCheck check_elastic_limits(const Plate& plate, const Grasp& grasp,
+                                  const ControlPoints& points, int samples = kElasticLimitSamples);
+
+/// Stretching share above which locking_suspected() fires. Measured on the spring-steel belt
+/// (L = 0.5 m, W = 0.06 m, h = 0.5 mm) at the grasps (0.4, 0.05, 0.5), (0.45, 0, 0),
+/// (0.15, 0.16, pi): 8 control points 0.33–0.94, 10 points 0.011–0.022 (both locked: energy
+/// 9–330 % above the converged value), 16 points 2.5e-6–4.6e-5, 24 points 8e-7–9e-6 (converged
+/// to 1e-4). 1e-3 lies between, a factor > 10 from both groups.
+inline constexpr double kLockingStretchingShare = 1e-3;
+
+/// True if the Bézier model is probably too coarse for this plate (membrane locking): the grasp
+/// is reachable (so an almost inextensible shape exists) yet the equilibrium stores more than
+/// kLockingStretchingShare of its energy in stretching. Its strain and curvature checks are then
+/// not trustworthy; more control points are needed.
+bool locking_suspected(const Plate& plate, const Equilibrium& equilibrium);
+
+}  // namespace fprm

@@ -1,0 +1,94 @@
+#include "mechanics/elastic_limits.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace fprm {
+namespace {
+
+Plate belt(int control_points) {
+  return Plate{0.5, 0.06, 0.0005, *material_preset("spring_steel"), control_points};
+}
+
+Grasp arc_grasp(double length, double k) {
+  return {std::sin(k * length) / k, (1.0 - std::cos(k * length)) / k, k * length};
+}
+
+TEST(ElasticLimits, TightArcBeyondTheCurvatureLimitIsRejectedNamingCurvature) {
+  // A half-turn arc at 1.3x the limit 2 eps_max / h = 24 1/m, on a plate short enough
+  // (L = 0.1 m, kL = 3.1) that 16 control points trace it to 1e-6.
+  Plate short_plate = belt(16);
+  short_plate.length = 0.1;
+  const double limit = short_plate.curvature_limit();
+  const double k = 1.3 * limit;
+  const EquilibriumSolver short_solver(short_plate);
+  const Grasp grasp = arc_grasp(short_plate.length, k);
+  const Equilibrium e = short_solver.solve(grasp);
+  ASSERT_TRUE(e.converged && e.stable);
+  const ElasticCheck check = check_elastic_limits(short_plate, grasp, e.control_points);
+  EXPECT_TRUE(check.reachable);
+  EXPECT_FALSE(check.admissible);
+  EXPECT_NEAR(check.max_curvature, k, 1e-3 * k);
+  EXPECT_NEAR(check.curvature_limit, 24.0, 1e-12);
+  EXPECT_NE(check.reason.find("curvature"), std::string::npos) << check.reason;
+  EXPECT_EQ(check.reason.find("strain"), std::string::npos) << check.reason;
+}
+
+TEST(ElasticLimits, UnreachableGraspStillSolvesButIsRejected) {
+  const Plate plate = belt(10);
+  const EquilibriumSolver solver(plate);
+  const Grasp grasp{0.52, 0.0, 0.0};  // 4 % beyond the length: forced stretching
+  const Equilibrium e = solver.solve(grasp);
+  EXPECT_TRUE(e.converged);
+  const ElasticCheck check = check_elastic_limits(plate, grasp, e.control_points);
+  EXPECT_FALSE(check.reachable);
+  EXPECT_FALSE(check.admissible);
+  EXPECT_NE(check.reason.find("apart"), std::string::npos) << check.reason;
+  EXPECT_NE(check.reason.find("strain"), std::string::npos) << check.reason;
+  // The curve is at least as long as its chord, 1.04 L, so the largest strain is >= 0.04.
+  EXPECT_GE(check.max_strain, 0.04);
+  EXPECT_LT(check.max_strain, 0.06);
+  EXPECT_FALSE(locking_suspected(plate, e));  // stretching is physical here, not locking
+}
+
+TEST(ElasticLimits, MildGraspIsAdmissibleWithTheArcCurvature) {
+  const Plate plate = belt(16);
+  const EquilibriumSolver solver(plate);
+  const double k = 2.0;  // 1/m, well below the 24 1/m limit
+  const Grasp grasp = arc_grasp(plate.length, k);
+  const Equilibrium e = solver.solve(grasp);
+  const ElasticCheck check = check_elastic_limits(plate, grasp, e.control_points);
+  EXPECT_TRUE(check.admissible) << check.reason;
+  EXPECT_TRUE(check.reason.empty());
+  EXPECT_NEAR(check.max_curvature, k, 1e-4 * k);
+  EXPECT_LT(check.max_strain, 1e-5);
+}
+
+TEST(ElasticLimits, StraightPlateHasNoStrainNoCurvature) {
+  const Plate plate = belt(8);
+  ControlPoints p(2, 8);
+  for (int i = 0; i < 8; ++i) p.col(i) << i * plate.length / 7, 0.0;
+  const ElasticCheck check = check_elastic_limits(plate, Grasp{plate.length, 0.0, 0.0}, p);
+  EXPECT_TRUE(check.admissible);
+  EXPECT_LT(check.max_strain, 1e-15);
+  EXPECT_EQ(check.max_curvature, 0.0);
+}
+
+TEST(Locking, IndicatorSeparatesLockedFromConvergedCounts) {
+  for (const Grasp& grasp :
+       {Grasp{0.4, 0.05, 0.5}, Grasp{0.45, 0.0, 0.0}, Grasp{0.15, 0.16, std::numbers::pi}}) {
+    for (const int count : {8, 10}) {
+      const Plate plate = belt(count);
+      EXPECT_TRUE(locking_suspected(plate, EquilibriumSolver(plate).solve(grasp))) << count;
+    }
+    for (const int count : {16, 24}) {
+      const Plate plate = belt(count);
+      EXPECT_FALSE(locking_suspected(plate, EquilibriumSolver(plate).solve(grasp))) << count;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fprm
