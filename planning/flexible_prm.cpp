@@ -213,23 +213,28 @@ LocalPath FlexiblePrm::local_path(std::size_t from, std::size_t to) const {
 }
 
 void FlexiblePrm::connect(const std::vector<std::size_t>& nodes) {
-  // Candidate pairs in a fixed order, filtered against the components as they stand before this
-  // batch, so the set of pairs does not depend on evaluation order.
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  // Each node tries its K nearest, nearest first, in waves of a fixed size evaluated in parallel
+  // and merged in order; before each wave, candidates already in the node's component are
+  // dropped (they would only add a cycle). Fixed waves keep the result independent of threads.
+  const std::size_t wave_size = planner_tuning::kConnectionWave;
   for (const std::size_t v : nodes) {
-    for (const std::size_t u :
-         roadmap_.nearest(roadmap_.node(v).configuration, options_.neighbors, v)) {
-      if (roadmap_.same_component(u, v)) continue;
-      if (roadmap_.mark_tried(u, v)) pairs.emplace_back(v, u);
+    const std::vector<std::size_t> candidates =
+        roadmap_.nearest(roadmap_.node(v).configuration, options_.neighbors, v);
+    std::size_t next = 0;
+    while (next < candidates.size()) {
+      std::vector<std::size_t> wave;
+      for (; next < candidates.size() && wave.size() < wave_size; ++next) {
+        const std::size_t u = candidates[next];
+        if (!roadmap_.same_component(u, v) && roadmap_.mark_tried(u, v)) wave.push_back(u);
+      }
+      std::vector<char> success(wave.size(), 0);
+      tbb::parallel_for(std::size_t{0}, wave.size(),
+                        [&](std::size_t i) { success[i] = local_path(v, wave[i]).success(); });
+      for (std::size_t i = 0; i < wave.size(); ++i) {
+        roadmap_.record_attempt(v, wave[i], success[i]);
+        if (success[i]) roadmap_.add_edge(v, wave[i]);
+      }
     }
-  }
-  std::vector<char> success(pairs.size(), 0);
-  tbb::parallel_for(std::size_t{0}, pairs.size(), [&](std::size_t i) {
-    success[i] = local_path(pairs[i].first, pairs[i].second).success();
-  });
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    roadmap_.record_attempt(pairs[i].first, pairs[i].second, success[i]);
-    if (success[i]) roadmap_.add_edge(pairs[i].first, pairs[i].second);
   }
 }
 

@@ -26,6 +26,10 @@ inline constexpr double kMinGraspStepFraction = 1.0 / 64.0;
 /// Nearest-neighbour candidates fetched in the R^15 embedding per neighbour wanted before
 /// reranking by the true metric (the embedding distorts distances by at most pi/2).
 inline constexpr std::size_t kNeighborOversampling = 2;
+/// Local plans evaluated in parallel per node before its candidates are re-filtered by
+/// component: two per core on the 2-core target machine. Fixed (not the thread count) so that
+/// results do not depend on the number of threads.
+inline constexpr std::size_t kConnectionWave = 4;
 /// Random-walk step (enhancement), as a fraction of the resolution: half, so that a step passes
 /// the displacement check unless the shape jumps.
 inline constexpr double kWalkStepFraction = 0.5;
