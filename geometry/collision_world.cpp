@@ -16,10 +16,10 @@ namespace fprm {
 
 namespace {
 
-// Tuning constants of the trees (measured with bench/geometry on the pipes-like assembly).
-// Obstacle leaves hold up to 4 triangles, the usual BVH trade-off between box tests and exact
-// triangle tests; plate leaves hold 2 (one grid quad), since the plate tree is refitted per pose
-// and tighter plate boxes prune more of the large obstacle tree.
+// Tuning constants of the trees. Obstacle leaves hold up to 4 triangles, the usual BVH
+// trade-off between box tests and exact triangle tests (as in Embree's and FCL's builders);
+// plate leaves hold 2 (one grid quad of triangulate_plate), whose exact moved box is cheap and
+// tight, so the plate side prunes the large obstacle tree early.
 constexpr int kObstacleLeafSize = 4;
 constexpr int kPlateLeafSize = 2;
 // Ray parity for the inside-a-solid test: a crossing within this barycentric margin of a

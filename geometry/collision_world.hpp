@@ -42,13 +42,14 @@ struct CollisionCounters {
 
 /// Answers whether a plate in a pose touches the obstacles and how far it stays from them.
 /// The exact queries use fprm's own box trees (a static tree over the obstacles and the plate's
-/// refitted tree, traversed together) with exact triangle tests at the leaves: the fastest of the
-/// backends measured in bench/geometry (CGAL AABB tree per plate triangle and FCL are slower;
-/// see that benchmark). ray_clearance uses an Embree scene. "Exact" means exact geometry with
-/// double rounding: verdicts differ from exact arithmetic only for contacts within ~1e-15 m.
+/// tree moved with the pose, traversed together) with exact triangle tests at the leaves; see
+/// bench/geometry for the comparison with the CGAL AABB tree and FCL that chose them.
+/// ray_clearance uses an Embree scene. "Exact" means exact geometry in double precision:
+/// rounding can flip a verdict only for contacts within a few ulps of the coordinates.
 /// A plate mesh is assumed connected (triangulate_plate's are): when no face crosses an
 /// obstacle, one vertex decides whether the whole plate is inside a closed obstacle.
-/// All queries are const and thread-safe (no shared scratch) and count their calls atomically.
+/// All queries are const and thread-safe (their scratch is per thread) and count their calls
+/// atomically.
 class CollisionWorld {
  public:
   /// Copies what it needs from `assembly` (it may be destroyed afterwards) and builds the

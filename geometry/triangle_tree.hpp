@@ -1,7 +1,7 @@
 #pragma once
 /// A bounding-volume hierarchy of axis-aligned boxes over triangles: the broad phase of
-/// CollisionWorld (a static tree over the obstacles, and a per-shape tree over the plate whose
-/// boxes are refitted for every pose) and of the assembly's self-intersection check.
+/// CollisionWorld (a static tree over the obstacles, and a per-shape tree over the plate in its
+/// own frame, moved with each pose) and of the assembly's self-intersection check.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,9 +1,10 @@
 # Geometry hot paths: plate meshing, collision, clearance, rays, assembly load and tree build,
-# and the exact collision backends side by side (fprm's trees, CGAL AABB tree, FCL).
+# and the exact collision backends side by side (fprm's trees, CGAL AABB tree, FCL, Embree).
 fprm_add_benchmark(fprm_geometry_bench
   SOURCES
     bench_cases.cpp
     collision_backends_bench.cpp
+    embree_collide_bench.cpp
     geometry_bench.cpp
-  LIBS fprm::geometry CGAL::CGAL fcl)
+  LIBS fprm::geometry CGAL::CGAL fcl embree)
 target_include_directories(fprm_geometry_bench PRIVATE ${PROJECT_SOURCE_DIR})

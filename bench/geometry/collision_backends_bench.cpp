@@ -3,7 +3,9 @@
 //   - CGAL AABB tree (Epick) over the obstacles, queried with each transformed plate triangle;
 //   - FCL BVHModel<OBBRSS> for obstacles and plate: same shape (plate model built once) and new
 //     shape (plate model rebuilt per query), plus FCL's exact distance.
-// Each benchmark counts its disagreements with CollisionWorld ("mismatches", must be 0).
+// Each benchmark counts its disagreements with CollisionWorld's verdict ("mismatches", 0
+// expected: the 0.5 m plate never fits inside a tube or bracket, so the inside-a-solid test that
+// only CollisionWorld has never decides these poses).
 
 #include <benchmark/benchmark.h>
 
@@ -104,26 +106,17 @@ void label(benchmark::State& state, const BenchCase& c, std::size_t mismatches) 
   state.counters["mismatches"] = static_cast<double>(mismatches);
 }
 
-// The pose set without inside-a-solid verdicts (neither CGAL's nor FCL's triangle queries see
-// those; CollisionWorld does), so that verdicts are comparable.
-std::vector<Pose> comparable(const BenchCase& c, const PlateCollisionModel& model, bool colliding) {
-  std::vector<Pose> out;
-  const Backends& b = backends(c.name == "pipes" ? 0 : 1);
-  for (const Pose& pose : colliding ? c.colliding_poses : c.free_poses)
-    if (b.cgal.in_collision(model.mesh(), pose) == colliding) out.push_back(pose);
-  return out;
-}
-
 void BM_CgalAabbSameShape(benchmark::State& state) {
   const int index = static_cast<int>(state.range(0));
   const BenchCase& c = bench_case(index);
+  const Backends& b = backends(index);  // built before timing
   const PlateCollisionModel model(plate_mesh(c.shape, c.width, static_cast<int>(state.range(2))));
   const bool colliding = state.range(1) != 0;
-  const std::vector<Pose> set = comparable(c, model, colliding);
+  const std::vector<Pose>& set = colliding ? c.colliding_poses : c.free_poses;
   std::size_t i = 0, mismatches = 0;
   for (auto _ : state) {
     const Pose& pose = set[i++ % set.size()];
-    mismatches += backends(index).cgal.in_collision(model.mesh(), pose) != colliding;
+    mismatches += b.cgal.in_collision(model.mesh(), pose) != colliding;
   }
   label(state, c, mismatches);
 }
@@ -131,13 +124,14 @@ void BM_CgalAabbSameShape(benchmark::State& state) {
 void BM_FclSameShape(benchmark::State& state) {
   const int index = static_cast<int>(state.range(0));
   const BenchCase& c = bench_case(index);
+  const Backends& b = backends(index);  // built before timing
   const PlateCollisionModel model(plate_mesh(c.shape, c.width, static_cast<int>(state.range(2))));
   const auto plate = fcl_model(model.mesh());
   const bool colliding = state.range(1) != 0;
-  const std::vector<Pose> set = comparable(c, model, colliding);
+  const std::vector<Pose>& set = colliding ? c.colliding_poses : c.free_poses;
   std::size_t i = 0, mismatches = 0;
   for (auto _ : state)
-    mismatches += fcl_collide(*backends(index).fcl, *plate, set[i++ % set.size()]) != colliding;
+    mismatches += fcl_collide(*b.fcl, *plate, set[i++ % set.size()]) != colliding;
   label(state, c, mismatches);
 }
 
@@ -145,13 +139,14 @@ void BM_FclSameShape(benchmark::State& state) {
 void BM_FclNewShape(benchmark::State& state) {
   const int index = static_cast<int>(state.range(0));
   const BenchCase& c = bench_case(index);
+  const Backends& b = backends(index);  // built before timing
   const int resolution = static_cast<int>(state.range(2));
   const PlateCollisionModel model(plate_mesh(c.shape, c.width, resolution));
-  const std::vector<Pose> set = comparable(c, model, state.range(1) != 0);
+  const std::vector<Pose>& set = state.range(1) != 0 ? c.colliding_poses : c.free_poses;
   std::size_t i = 0;
   for (auto _ : state) {
     const auto plate = fcl_model(plate_mesh(c.shapes[i % c.shapes.size()], c.width, resolution));
-    benchmark::DoNotOptimize(fcl_collide(*backends(index).fcl, *plate, set[i++ % set.size()]));
+    benchmark::DoNotOptimize(fcl_collide(*b.fcl, *plate, set[i++ % set.size()]));
   }
   state.SetLabel(c.name);
 }
@@ -159,6 +154,7 @@ void BM_FclNewShape(benchmark::State& state) {
 void BM_FclDistance(benchmark::State& state) {
   const int index = static_cast<int>(state.range(0));
   const BenchCase& c = bench_case(index);
+  const Backends& b = backends(index);  // built before timing
   const PlateCollisionModel model(triangulate_plate(c.shape, c.width));
   const auto plate = fcl_model(model.mesh());
   std::size_t i = 0, mismatches = 0;
@@ -166,8 +162,8 @@ void BM_FclDistance(benchmark::State& state) {
     const Pose& pose = c.free_poses[i++ % c.free_poses.size()];
     fcl::DistanceRequestd request;
     fcl::DistanceResultd result;
-    fcl::distance(plate.get(), fcl_transform(pose), backends(index).fcl.get(),
-                  fcl::Transform3d::Identity(), request, result);
+    fcl::distance(plate.get(), fcl_transform(pose), b.fcl.get(), fcl::Transform3d::Identity(),
+                  request, result);
     state.PauseTiming();
     mismatches += std::abs(result.min_distance - c.world.clearance(model, pose)) > 1e-9;
     state.ResumeTiming();
