@@ -1,9 +1,11 @@
 fprm_add_module(planning
   SOURCES
     box_world_validator.cpp
+    collision_validator.cpp
     configuration.cpp
     configuration_metric.cpp
     configuration_validator.cpp
+    equilibrium_shape_solver.cpp
     flexible_prm.cpp
     local_planner.cpp
     nearest_neighbors.cpp
@@ -14,9 +16,11 @@ fprm_add_module(planning
     termination_condition.cpp
   HEADERS
     box_world_validator.hpp
+    collision_validator.hpp
     configuration.hpp
     configuration_metric.hpp
     configuration_validator.hpp
+    equilibrium_shape_solver.hpp
     flexible_prm.hpp
     local_planner.hpp
     nearest_neighbors.hpp

@@ -93,6 +93,13 @@ void FlexiblePrm::set_query(const Configuration& start, const Configuration& goa
     g.shape = s.shape;
     query.goal_infeasible = !validator_.is_valid(g);
   }
+  for (const Grasp& q : {s.grasp, g.grasp}) {
+    GraspBounds& b = options_.grasp_bounds;
+    b.min =
+        Grasp{std::min(b.min.x1, q.x1), std::min(b.min.x3, q.x3), std::min(b.min.theta, q.theta)};
+    b.max =
+        Grasp{std::max(b.max.x1, q.x1), std::max(b.max.x3, q.x3), std::max(b.max.theta, q.theta)};
+  }
   query.start = roadmap_.add_node(s);
   if (query.goal_infeasible) {
     query_ = query;

@@ -33,11 +33,12 @@ inline constexpr std::size_t kConnectionWave = 4;
 /// Random-walk step (enhancement), as a fraction of the resolution: half, so that a step passes
 /// the displacement check unless the shape jumps.
 inline constexpr double kWalkStepFraction = 0.5;
-/// Default grasp bounds as fractions of L (for x1, x3) and radians (theta): x1 in [0.2 L, L]
-/// covers flat to strongly bowed plates; |x3| <= 0.5 L and |theta| <= pi/2 cover the reachable
-/// grasps of section 2.1 except those turning the second edge backwards.
-inline constexpr double kGraspX1Min = 0.2, kGraspX1Max = 1.0, kGraspX3Abs = 0.5;
-inline constexpr double kGraspThetaAbs = 1.5707963267948966;
+/// Default grasp bounds, x1 in [-L/2, L], |x3| <= L (fractions of L), |theta| <= pi: every
+/// grasp an inextensible plate can reach (chord <= L) whose second edge is not more than L/2
+/// behind the first, at any tangent angle — U-turns (x1 = 0, x3 = 2L/pi, theta = pi) included.
+/// Unreachable samples are rejected by the solver's admissibility check.
+inline constexpr double kGraspX1Min = -0.5, kGraspX1Max = 1.0, kGraspX3Abs = 1.0;
+inline constexpr double kGraspThetaAbs = 3.141592653589793;
 }  // namespace planner_tuning
 
 /// Box of grasp parameters (x1, x3 in metres, theta in radians) sampled by the planner.
@@ -70,6 +71,7 @@ struct PlannerOptions {
   double resolution = 0.0;              ///< m; 0: L/100
   double shape_match_tolerance = 0.0;   ///< m; 0: 1e-3 L
   /// Sampled grasps; an empty box (min == max everywhere) means default_grasp_bounds(plate).
+  /// set_query() widens the box to contain the start's and goal's grasps.
   GraspBounds grasp_bounds;
   /// The translation of the plate frame is sampled in this box. Required (non-empty).
   Eigen::AlignedBox3d workspace;

@@ -1,7 +1,9 @@
 fprm_add_test_suite(fprm_planning_tests
   SOURCES
+    collision_validator_test.cpp
     configuration_metric_test.cpp
     configuration_test.cpp
+    equilibrium_shape_solver_test.cpp
     flexible_prm_test.cpp
     local_planner_test.cpp
     nearest_neighbors_test.cpp

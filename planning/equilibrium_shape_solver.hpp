@@ -1,0 +1,27 @@
+#pragma once
+/// ShapeSolver backed by the mechanics module: EquilibriumSolver (section 2.5) plus the elastic
+/// limits check (section 3.1).
+
+#include "mechanics/equilibrium.hpp"
+#include "planning/shape_solver.hpp"
+
+namespace fprm {
+
+/// Admissible = the solve converged, the Hessian is positive definite (a stable minimum, so the
+/// plate can rest there quasi-statically), and check_elastic_limits() accepts the shape.
+/// Thread-safe (EquilibriumSolver's const methods are).
+class EquilibriumShapeSolver final : public ShapeSolver {
+ public:
+  /// Throws InputError for an invalid plate (see EquilibriumSolver).
+  explicit EquilibriumShapeSolver(const Plate& plate, SolveOptions options = {});
+
+  const EquilibriumSolver& solver() const { return solver_; }
+
+ protected:
+  ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const override;
+
+ private:
+  EquilibriumSolver solver_;
+};
+
+}  // namespace fprm
