@@ -17,6 +17,7 @@ fprm_add_module(mechanics
     material.cpp
     plate.cpp
     control_point_choice.cpp
+    convergence_study.cpp
     reference_comparison.cpp
     reference_energy.cpp
     reference_model.cpp
@@ -29,6 +30,7 @@ fprm_add_module(mechanics
     material.hpp
     plate.hpp
     control_point_choice.hpp
+    convergence_study.hpp
     reference_comparison.hpp
     reference_energy.hpp
     reference_model.hpp

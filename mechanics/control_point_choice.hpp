@@ -12,7 +12,7 @@ namespace fprm {
 /// grows only with log(L/h). The table is the measurement of docs/mechanics.md (bench/convergence,
 /// thickness sweep): the smallest count whose energy error against the reference model is below
 /// 0.1 % on every study grasp — ten times inside the 1 % the tests demand:
-///   L/h <= 750: 14,  <= 30 000: 16,  <= 75 000: 18,  above: 24 (measured up to L/h = 1e5).
+///   L/h <= 750: 14,  <= 30 000: 16,  above: 18 (measured from L/h = 25 to 2e5).
 /// Paper-model files that ask for 8 or 10 points get them; this is only the default.
 /// Precondition: length and thickness positive.
 int default_control_points(const Plate& plate);

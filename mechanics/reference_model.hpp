@@ -20,7 +20,9 @@ struct ReferenceOptions {
   /// Stop when the Newton decrement (the energy a full Newton step would still gain) is below
   /// this fraction of B/L, the energy scale of a plate bent to curvature ~1/L.
   double decrement_tolerance = 1e-13;
-  int max_iterations = 200;
+  /// Newton iterations: 1-20 for L/h <= 1e4, but a very slender plate follows its inextensible
+  /// manifold in short steps (measured: ~150 at L/h = 5e4, ~400 at 2e5).
+  int max_iterations = 1000;
 };
 
 struct ReferenceSolution {

@@ -1,5 +1,7 @@
 fprm_add_test_suite(fprm_mechanics_tests
   SOURCES
+    control_point_choice_test.cpp
+    convergence_test.cpp
     elastic_energy_test.cpp
     elastic_limits_test.cpp
     equilibrium_test.cpp

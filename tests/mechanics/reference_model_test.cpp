@@ -124,7 +124,8 @@ TEST(ReferenceModel, ClampedClampedBucklingForceTendsToEuler) {
     const ReferenceSolution shorter = solve_reference(plate, Grasp{l * (1 - delta) - h, 0.0, 0.0},
                                                       {.segments = segments}, &s.nodes);
     const double force = -(longer.energy.total() - shorter.energy.total()) / (2 * h);
-    EXPECT_NEAR(force / euler, 1 + delta / 2, 2e-3 + delta * delta) << delta;
+    // Measured: 1.000426 at delta = 1e-3, 1.004954 at 1e-2 (and 1.0529 at 0.1: the next term).
+    EXPECT_NEAR(force / euler, 1 + delta / 2, 2e-4 + delta * delta / 2) << delta;
   }
 }
 
