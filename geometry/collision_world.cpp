@@ -35,6 +35,14 @@ const std::array<Eigen::Vector3d, 4> kParityDirections = {
 
 using Triangle = std::array<Eigen::Vector3d, 3>;
 
+// Lower bound on the distance between a triangle lying in the plane (normal n unit, through
+// p) and the triangle (a, b, c): how far (a, b, c) lies entirely on one side of that plane.
+double plane_gap(const Eigen::Vector3d& n, const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                 const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const double sa = n.dot(a - p), sb = n.dot(b - p), sc = n.dot(c - p);
+  return std::max({0.0, std::min({sa, sb, sc}), -std::max({sa, sb, sc})});
+}
+
 struct PairItem {
   int obstacle, plate;
   double lower;  // squared distance lower bound of the pair's boxes
@@ -145,8 +153,9 @@ struct CollisionWorld::Impl {
   std::vector<TreeNode> nodes;
   std::vector<Triangle> triangles;  // tree order
   std::vector<Eigen::AlignedBox3d> boxes;
-  std::vector<int> components;  // tree order
-  std::vector<int> closed;      // ids of closed components
+  std::vector<Eigen::Vector3d> normals;  // unit face normals, tree order
+  std::vector<int> components;           // tree order
+  std::vector<int> closed;               // ids of closed components
   std::vector<Eigen::AlignedBox3d> component_bounds;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
@@ -291,9 +300,15 @@ struct CollisionWorld::Impl {
           const Eigen::Vector3d *a0, *a1, *a2;
           Eigen::AlignedBox3d face_box;
           posed.face(j, a0, a1, a2, face_box);
+          const Eigen::Vector3d plate_normal = (*a1 - *a0).cross(*a2 - *a0).normalized();
           for (int i = on.first; i < on.first + on.count; ++i) {
             if (box_squared_distance(boxes[i], face_box) >= best) continue;
             const Triangle& t = triangles[i];
+            // Cheap lower bounds before the exact distance: the gap between the triangles'
+            // projections on either face normal.
+            const double gap = std::max(plane_gap(normals[i], t[0], *a0, *a1, *a2),
+                                        plane_gap(plate_normal, *a0, t[0], t[1], t[2]));
+            if (gap * gap >= best) continue;
             const double d2 = triangle_squared_distance(*a0, *a1, *a2, t[0], t[1], t[2]);
             if (d2 < best) {
               best = d2;
@@ -328,6 +343,7 @@ CollisionWorld::CollisionWorld(const ObstacleAssembly& assembly) : impl_(std::ma
   impl_->nodes = build_median_tree(boxes, kObstacleLeafSize, order);
   impl_->triangles.resize(count);
   impl_->boxes.resize(count);
+  impl_->normals.resize(count);
   impl_->components.resize(count);
   const auto& component_closed = assembly.component_closed();
   impl_->component_bounds.resize(component_closed.size());
@@ -336,6 +352,8 @@ CollisionWorld::CollisionWorld(const ObstacleAssembly& assembly) : impl_(std::ma
     for (int j = 0; j < 3; ++j)
       impl_->triangles[k][j] = mesh.vertices.row(mesh.faces(f, j)).transpose();
     impl_->boxes[k] = boxes[f];
+    const Triangle& t = impl_->triangles[k];
+    impl_->normals[k] = (t[1] - t[0]).cross(t[2] - t[0]).normalized();
     impl_->components[k] = assembly.face_components()[f];
     impl_->component_bounds[impl_->components[k]].extend(boxes[f]);
   }
