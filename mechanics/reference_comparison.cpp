@@ -9,6 +9,9 @@ namespace {
 
 // Simpson intervals and samples for the dense Bézier evaluation (see the header).
 constexpr int kDenseIntervals = 4000;
+// Energy-error denominator floor, in units of B/L (the energy of curvature ~1/L): 1e-12 of it
+// is far below any bent shape and far above the roundoff of a straight one (~1e-19 J).
+constexpr double kEnergyFloor = 1e-12;
 
 }  // namespace
 
@@ -19,7 +22,10 @@ ReferenceComparison compare_with_reference(const Plate& plate, const ControlPoin
   ReferenceComparison out;
   out.bezier_energy = ElasticEnergy(bezier_plate, kDenseIntervals).parts(bezier);
   const double reference_energy = reference.energy.total();
-  out.energy_error = std::abs(out.bezier_energy.total() - reference_energy) / reference_energy;
+  // A straight, unloaded plate stores only roundoff: the floor keeps the ratio meaningful.
+  const double floor = kEnergyFloor * plate.bending_stiffness() / plate.length;
+  out.energy_error =
+      std::abs(out.bezier_energy.total() - reference_energy) / std::max(reference_energy, floor);
   out.stretching_share = stretching_share(out.bezier_energy);
 
   const BezierCurve curve(bezier);

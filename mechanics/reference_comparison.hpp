@@ -12,10 +12,11 @@ namespace fprm {
 /// Accuracy of a Bézier midline against a reference solution of the same plate and grasp.
 struct ReferenceComparison {
   /// max over the reference nodes of the distance to the Bézier point at the same fraction of arc
-  /// length (each curve measured along its own length), divided by L. Comparing at equal arc
-  /// length also catches material sliding along the curve, which a Hausdorff distance would miss.
+  /// length (each curve measured along its own length), divided by L. It bounds the Hausdorff
+  /// distance from above and compares geometric shapes only: a Bézier curve of the right shape
+  /// but uneven speed has no shape error (its error shows as stretching).
   double shape_error = 0.0;
-  double energy_error = 0.0;         ///< |U_bezier - U_reference| / U_reference
+  double energy_error = 0.0;         ///< |U_bezier - U_reference| / U_reference (in J if U_ref = 0)
   EnergyParts bezier_energy;         ///< J, integrated densely (independent of the solver's rule)
   double stretching_share = 0.0;     ///< of the Bézier energy, in [0, 1]
   double max_strain = 0.0;           ///< max |eps(u)| of the Bézier midline (paper eq. 1)

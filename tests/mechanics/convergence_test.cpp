@@ -53,6 +53,30 @@ const Table& thick() {
   return table;
 }
 
+TEST(ReferenceComparison, StraightPlateMatchesAndUnevenSpeedIsSeenAsStretchNotShape) {
+  const Plate plate = belt(0.0005, 8);
+  const Grasp straight{plate.length, 0.0, 0.0};
+  const ReferenceSolution reference = solve_reference(plate, straight);
+  ASSERT_TRUE(reference.converged);
+  EXPECT_LT(reference.energy.total(), 1e-15);  // roundoff only
+  // Evenly spaced control points: the undeformed plate, identical to the reference.
+  ControlPoints even = ControlPoints::Zero(2, 8);
+  even.row(0) = Eigen::RowVectorXd::LinSpaced(8, 0.0, plate.length);
+  const ReferenceComparison same = compare_with_reference(plate, even, reference);
+  EXPECT_LT(same.shape_error, 1e-12);
+  EXPECT_LT(same.energy_error, 1e-6);  // relative to the 1e-12 B/L floor
+  // Moving the middle points along the line changes the speed, not the shape: compared at equal
+  // arc length the midlines coincide, and all the energy is stretching.
+  ControlPoints uneven = even;
+  uneven(0, 3) += 0.02;
+  uneven(0, 4) += 0.02;
+  const ReferenceComparison slid = compare_with_reference(plate, uneven, reference);
+  EXPECT_LT(slid.shape_error, 1e-9);
+  EXPECT_GT(slid.max_strain, 0.01);
+  EXPECT_DOUBLE_EQ(slid.stretching_share, 1.0);
+  EXPECT_EQ(slid.max_curvature, 0.0);
+}
+
 TEST(Convergence, ThinPlateConvergesFrom16ControlPoints) {
   for (const auto& [name, row] : thin()) {
     EXPECT_LT(row.at(16).energy_error, 1e-3) << name;
