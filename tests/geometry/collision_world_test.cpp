@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -137,6 +138,41 @@ TEST(CollisionWorld, AgreesWithBruteForceOnRandomPoses) {
   // Both verdicts are well represented, so the agreement means something.
   EXPECT_GT(collisions, poses / 5);
   EXPECT_LT(collisions, poses * 4 / 5);
+}
+
+TEST(CollisionWorld, AgreesWithBruteForceOnThePipesAssembly) {
+  // The bundled assembly (meshes/pipes, 16 closed non-convex solids): a 0.5 m plate never fits
+  // inside one, so the brute force needs no inside test here.
+  std::vector<ObstaclePart> parts;
+  for (const auto& entry : std::filesystem::directory_iterator(FPRM_MESHES_DIR "/pipes"))
+    if (entry.path().extension() == ".off") parts.push_back({entry.path().string(), {}});
+  ASSERT_FALSE(parts.empty());
+  const ObstacleAssembly assembly = ObstacleAssembly::load(parts);
+  const CollisionWorld world(assembly);
+  BruteForce brute;
+  brute.all = assembly.mesh();
+  ControlPoints arc(2, 8);
+  for (int i = 0; i < 8; ++i) arc.col(i) << 0.5 * std::sin(i / 7.0), 0.5 * (1 - std::cos(i / 7.0));
+  const TriangleMesh local = triangulate_plate(BezierCurve(arc), 0.06);
+  const PlateCollisionModel model(local);
+  const Eigen::AlignedBox3d region = assembly.bounds();
+  std::mt19937 rng(37);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int collisions = 0;
+  constexpr int kPoses = 40;
+  for (int trial = 0; trial < kPoses; ++trial) {
+    Pose pose = random_pose(rng);
+    for (int k = 0; k < 3; ++k)
+      pose.translation[k] = region.min()[k] + unit(rng) * region.sizes()[k];
+    const TriangleMesh placed = transformed(local, pose);
+    const bool expected = brute.in_collision(placed);
+    ASSERT_EQ(world.in_collision(model, pose), expected) << trial;
+    ASSERT_NEAR(world.clearance(model, pose), std::sqrt(brute.squared_clearance(placed)), 1e-9)
+        << trial;
+    collisions += expected;
+  }
+  EXPECT_GT(collisions, kPoses / 5);
+  EXPECT_LT(collisions, kPoses * 4 / 5);
 }
 
 TEST(CollisionWorld, PlateAboveAPlaneIsAtItsHeight) {
