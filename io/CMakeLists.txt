@@ -1,8 +1,17 @@
 fprm_add_module(io
   SOURCES
     atomic_file.cpp
+    equilibrium_json.cpp
     json_reader.cpp
+    mesh_file.cpp
+    plate_file.cpp
+    scene_file.cpp
   HEADERS
     atomic_file.hpp
+    equilibrium_json.hpp
     json_reader.hpp
-  PUBLIC_DEPS fprm::mechanics nlohmann_json::nlohmann_json)
+    mesh_file.hpp
+    plate_file.hpp
+    scene_file.hpp
+  PUBLIC_DEPS fprm::mechanics nlohmann_json::nlohmann_json
+  PRIVATE_DEPS CGAL::CGAL)

@@ -1,0 +1,11 @@
+#pragma once
+// Exit codes of every fprm command (FORMATS.md, "Commands and exit codes").
+
+namespace fprm::exit_code {
+inline constexpr int ok = 0;
+inline constexpr int internal_error = 1;
+inline constexpr int bad_input = 2;
+inline constexpr int no_path = 3;
+inline constexpr int not_admissible = 4;
+inline constexpr int not_valid = 5;
+}  // namespace fprm::exit_code

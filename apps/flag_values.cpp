@@ -1,0 +1,32 @@
+#include "apps/flag_values.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "geometry/input_error.hpp"
+
+namespace fprm::cli {
+
+namespace {
+
+std::string joined(const std::vector<double>& values) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < values.size(); ++i) out << (i ? " " : "") << values[i];
+  return out.str();
+}
+
+}  // namespace
+
+Eigen::Vector3d vector3_flag(const std::string& flag, const std::vector<double>& values) {
+  if (values.size() != 3) throw InputError("", flag, joined(values), "needs exactly three numbers");
+  for (double value : values)
+    if (!std::isfinite(value)) throw InputError("", flag, joined(values), "must be finite numbers");
+  return Eigen::Vector3d(values[0], values[1], values[2]);
+}
+
+Grasp grasp_flag(const std::vector<double>& values) {
+  const Eigen::Vector3d grasp = vector3_flag("--grasp", values);
+  return Grasp{grasp[0], grasp[1], grasp[2]};
+}
+
+}  // namespace fprm::cli

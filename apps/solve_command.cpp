@@ -1,0 +1,163 @@
+// fprm solve: one equilibrium of the plate under a grasp (paper section 2.5), with its energy,
+// elastic-limit check (section 3.1) and stability.
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "apps/command.hpp"
+#include "apps/exit_codes.hpp"
+#include "apps/flag_values.hpp"
+#include "geometry/input_error.hpp"
+#include "io/equilibrium_json.hpp"
+#include "io/plate_file.hpp"
+#include "mechanics/elastic_limits.hpp"
+#include "mechanics/equilibrium.hpp"
+
+namespace fprm::cli {
+
+namespace {
+
+struct SolveFlags {
+  std::string plate_file;
+  std::vector<double> grasp;
+  int control_points = 0;
+  std::string method = "newton";
+  int samples = 101;
+  bool json = false;
+};
+
+std::string model_warning(const PlateSpec& spec, bool locking) {
+  if (!locking) return "";
+  std::ostringstream out;
+  out << "the " << spec.plate.control_points
+      << "-control-point Bezier model is too coarse for this plate: most of its energy is "
+         "artificial stretching (membrane locking), so the shape, strain and curvature above "
+         "are not trustworthy; use more control points (omit control_points to let fprm choose)";
+  return out.str();
+}
+
+nlohmann::json to_json(const PlateSpec& spec, const Equilibrium& result, const ElasticCheck& check,
+                       const std::string& method, int samples, const std::string& warning) {
+  const BezierCurve curve(result.control_points);
+  nlohmann::json midline = nlohmann::json::array();
+  for (int j = 0; j < samples; ++j) {
+    const Eigen::Vector2d point = curve.evaluate(static_cast<double>(j) / (samples - 1));
+    midline.push_back({point.x(), 0.0, point.y()});
+  }
+  return {
+      {"grasp", grasp_to_json(result.grasp)},
+      {"control_points", control_points_to_json(result.control_points)},
+      {"curve", midline},
+      {"energy", result.energy.total()},
+      {"bending_energy", result.energy.bending},
+      {"stretching_energy", result.energy.stretching},
+      {"stretching_share", stretching_share(result.energy)},
+      {"max_strain", check.max_strain},
+      {"strain_limit", check.strain_limit},
+      {"max_curvature", check.max_curvature},
+      {"curvature_limit", check.curvature_limit},
+      {"reachable", check.reachable},
+      {"admissible", check.admissible},
+      {"reason", check.reason},
+      {"stable", result.stable},
+      {"min_hessian_eigenvalue", result.min_hessian_eigenvalue},
+      {"converged", result.converged},
+      {"iterations", result.iterations},
+      {"gradient_norm", result.gradient_norm},
+      {"model",
+       {{"control_points", spec.plate.control_points},
+        {"control_points_chosen_by", spec.control_points_given ? "input" : "fprm"},
+        {"method", method}}},
+      {"locking_suspected", !warning.empty()},
+      {"warnings", warning.empty() ? nlohmann::json::array() : nlohmann::json::array({warning})}};
+}
+
+void print_summary(std::ostream& out, const PlateSpec& spec, const Equilibrium& result,
+                   const ElasticCheck& check) {
+  const Plate& plate = spec.plate;
+  out << std::setprecision(6);
+  out << "grasp        x1 = " << result.grasp.x1 << " m, x3 = " << result.grasp.x3
+      << " m, theta = " << result.grasp.theta << " rad\n";
+  out << "model        " << plate.control_points << " control points"
+      << (spec.control_points_given ? "" : " (chosen by fprm for this plate)") << "\n";
+  out << "energy       " << result.energy.total() << " J (bending " << result.energy.bending
+      << " J, stretching " << result.energy.stretching << " J, "
+      << 100.0 * stretching_share(result.energy) << " % stretching)\n";
+  out << "strain       max " << check.max_strain << " (limit " << check.strain_limit << ")\n";
+  out << "curvature    max " << check.max_curvature << " 1/m (limit " << check.curvature_limit
+      << " 1/m)\n";
+  out << "solver       " << (result.converged ? "converged" : "NOT converged") << " in "
+      << result.iterations << " iterations; " << (result.stable ? "stable" : "NOT stable")
+      << " (smallest Hessian eigenvalue " << result.min_hessian_eigenvalue << ")\n";
+  out << "verdict      " << (check.admissible ? "admissible" : "NOT admissible: " + check.reason)
+      << "\n";
+  out << "control points [x1, x3] (m):\n";
+  for (Eigen::Index i = 0; i < result.control_points.cols(); ++i)
+    out << "  P" << i << " = [" << result.control_points(0, i) << ", "
+        << result.control_points(1, i) << "]\n";
+}
+
+int run_solve(const SolveFlags& flags) {
+  PlateSpec spec = read_plate_file(flags.plate_file);
+  if (flags.control_points != 0) {
+    if (flags.control_points < 5)
+      throw InputError("", "--control-points", std::to_string(flags.control_points),
+                       "must be at least 5");
+    spec.plate.control_points = flags.control_points;
+    spec.control_points_given = true;
+  }
+  if (flags.samples < 2)
+    throw InputError("", "--samples", std::to_string(flags.samples), "must be at least 2");
+  const Grasp grasp = grasp_flag(flags.grasp);
+
+  SolveOptions options;
+  options.method = flags.method == "cg" ? Minimizer::conjugate_gradient : Minimizer::newton;
+  const EquilibriumSolver solver(spec.plate, options);
+  const Equilibrium result = solver.solve(grasp);
+  const ElasticCheck check = check_elastic_limits(spec.plate, grasp, result.control_points);
+  const std::string warning = model_warning(spec, locking_suspected(spec.plate, result));
+
+  if (flags.json) {
+    std::cout << to_json(spec, result, check, flags.method, flags.samples, warning).dump(2) << "\n";
+  } else {
+    print_summary(std::cout, spec, result, check);
+  }
+  if (!warning.empty()) std::cerr << "fprm: warning: " << warning << "\n";
+  if (!result.converged) {
+    std::cerr << "fprm: the equilibrium solver did not converge for this grasp\n";
+    return exit_code::internal_error;
+  }
+  return check.admissible ? exit_code::ok : exit_code::not_admissible;
+}
+
+}  // namespace
+
+void add_solve_command(CLI::App& app, Action& action) {
+  auto flags = std::make_shared<SolveFlags>();
+  CLI::App* command = app.add_subcommand(
+      "solve",
+      "Compute one equilibrium of the plate under a grasp (exit 0 admissible, 4 outside "
+      "the elastic limits, 2 bad input)");
+  command->add_option("--plate", flags->plate_file, "Plate JSON file, or a scene file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--grasp", flags->grasp, "Second edge: X1 X3 (m) and THETA (rad)")
+      ->required()
+      ->expected(3)
+      ->allow_extra_args(false);
+  command->add_option("--control-points", flags->control_points,
+                      "Number of Bezier control points n+1 (>= 5); overrides the file");
+  command
+      ->add_option("--method", flags->method,
+                   "newton (default: fprm's stable Newton) or cg (the paper's conjugate "
+                   "gradient)")
+      ->check(CLI::IsMember({"newton", "cg"}));
+  command->add_option("--samples", flags->samples, "Midline points in the JSON 'curve' (101)");
+  command->add_flag("--json", flags->json, "Print one JSON object instead of a summary");
+  command->callback([flags, &action] { action = [flags] { return run_solve(*flags); }; });
+}
+
+}  // namespace fprm::cli

@@ -1,0 +1,41 @@
+#include "io/equilibrium_json.hpp"
+
+#include <cmath>
+
+#include "geometry/input_error.hpp"
+
+namespace fprm {
+
+nlohmann::json control_points_to_json(const ControlPoints& points) {
+  nlohmann::json array = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < points.cols(); ++i)
+    array.push_back({points(0, i), 0.0, points(1, i)});
+  return array;
+}
+
+ControlPoints control_points_from_json(const nlohmann::json& value, int count,
+                                       const std::string& source, const std::string& key) {
+  const auto fail = [&](const std::string& reason) {
+    throw InputError(source, key, value.dump(), reason);
+  };
+  if (!value.is_array() || static_cast<int>(value.size()) != count)
+    fail("must be an array of " + std::to_string(count) + " points [x1, 0, x3]");
+  ControlPoints points(2, count);
+  for (int i = 0; i < count; ++i) {
+    const nlohmann::json& point = value[i];
+    if (!point.is_array() || point.size() != 3 || !point[0].is_number() || !point[1].is_number() ||
+        !point[2].is_number())
+      fail("point " + std::to_string(i) + " must be three numbers [x1, 0, x3]");
+    const double x1 = point[0].get<double>(), x2 = point[1].get<double>(),
+                 x3 = point[2].get<double>();
+    if (!std::isfinite(x1) || !std::isfinite(x3))
+      fail("point " + std::to_string(i) + " must be finite");
+    if (x2 != 0.0) fail("point " + std::to_string(i) + " must lie in the x1-x3 plane (x2 = 0)");
+    points.col(i) << x1, x3;
+  }
+  return points;
+}
+
+nlohmann::json grasp_to_json(const Grasp& grasp) { return {grasp.x1, grasp.x3, grasp.theta}; }
+
+}  // namespace fprm

@@ -1,0 +1,22 @@
+#pragma once
+/// JSON forms of shapes and equilibria shared by `fprm solve --json`, path files and scenes.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "geometry/bezier_curve.hpp"
+#include "mechanics/grasp.hpp"
+
+namespace fprm {
+
+/// Control points as FORMATS.md writes them: [[x1, 0, x3], ...] in the plate frame, metres.
+nlohmann::json control_points_to_json(const ControlPoints& points);
+
+/// Inverse of control_points_to_json. Requires `count` points, each three finite numbers with
+/// x2 == 0; throws InputError naming `source` and `key`.
+ControlPoints control_points_from_json(const nlohmann::json& value, int count,
+                                       const std::string& source, const std::string& key);
+
+nlohmann::json grasp_to_json(const Grasp& grasp);
+
+}  // namespace fprm

@@ -1,0 +1,77 @@
+#include "io/plate_file.hpp"
+
+#include "geometry/input_error.hpp"
+#include "io/json_reader.hpp"
+#include "mechanics/control_point_choice.hpp"
+
+namespace fprm {
+
+namespace {
+
+Material parse_material(const JsonObjectReader& reader) {
+  const bool named = reader.has("material");
+  const bool numeric =
+      reader.has("youngs_modulus") || reader.has("poisson_ratio") || reader.has("yield_strain");
+  if (named && numeric)
+    reader.fail("material",
+                "give either a material name or youngs_modulus, poisson_ratio and "
+                "yield_strain, not both");
+  if (named) {
+    const std::string name = reader.string("material");
+    if (auto material = material_preset(name)) return *material;
+    std::string known;
+    for (const std::string& preset : material_preset_names())
+      known += (known.empty() ? "" : ", ") + preset;
+    reader.fail("material", "unknown material (known: " + known + ")");
+  }
+  if (!numeric)
+    reader.fail("material", "is required (or youngs_modulus, poisson_ratio and yield_strain)");
+  return Material{reader.number("youngs_modulus"), reader.number("poisson_ratio"),
+                  reader.number("yield_strain"), ""};
+}
+
+}  // namespace
+
+PlateSpec parse_plate(const nlohmann::json& object, const std::string& source,
+                      const std::string& path) {
+  const JsonObjectReader reader(object, source, path);
+  reader.reject_unknown_keys({"length", "width", "thickness", "control_points", "material",
+                              "youngs_modulus", "poisson_ratio", "yield_strain"});
+  PlateSpec spec;
+  Plate& plate = spec.plate;
+  plate.length = reader.number("length");
+  plate.width = reader.number("width");
+  plate.thickness = reader.number("thickness");
+  plate.material = parse_material(reader);
+  const std::optional<int> count = reader.optional_integer("control_points");
+  spec.control_points_given = count.has_value();
+  // Validate the physical parameters before the count rule uses them.
+  plate.control_points = count.value_or(5);
+  try {
+    validate(plate);
+  } catch (const InputError& error) {
+    throw InputError(source, reader.key_path(error.field()), error.value(), error.reason());
+  }
+  if (!count) plate.control_points = default_control_points(plate);
+  return spec;
+}
+
+PlateSpec read_plate_file(const std::string& path) {
+  const nlohmann::json document = read_json_file(path);
+  if (document.is_object() && document.contains("plate"))
+    return parse_plate(document["plate"], path, "plate");
+  return parse_plate(document, path, "");
+}
+
+nlohmann::json plate_to_json(const Plate& plate) {
+  nlohmann::json object = {{"length", plate.length},
+                           {"width", plate.width},
+                           {"thickness", plate.thickness},
+                           {"control_points", plate.control_points},
+                           {"youngs_modulus", plate.material.youngs_modulus},
+                           {"poisson_ratio", plate.material.poisson_ratio},
+                           {"yield_strain", plate.material.yield_strain}};
+  return object;
+}
+
+}  // namespace fprm

@@ -1,0 +1,10 @@
+find_program(FPRM_ASSIMP_EXECUTABLE assimp REQUIRED)
+fprm_add_test_suite(fprm_apps_tests
+  SOURCES
+    mesh_command_test.cpp
+    solve_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(fprm_apps_tests PRIVATE
+  FPRM_EXECUTABLE="$<TARGET_FILE:fprm>"
+  FPRM_ASSIMP="${FPRM_ASSIMP_EXECUTABLE}")
+add_dependencies(fprm_apps_tests fprm)

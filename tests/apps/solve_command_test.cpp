@@ -1,0 +1,109 @@
+// fprm solve as a user runs it: exit codes, JSON keys of the contract, clear errors.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/cli_runner.hpp"
+
+namespace fprm {
+namespace {
+
+const std::string kBelt = std::string(FPRM_MESHES_DIR) + "/plates/spring_steel_belt.json";
+
+TEST(SolveCommand, JsonHasEveryContractKeyAndAnAdmissibleBuckledBelt) {
+  const auto run = test::run_fprm("solve --plate " + kBelt + " --grasp 0.45 0 0 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key :
+       {"grasp", "control_points", "curve", "energy", "bending_energy", "stretching_energy",
+        "max_strain", "max_curvature", "curvature_limit", "admissible", "stable",
+        "min_hessian_eigenvalue", "converged", "iterations"})
+    EXPECT_TRUE(json.contains(key)) << key;
+  EXPECT_TRUE(json["admissible"].get<bool>());
+  EXPECT_TRUE(json["stable"].get<bool>());
+  EXPECT_EQ(json["curve"].size(), 101u);
+  // Buckled under 10 % end-shortening: the midpoint of the midline is well off the x1 axis.
+  EXPECT_GT(std::abs(json["curve"][50][2].get<double>()), 0.05);
+  const auto& points = json["control_points"];
+  EXPECT_EQ(points.size(), static_cast<size_t>(json["model"]["control_points"].get<int>()));
+  EXPECT_DOUBLE_EQ(points.back()[0].get<double>(), 0.45);
+}
+
+TEST(SolveCommand, TooTightABendIsSolvedButNotAdmissible) {
+  // An arc of curvature 6 1/m on a 4 mm spring-steel plate: its limit 2 eps_max / h is 3 1/m.
+  const std::string plate = test::temp_file(
+      "thick.json",
+      R"({"length": 0.5, "width": 0.06, "thickness": 0.004, "material": "spring_steel"})");
+  const double k = 6.0, length = 0.5;
+  const std::string grasp = std::to_string(std::sin(k * length) / k) + " " +
+                            std::to_string((1 - std::cos(k * length)) / k) + " " +
+                            std::to_string(k * length);
+  const auto run = test::run_fprm("solve --plate " + plate + " --grasp " + grasp + " --json");
+  EXPECT_EQ(run.exit_code, 4) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_FALSE(json["admissible"].get<bool>());
+  EXPECT_NE(json["reason"].get<std::string>().find("curvature"), std::string::npos);
+}
+
+TEST(SolveCommand, ThePaperModelWarnsAboutLocking) {
+  const auto run =
+      test::run_fprm("solve --plate " + kBelt + " --grasp 0.4 0.05 0.5 --control-points 8 --json");
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(json["locking_suspected"].get<bool>());
+  EXPECT_NE(run.err.find("locking"), std::string::npos);
+}
+
+struct BadInput {
+  const char* name;
+  std::string plate_json;  // empty: use the arguments as they are
+  std::string arguments;
+  std::string expected_in_message;
+};
+
+class SolveBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(SolveBadInput, ExitsWithTwoAndNamesTheCulprit) {
+  const BadInput& bad = GetParam();
+  std::string arguments = bad.arguments;
+  if (!bad.plate_json.empty())
+    arguments = "--plate " + test::temp_file(std::string(bad.name) + ".json", bad.plate_json) +
+                " " + arguments;
+  const auto run = test::run_fprm("solve " + arguments);
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_NE(run.err.find(bad.expected_in_message), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << "one line: " << run.err;
+}
+
+const std::string kGood = R"("width": 0.06, "thickness": 0.0005, "material": "spring_steel")";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, SolveBadInput,
+    ::testing::Values(
+        BadInput{"missing_file", "", "--plate /nonexistent.json --grasp 0.4 0 0", "nonexistent"},
+        BadInput{"bad_json", "{\"length\": ", "--grasp 0.4 0 0", "not valid JSON"},
+        BadInput{"missing_key", "{" + kGood + "}", "--grasp 0.4 0 0", "'length'"},
+        BadInput{"nan", "{\"length\": \"NaN\", " + kGood + "}", "--grasp 0.4 0 0", "'length'"},
+        BadInput{"negative_length", "{\"length\": -0.5, " + kGood + "}", "--grasp 0.4 0 0",
+                 "'length' = -0.5"},
+        BadInput{"poisson", R"({"length": 0.5, "width": 0.06, "thickness": 0.0005,
+                 "youngs_modulus": 2e11, "poisson_ratio": 0.5, "yield_strain": 0.006})",
+                 "--grasp 0.4 0 0", "'poisson_ratio' = 0.5"},
+        BadInput{"thick", R"({"length": 0.5, "width": 0.06, "thickness": 0.6,
+                 "material": "spring_steel"})",
+                 "--grasp 0.4 0 0", "'thickness'"},
+        BadInput{"few_points", "{\"length\": 0.5, \"control_points\": 4, " + kGood + "}",
+                 "--grasp 0.4 0 0", "'control_points' = 4"},
+        BadInput{"unknown_key", "{\"length\": 0.5, \"lenght\": 1, " + kGood + "}",
+                 "--grasp 0.4 0 0", "'lenght'"},
+        BadInput{"unknown_material", R"({"length": 0.5, "width": 0.06, "thickness": 0.0005,
+                 "material": "unobtainium"})",
+                 "--grasp 0.4 0 0", "unobtainium"},
+        BadInput{"few_grasp_values", "{\"length\": 0.5, " + kGood + "}", "--grasp 0.4 0",
+                 "--grasp"},
+        BadInput{"flag_points", "{\"length\": 0.5, " + kGood + "}",
+                 "--grasp 0.4 0 0 --control-points 3", "--control-points"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace fprm
