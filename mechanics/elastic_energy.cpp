@@ -20,15 +20,17 @@ struct NodeDensity {
   Matrix4 hessian;
 };
 
-NodeDensity node_density(double tx, double dx, double tz, double dz, double length, double kb,
+// One square root and one division per node: they dominate the cost of a node otherwise.
+NodeDensity node_density(double tx, double dx, double tz, double dz, double inv_length, double kb,
                          double ks, bool want_gradient, bool want_hessian) {
   NodeDensity out;
   const double s = tx * tx + tz * tz;
   const double c = tx * dz - tz * dx;
-  const double inv_s = 1.0 / s;
-  const double inv_s3 = inv_s * inv_s * inv_s;
   const double r = std::sqrt(s);
-  const double eps = r / length - 1.0;
+  const double inv_r = 1.0 / r;
+  const double inv_s = inv_r * inv_r;
+  const double inv_s3 = inv_s * inv_s * inv_s;
+  const double eps = r * inv_length - 1.0;
   out.bending = c * c * inv_s3;
   out.stretching = eps * eps;
   if (!want_gradient && !want_hessian) return out;
@@ -39,11 +41,11 @@ NodeDensity node_density(double tx, double dx, double tz, double dz, double leng
   const double phi_c = 2.0 * c * inv_s3;
   const double phi_s = -3.0 * c * c * inv_s3 * inv_s;
   // psi = (sqrt(s)/L - 1)^2: d psi / ds = eps / (L r), d2 psi / ds2 = 1 / (2 L r^3).
-  const double psi_s = eps / (length * r);
+  const double psi_s = eps * inv_length * inv_r;
   out.gradient = kb * (phi_c * grad_c + phi_s * grad_s) + ks * psi_s * grad_s;
   if (!want_hessian) return out;
 
-  const double psi_ss = 0.5 / (length * r * s);
+  const double psi_ss = 0.5 * inv_length * inv_r * inv_s;
   const double phi_cc = 2.0 * inv_s3;
   const double phi_cs = -6.0 * c * inv_s3 * inv_s;
   const double phi_ss = 12.0 * c * c * inv_s3 * inv_s * inv_s;
@@ -128,7 +130,7 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
     h = hessian->data();  // column-major: H(r, c) = h[c * size + r]
   }
   const double* x = p.data();  // column-major 2 x (n+1): x1 of P_i at x[2i], x3 at x[2i+1]
-  const double length = plate_.length;
+  const double inv_length = 1.0 / plate_.length;
   EnergyParts parts;
   for (int j = 0; j < nodes; ++j) {
     const double* a = weights_.data() + (2 * j) * count;  // d/du B_n^i(u_j)
@@ -142,7 +144,7 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
     }
     const double w = node_weights_[j];
     const NodeDensity d =
-        node_density(tx, dx, tz, dz, length, bending_modulus_, stretching_modulus_,
+        node_density(tx, dx, tz, dz, inv_length, bending_modulus_, stretching_modulus_,
                      gradient != nullptr, hessian != nullptr);
     parts.bending += w * bending_modulus_ * d.bending;
     parts.stretching += w * stretching_modulus_ * d.stretching;
@@ -170,15 +172,22 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
         const double zz_a = hn(2, 2) * al + hn(2, 3) * bl, zz_b = hn(3, 2) * al + hn(3, 3) * bl;
         double* column_x = h + l * size;
         double* column_z = h + (m + l) * size + m;
-        for (int k = 0; k < m; ++k) {
+        // xx and zz are symmetric: only their lower triangles (k >= l) are accumulated.
+        for (int k = l; k < m; ++k) {
           column_x[k] += af[k] * xx_a + bf[k] * xx_b;
-          column_x[m + k] += af[k] * zx_a + bf[k] * zx_b;
           column_z[k] += af[k] * zz_a + bf[k] * zz_b;
         }
+        for (int k = 0; k < m; ++k) column_x[m + k] += af[k] * zx_a + bf[k] * zx_b;
       }
     }
   }
-  if (hessian) hessian->topRightCorner(m, m) = hessian->bottomLeftCorner(m, m).transpose();
+  if (hessian) {
+    Eigen::MatrixXd& hm = *hessian;
+    hm.topRightCorner(m, m) = hm.bottomLeftCorner(m, m).transpose();
+    for (int l = 0; l < size; ++l)
+      for (int k = l + 1; k < size; ++k)
+        if ((k < m) == (l < m)) hm(l, k) = hm(k, l);  // mirror the xx and zz lower triangles
+  }
   return parts;
 }
 

@@ -60,6 +60,7 @@ Eigen::VectorXd trust_region_step(const ElasticEnergy& energy, const HessianSpec
 MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSettings& settings,
                                  ControlPoints& points) {
   const double length = energy.plate().length;
+  const double short_step = tuning::kFullStepLength * length;
   MinimizerOutcome out;
   Eigen::VectorXd q = energy.free_coordinates_of(points);
   out.energy = energy.evaluate(points, &out.gradient, &out.hessian);
@@ -69,11 +70,17 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
   Eigen::VectorXd step, trial_gradient;
   Eigen::MatrixXd trial_hessian;
   double radius = tuning::kInitialTrustRadius * length;
+  // After a short Newton step the Hessian is kept (a chord step: its change over < 1e-4 L is
+  // negligible for the step, and the gradient alone costs a fraction of the Hessian).
+  bool hessian_current = true;
+  bool convex = false;
   for (;;) {
     // The plain Newton step when the Hessian is positive definite and the step fits the trust
     // region; else the trust-region step from the eigendecomposition.
-    cholesky.compute(out.hessian);
-    const bool convex = cholesky.info() == Eigen::Success;
+    if (hessian_current) {
+      cholesky.compute(out.hessian);
+      convex = cholesky.info() == Eigen::Success;
+    }
     bool newton = false;
     if (convex) {
       step = -cholesky.solve(out.gradient);
@@ -84,26 +91,37 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
         break;
       }
     }
+    if (!hessian_current && !(newton && step.lpNorm<Eigen::Infinity>() <= short_step)) {
+      energy.evaluate(points, nullptr, &out.hessian);  // left the chord regime: refresh
+      hessian_current = true;
+      continue;
+    }
     if (out.iterations >= settings.max_iterations) break;
     if (!newton) {
       spectrum.compute(out.hessian);
       step = trust_region_step(energy, spectrum, out.gradient, radius);
     }
-
     energy.set_free_coordinates(q + step, trial_points);
-    const double predicted = out.gradient.dot(step) + 0.5 * step.dot(out.hessian * step);
-    const double trial_energy = energy.evaluate(trial_points, &trial_gradient, &trial_hessian);
     // Short Newton steps are taken on trust: the iteration is quadratic there and the energy
     // change they predict is below the roundoff of U, so the ratio test would be noise.
-    const bool short_newton =
-        newton && step.lpNorm<Eigen::Infinity>() <= tuning::kFullStepLength * length;
+    if (newton && step.lpNorm<Eigen::Infinity>() <= short_step) {
+      q += step;
+      points = trial_points;
+      out.energy = energy.evaluate(points, &out.gradient, nullptr);
+      hessian_current = false;
+      ++out.iterations;
+      continue;
+    }
+    const double predicted = out.gradient.dot(step) + 0.5 * step.dot(out.hessian * step);
+    const double trial_energy = energy.evaluate(trial_points, &trial_gradient, &trial_hessian);
     const double ratio = (trial_energy - out.energy) / std::min(predicted, -1e-300);
-    if (!std::isfinite(trial_energy) || (!short_newton && ratio < 0.25)) {
+    const bool finite = std::isfinite(trial_energy);
+    if (!finite || ratio < 0.25) {
       radius = 0.25 * std::min(radius, step.norm());
     } else if (ratio > 0.75 && step.norm() >= 0.8 * radius) {
       radius = std::min(2.0 * radius, tuning::kMaxTrustRadius * length);
     }
-    if (short_newton || (std::isfinite(trial_energy) && ratio > tuning::kAcceptRatio)) {
+    if (finite && ratio > tuning::kAcceptRatio) {
       q += step;
       points = trial_points;
       out.energy = trial_energy;

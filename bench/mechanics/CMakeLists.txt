@@ -1,0 +1,3 @@
+fprm_add_benchmark(fprm_mechanics_bench
+  SOURCES equilibrium_bench.cpp
+  LIBS fprm::mechanics)

@@ -1,0 +1,100 @@
+// Hot paths of the mechanics for the planner: energy + gradient + Hessian, cold solve, warm solve
+// after a local-planner step, and the paper's conjugate gradients on the same problems.
+// Spring-steel belt L = 0.5 m, W = 0.06 m, h = 0.5 mm. Run with
+//   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// and compare medians; the "iterations_per_solve" counter is the solver's own count.
+
+#include <benchmark/benchmark.h>
+
+#include "mechanics/equilibrium.hpp"
+
+namespace fprm {
+namespace {
+
+Plate belt(int control_points) {
+  return Plate{0.5, 0.06, 0.0005, *material_preset("spring_steel"), control_points};
+}
+
+// Benchmark arguments: (control points, grasp index).
+const Grasp kGrasps[] = {{0.4, 0.05, 0.5}, {0.45, 0.0, 0.0}};
+// The local planner's step: 1 mm along x1 and 0.01 rad.
+Grasp stepped(const Grasp& g) { return {g.x1 + 0.001, g.x3, g.theta + 0.01}; }
+
+SolveOptions options_for(Minimizer method) {
+  SolveOptions options;
+  options.method = method;
+  return options;
+}
+
+void BM_EnergyGradientHessian(benchmark::State& state) {
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))));
+  const Equilibrium e = solver.solve(kGrasps[state.range(1)]);
+  Eigen::VectorXd gradient;
+  Eigen::MatrixXd hessian;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.energy().evaluate(e.control_points, &gradient, &hessian));
+    benchmark::ClobberMemory();
+  }
+  state.counters["simpson_intervals"] = solver.energy().simpson_intervals();
+}
+
+void cold(benchmark::State& state, Minimizer method) {
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))), options_for(method));
+  const Grasp grasp = kGrasps[state.range(1)];
+  Equilibrium e;
+  for (auto _ : state) {
+    e = solver.solve(grasp);
+    benchmark::DoNotOptimize(e.energy.bending);
+  }
+  state.counters["iterations_per_solve"] = e.iterations;
+  state.counters["converged"] = e.converged && e.stable;
+  state.counters["energy_J"] = e.energy.total();
+}
+
+void warm(benchmark::State& state, Minimizer method) {
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))), options_for(method));
+  const Grasp grasp = kGrasps[state.range(1)];
+  const Equilibrium start = EquilibriumSolver(solver.plate()).solve(grasp);
+  const Grasp next = stepped(grasp);
+  Equilibrium e;
+  for (auto _ : state) {
+    e = solver.solve(next, start.control_points);
+    benchmark::DoNotOptimize(e.energy.bending);
+  }
+  state.counters["iterations_per_solve"] = e.iterations;
+  state.counters["converged"] = e.converged && e.stable;
+  state.counters["energy_J"] = e.energy.total();
+}
+
+void BM_NewtonCold(benchmark::State& state) { cold(state, Minimizer::newton); }
+void BM_NewtonWarm(benchmark::State& state) { warm(state, Minimizer::newton); }
+void BM_ConjugateGradientCold(benchmark::State& state) {
+  cold(state, Minimizer::conjugate_gradient);
+}
+void BM_ConjugateGradientWarm(benchmark::State& state) {
+  warm(state, Minimizer::conjugate_gradient);
+}
+
+void paper_and_reference_counts(benchmark::internal::Benchmark* b) {
+  for (const int count : {8, 16})
+    for (const int grasp : {0, 1}) b->Args({count, grasp});
+  b->Unit(benchmark::kMicrosecond);
+}
+
+void paper_counts(benchmark::internal::Benchmark* b) {
+  for (const int grasp : {0, 1}) b->Args({8, grasp});
+  b->Unit(benchmark::kMicrosecond);
+}
+
+BENCHMARK(BM_EnergyGradientHessian)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_NewtonCold)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_NewtonWarm)->Apply(paper_and_reference_counts);
+// CG needs thousands of iterations beyond 8 control points (tens of ms to seconds per solve),
+// so only the paper's count is timed.
+BENCHMARK(BM_ConjugateGradientCold)->Apply(paper_counts);
+BENCHMARK(BM_ConjugateGradientWarm)->Apply(paper_counts);
+
+}  // namespace
+}  // namespace fprm
+
+BENCHMARK_MAIN();
