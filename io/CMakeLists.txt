@@ -5,11 +5,13 @@ fprm_add_module(io
     json_reader.cpp
     mesh_file.cpp
     plate_file.cpp
+    scene_file.cpp
   HEADERS
     atomic_file.hpp
     equilibrium_json.hpp
     json_reader.hpp
     mesh_file.hpp
     plate_file.hpp
+    scene_file.hpp
   PUBLIC_DEPS fprm::mechanics nlohmann_json::nlohmann_json
   PRIVATE_DEPS CGAL::CGAL)

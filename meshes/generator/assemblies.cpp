@@ -5,6 +5,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "mechanics/control_point_choice.hpp"
+#include "mechanics/material.hpp"
 #include "meshes/generator/arc_shape.hpp"
 #include "meshes/generator/primitives.hpp"
 
@@ -30,16 +32,19 @@ ordered_json array3(const Vector3d& v) { return ordered_json::array({v.x(), v.y(
 
 struct PlateDescription {
   double length, width, thickness;
-  int control_points;
   const char* material;
 };
 
+// The scenes write the control-point count out, because their goals carry control points; it
+// is fprm's default count for the plate (mechanics/control_point_choice.hpp), which does not
+// lock, so the planner's strain and curvature checks can be trusted.
 Plate to_plate(const PlateDescription& d) {
   Plate plate;
   plate.length = d.length;
   plate.width = d.width;
   plate.thickness = d.thickness;
-  plate.control_points = d.control_points;
+  plate.material = *material_preset(d.material);
+  plate.control_points = default_control_points(plate);
   return plate;
 }
 
@@ -77,7 +82,7 @@ ordered_json scene_json(const SceneDescription& d, const std::vector<Piece>& pie
            {{"length", d.plate.length},
             {"width", d.plate.width},
             {"thickness", d.plate.thickness},
-            {"control_points", d.plate.control_points},
+            {"control_points", plate.control_points},
             {"material", d.plate.material}}},
           {"obstacles", obstacles},
           {"workspace", {{"min", array3(d.workspace_min)}, {"max", array3(d.workspace_max)}}},
@@ -112,7 +117,7 @@ std::string numbered(const char* stem, int index) {
 Assembly pipes_assembly() {
   // A spring-steel belt (meshes/plates/spring_steel_belt.json) lies in the goal as a quarter
   // circle in the x–z plane: first edge at the origin heading +x, centre O = (0, 0, R).
-  const PlateDescription belt{0.5, 0.06, 0.0005, 10, "spring_steel"};
+  const PlateDescription belt{0.5, 0.06, 0.0005, "spring_steel"};
   const double turning = kPi / 2.0;
   const double radius = belt.length / turning;
   const Vector3d centre(0.0, 0.0, radius);
@@ -162,7 +167,7 @@ Assembly pipes_assembly() {
 Assembly box_assembly() {
   // Inner cavity x in [0, 0.46], y in [-0.08, 0.08], z in [0, 0.27]: its diagonal, 0.557 m, is
   // shorter than the plate, so no flat plate fits inside.
-  const PlateDescription plate{0.6, 0.08, 0.0003, 10, "aluminum"};
+  const PlateDescription plate{0.6, 0.08, 0.0003, "aluminum"};
   const double wall = 0.01;
   const Vector3d inner_lo(0.0, -0.08, 0.0), inner_hi(0.46, 0.08, 0.27);
   // The slot in the -x wall: 0.12 m wide for the 0.08 m plate, 0.08 m tall.
@@ -193,7 +198,7 @@ Assembly slot_assembly() {
   // 0.489 m are shorter than L, so the belt stays bent inside. The opening is narrower than L
   // (a flat belt passes it only edge-first) but lets the goal U through unchanged, 26 mm from
   // its rim, so a planner can solve this scene in CI time.
-  const PlateDescription belt{0.5, 0.06, 0.0005, 10, "spring_steel"};
+  const PlateDescription belt{0.5, 0.06, 0.0005, "spring_steel"};
   const RectYZ opening{{-0.055, 0.015}, {0.055, 0.385}};
   const double wall = 0.01;
   const Vector3d chamber_lo(0.0, -0.075, -0.01), chamber_hi(0.27, 0.075, 0.41);

@@ -1,5 +1,13 @@
 fprm_add_test_suite(fprm_io_tests
   SOURCES
     atomic_file_test.cpp
+    bundled_scenes_test.cpp
     json_reader_test.cpp
+    scene_file_test.cpp
   LIBS fprm::io)
+
+# The committed meshes/{pipes,box,slot} are exactly what meshes/generator writes.
+add_test(NAME fprm_bundled_meshes_up_to_date
+  COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:fprm_generate_meshes>
+          -DCOMMITTED=${PROJECT_SOURCE_DIR}/meshes -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated_meshes
+          -P ${PROJECT_SOURCE_DIR}/meshes/generator/compare_generated.cmake)
