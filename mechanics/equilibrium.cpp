@@ -29,10 +29,22 @@ int intervals_for(const Plate& plate, const SolveOptions& options) {
 int default_simpson_intervals(int control_points) { return std::max(64, 12 * control_points); }
 
 EquilibriumSolver::EquilibriumSolver(const Plate& plate, SolveOptions options)
-    : plate_(validated(plate)), options_(options), energy_(plate, intervals_for(plate, options)) {}
+    : plate_(validated(plate)), options_(options), energy_(plate, intervals_for(plate, options)) {
+  if (plate.control_points > tuning::kContinuationControlPoints) {
+    Plate coarse = plate;
+    coarse.control_points = tuning::kContinuationControlPoints;
+    SolveOptions coarse_options = options;
+    coarse_options.simpson_intervals = 0;  // the coarse model's own default rule
+    coarse_ = std::make_shared<const EquilibriumSolver>(coarse, coarse_options);
+  }
+}
 
 ControlPoints EquilibriumSolver::default_start(const Grasp& grasp) const {
-  return hermite_default_start(plate_, grasp);
+  if (!coarse_) return hermite_default_start(plate_, grasp);
+  ControlPoints points = coarse_->solve(grasp).control_points;
+  while (points.cols() < plate_.control_points) points = elevate_degree(points);
+  apply_grasp(plate_, grasp, points);  // exact again after the elevation's roundoff
+  return points;
 }
 
 Equilibrium EquilibriumSolver::solve(const Grasp& grasp) const {

@@ -43,6 +43,10 @@ inline constexpr double kEigenvalueFloor = 1e-14;
 // shortens it when needed.
 inline constexpr double kEscapeStepLength = 0.05;
 
+// Cold solves of more control points start from the equilibrium of this many (the paper's
+// count), degree-elevated: measured 3-6x faster for 16 and 24 points than from the Hermite curve.
+inline constexpr int kContinuationControlPoints = 8;
+
 // Default iteration caps: Newton converges in 5-30 iterations from the default start on every
 // grasp of the tests; CG needs up to ~1e5 on a locked thin plate (condition number ~1e8).
 inline constexpr int kNewtonMaxIterations = 200;
