@@ -1,4 +1,5 @@
 add_executable(fprm
+  check_command.cpp
   flag_values.cpp
   main.cpp
   mesh_command.cpp

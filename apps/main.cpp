@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   CLI::App app{"fprm: quasi-static path planning for elastic plates held by two opposite edges"};
   app.require_subcommand(1);
   cli::Action action;
-  for (cli::CommandRegistrar add : {&cli::add_solve_command, &cli::add_mesh_command})
+  for (cli::CommandRegistrar add :
+       {&cli::add_solve_command, &cli::add_mesh_command, &cli::add_check_command})
     add(app, action);
   try {
     app.parse(argc, argv);

@@ -1,6 +1,7 @@
 find_program(FPRM_ASSIMP_EXECUTABLE assimp REQUIRED)
 fprm_add_test_suite(fprm_apps_tests
   SOURCES
+    check_command_test.cpp
     mesh_command_test.cpp
     solve_command_test.cpp
   LIBS nlohmann_json::nlohmann_json)
