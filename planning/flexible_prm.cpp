@@ -37,11 +37,6 @@ std::string grasp_text(const Grasp& g) {
   return out.str();
 }
 
-bool within(const Grasp& g, const GraspBounds& b) {
-  return g.x1 >= b.min.x1 && g.x1 <= b.max.x1 && g.x3 >= b.min.x3 && g.x3 <= b.max.x3 &&
-         g.theta >= b.min.theta && g.theta <= b.max.theta;
-}
-
 }  // namespace
 
 std::string_view to_string(PlannerStatus status) {
@@ -107,7 +102,7 @@ void FlexiblePrm::set_query(const Configuration& start, const Configuration& goa
   }
   query.goal = roadmap_.add_node(std::move(g));
   query_ = query;
-  connect({query.start, query.goal});
+  connect({query.start, query.goal}, TerminationCondition());
 }
 
 void FlexiblePrm::clear_query() {
@@ -154,17 +149,17 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   }
   {
     PhaseTimer timer(counters_.connection_seconds);
-    connect(fresh);
+    connect(fresh, condition);
   }
   if (solved() || condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
   // Step 3 and the query retry.
   {
     PhaseTimer timer(counters_.enhancement_seconds);
-    fresh = enhance();
+    fresh = enhance(condition);
   }
   PhaseTimer timer(counters_.connection_seconds);
-  connect(fresh);
-  connect({query_->start, query_->goal});
+  connect(fresh, condition);
+  connect({query_->start, query_->goal}, condition);
 }
 
 std::vector<std::size_t> FlexiblePrm::sample_nodes() {
@@ -219,12 +214,14 @@ LocalPath FlexiblePrm::local_path(std::size_t from, std::size_t to) const {
   return path;
 }
 
-void FlexiblePrm::connect(const std::vector<std::size_t>& nodes) {
+void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
+                          const TerminationCondition& condition) {
   // Each node tries its K nearest, nearest first, in waves of a fixed size evaluated in parallel
   // and merged in order; before each wave, candidates already in the node's component are
   // dropped (they would only add a cycle). Fixed waves keep the result independent of threads.
   const std::size_t wave_size = planner_tuning::kConnectionWave;
   for (const std::size_t v : nodes) {
+    if (condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
     const std::vector<std::size_t> candidates =
         roadmap_.nearest(roadmap_.node(v).configuration, options_.neighbors, v);
     std::size_t next = 0;
@@ -245,7 +242,7 @@ void FlexiblePrm::connect(const std::vector<std::size_t>& nodes) {
   }
 }
 
-std::vector<std::size_t> FlexiblePrm::enhance() {
+std::vector<std::size_t> FlexiblePrm::enhance(const TerminationCondition& condition) {
   const std::size_t count = options_.enhancement_nodes;
   if (count == 0) return {};
   std::vector<double> difficulty(roadmap_.node_count());
@@ -261,11 +258,16 @@ std::vector<std::size_t> FlexiblePrm::enhance() {
   const std::uint64_t first = next_walk_;
   next_walk_ += count;
   std::vector<std::optional<Configuration>> ends(count);
-  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t j) {
-    std::mt19937_64 engine = random_stream(options_.seed, kWalk, first + j);
-    ends[j] = random_walk(roadmap_.node(origins[j]).configuration, engine);
-  });
-  counters_.walks += count;
+  // In batches, so that a time budget can stop the phase; batch boundaries do not change results.
+  for (std::size_t begin = 0; begin < count; begin += planner_tuning::kWalkBatch) {
+    if (condition.reached(roadmap_.node_count(), counters_.basic_steps)) break;
+    const std::size_t end = std::min(count, begin + planner_tuning::kWalkBatch);
+    tbb::parallel_for(begin, end, [&](std::size_t j) {
+      std::mt19937_64 engine = random_stream(options_.seed, kWalk, first + j);
+      ends[j] = random_walk(roadmap_.node(origins[j]).configuration, engine);
+    });
+    counters_.walks += end - begin;
+  }
   std::vector<std::size_t> added;
   for (std::optional<Configuration>& end : ends)
     if (end) added.push_back(roadmap_.add_node(std::move(*end)));
@@ -275,41 +277,38 @@ std::vector<std::size_t> FlexiblePrm::enhance() {
 std::optional<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
                                                       std::mt19937_64& engine) const {
   // Direction in metric coordinates: translation (3), rotation vector scaled by L (3), grasp
-  // (x1, x3, L theta). A step of `step` metres moves every term comparably (ConfigurationMetric).
+  // (x1, x3, L theta), so a leg of `leg` metres moves every term comparably
+  // (ConfigurationMetric). Each leg is the local planner's extend() toward the point `leg`
+  // away, stopping where it is blocked; then the walk reflects.
   const double L = plate_.length;
-  const double step = planner_tuning::kWalkStepFraction * options_.resolution;
+  const double leg =
+      double(options_.max_walk_steps) * planner_tuning::kWalkStepFraction * options_.resolution;
   const int dimension = options_.rigid ? 6 : 9;
   Configuration current = origin;
   bool moved = false;
   Eigen::VectorXd direction = uniform_direction(engine, dimension);
-  for (std::size_t leg = 0; leg <= options_.max_reflections; ++leg) {
-    for (std::size_t k = 0; k < options_.max_walk_steps; ++k) {
-      Configuration next = current;
-      next.pose.translation += step * direction.head<3>();
-      next.pose.rotation = rotation_vector(rotation_matrix(step / L * direction.segment<3>(3)) *
-                                           rotation_matrix(current.pose.rotation));
-      bool free = true;
-      if (dimension == 9) {
-        next.grasp.x1 += step * direction[6];
-        next.grasp.x3 += step * direction[7];
-        next.grasp.theta += step / L * direction[8];
-        free = within(next.grasp, options_.grasp_bounds);
-        if (free) {
-          ShapeResult solved = solver_.solve(next.grasp, current.shape);
-          free = solved.admissible;
-          next.shape = std::move(solved.shape);
-        }
-      }
-      free = free && displacement_bound(plate_, current, next) <= options_.resolution &&
-             validator_.is_valid(next);
-      if (!free) break;
-      current = std::move(next);
+  for (std::size_t reflection = 0; reflection <= options_.max_reflections; ++reflection) {
+    Pose pose = current.pose;
+    pose.translation += leg * direction.head<3>();
+    pose.rotation = rotation_vector(rotation_matrix(leg / L * direction.segment<3>(3)) *
+                                    rotation_matrix(current.pose.rotation));
+    Grasp grasp = current.grasp;
+    if (dimension == 9) {
+      const GraspBounds& b = options_.grasp_bounds;
+      grasp.x1 = std::clamp(grasp.x1 + leg * direction[6], b.min.x1, b.max.x1);
+      grasp.x3 = std::clamp(grasp.x3 + leg * direction[7], b.min.x3, b.max.x3);
+      grasp.theta = std::clamp(grasp.theta + leg / L * direction[8], b.min.theta, b.max.theta);
+    }
+    LocalPath path = local_planner_.extend(current, grasp, pose);
+    if (path.configurations.size() > 1) {
+      current = std::move(path.configurations.back());
       moved = true;
     }
-    // Reflect: a fresh random direction, mirrored into the half-space away from the last one.
+    // Reflect: a fresh random direction, mirrored into the half-space away from the last one
+    // when that one was blocked.
     Eigen::VectorXd fresh = uniform_direction(engine, dimension);
     const double along = fresh.dot(direction);
-    if (along > 0.0) fresh -= 2.0 * along * direction;
+    if (!path.success() && along > 0.0) fresh -= 2.0 * along * direction;
     direction = fresh.normalized();
   }
   if (!moved) return std::nullopt;

@@ -44,6 +44,10 @@ struct PlannerStats {
 /// random walks with reflections from nodes picked with probability proportional to
 /// failures/(attempts+1), add the walk ends and connect them (step 3); finally retry the query's
 /// start and goal against their K nearest. Repeats until start and goal share a component.
+/// A walk (after the paper's reference [9]) is up to max_reflections + 1 straight legs in a
+/// random direction of the 9-D space, each max_walk_steps half-resolution steps long at most and
+/// followed with LocalPlanner::extend() until blocked; after a blocked leg the next direction is
+/// mirrored away from it. The time budget is checked between nodes and walk batches.
 ///
 /// Multi-threaded with TBB (the caller bounds the threads with tbb::global_control) and
 /// deterministic: every random choice comes from a stream keyed by (seed, purpose, index), work is
@@ -91,10 +95,10 @@ class FlexiblePrm {
   Configuration checked_endpoint(const Configuration& given, const char* field) const;
   void basic_step(const TerminationCondition& condition);
   std::vector<std::size_t> sample_nodes();
-  std::vector<std::size_t> enhance();
+  std::vector<std::size_t> enhance(const TerminationCondition& condition);
   std::optional<Configuration> random_walk(const Configuration& origin,
                                            std::mt19937_64& engine) const;
-  void connect(const std::vector<std::size_t>& nodes);
+  void connect(const std::vector<std::size_t>& nodes, const TerminationCondition& condition);
   LocalPath local_path(std::size_t from, std::size_t to) const;
   void build_path();
   bool solved() const;

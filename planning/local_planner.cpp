@@ -27,12 +27,26 @@ LocalPlanner::LocalPlanner(const Plate& plate, const ShapeSolver& solver,
                            const ConfigurationValidator& validator, LocalPlannerOptions options)
     : plate_(plate), solver_(solver), validator_(validator), options_(options) {}
 
-LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to) const {
+LocalPath LocalPlanner::extend(const Configuration& from, const Grasp& grasp,
+                               const Pose& pose) const {
   LocalPath path;
   path.configurations.push_back(from);
-  path.outcome = rigid_phase(from, to.pose, path.configurations);
+  path.outcome = rigid_phase(from, pose, path.configurations);
   if (path.outcome == LocalPlanOutcome::success)
-    path.outcome = grasp_phase(to, path.configurations);
+    path.outcome = grasp_phase(grasp, path.configurations);
+  return path;
+}
+
+LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to) const {
+  LocalPath path = extend(from, to.grasp, to.pose);
+  if (!path.success()) return path;
+  const Configuration& reached = path.configurations.back();
+  const double gap = displacement_bound(plate_, reached, to);
+  if (max_control_point_distance(reached.shape, to.shape) > options_.shape_match_tolerance ||
+      gap > options_.resolution)
+    path.outcome = LocalPlanOutcome::shape_mismatch;
+  else if (gap > 0.0)
+    path.configurations.push_back(to);
   return path;
 }
 
@@ -68,13 +82,13 @@ LocalPlanOutcome LocalPlanner::rigid_phase(const Configuration& from, const Pose
   return valid == poses.size() ? LocalPlanOutcome::success : LocalPlanOutcome::rigid_motion_invalid;
 }
 
-LocalPlanOutcome LocalPlanner::grasp_phase(const Configuration& to,
+LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target,
                                            std::vector<Configuration>& out) const {
-  const Configuration start = out.back();  // the shape of `from`, at the pose of `to`
+  const Configuration start = out.back();  // the shape of `from`, at the target pose
   const double L = plate_.length;
-  const double grasp_length = std::sqrt(std::pow(to.grasp.x1 - start.grasp.x1, 2) +
-                                        std::pow(to.grasp.x3 - start.grasp.x3, 2) +
-                                        std::pow(L * (to.grasp.theta - start.grasp.theta), 2));
+  const double grasp_length =
+      std::sqrt(std::pow(target.x1 - start.grasp.x1, 2) + std::pow(target.x3 - start.grasp.x3, 2) +
+                std::pow(L * (target.theta - start.grasp.theta), 2));
   if (grasp_length > 0.0) {
     double s = 0.0;
     double h = std::min(1.0, options_.resolution / grasp_length);
@@ -82,8 +96,8 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Configuration& to,
       const Configuration& current = out.back();
       const double s_next = std::min(1.0, s + h);
       Configuration candidate;
-      candidate.grasp = s_next == 1.0 ? to.grasp : interpolate(start.grasp, to.grasp, s_next);
-      candidate.pose = to.pose;
+      candidate.grasp = s_next == 1.0 ? target : interpolate(start.grasp, target, s_next);
+      candidate.pose = start.pose;
       ShapeResult solved = solver_.solve(candidate.grasp, current.shape);
       if (!solved.admissible) return LocalPlanOutcome::inadmissible;
       candidate.shape = std::move(solved.shape);
@@ -99,11 +113,6 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Configuration& to,
       if (moved <= 0.5 * options_.resolution) h = std::min(1.0, 2.0 * h);
     }
   }
-  const Configuration& reached = out.back();
-  if (max_control_point_distance(reached.shape, to.shape) > options_.shape_match_tolerance ||
-      displacement_bound(plate_, reached, to) > options_.resolution)
-    return LocalPlanOutcome::shape_mismatch;
-  if (displacement_bound(plate_, reached, to) > 0.0) out.push_back(to);
   return LocalPlanOutcome::success;
 }
 

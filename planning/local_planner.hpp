@@ -51,12 +51,18 @@ class LocalPlanner {
   /// Precondition: `from` and `to` are valid equilibrium configurations (roadmap nodes).
   LocalPath plan(const Configuration& from, const Configuration& to) const;
 
+  /// Steps 1 and 2 of plan() toward `grasp` and `pose`, without a target shape: the plate ends
+  /// on whatever branch it follows. Stops at the first failure; the configurations returned are
+  /// all checked (valid, admissible, within the resolution of each other), so the last one is a
+  /// configuration reachable from `from` (used by the enhancement's random walks).
+  LocalPath extend(const Configuration& from, const Grasp& grasp, const Pose& pose) const;
+
   const LocalPlannerOptions& options() const { return options_; }
 
  private:
   LocalPlanOutcome rigid_phase(const Configuration& from, const Pose& target,
                                std::vector<Configuration>& out) const;
-  LocalPlanOutcome grasp_phase(const Configuration& to, std::vector<Configuration>& out) const;
+  LocalPlanOutcome grasp_phase(const Grasp& target, std::vector<Configuration>& out) const;
 
   const Plate& plate_;
   const ShapeSolver& solver_;

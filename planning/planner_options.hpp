@@ -30,8 +30,11 @@ inline constexpr std::size_t kNeighborOversampling = 2;
 /// component: two per core on the 2-core target machine. Fixed (not the thread count) so that
 /// results do not depend on the number of threads.
 inline constexpr std::size_t kConnectionWave = 4;
-/// Random-walk step (enhancement), as a fraction of the resolution: half, so that a step passes
-/// the displacement check unless the shape jumps.
+/// Random walks run in parallel batches of this many, with the time budget checked in between
+/// (fixed, not the thread count, so that results do not depend on the number of threads).
+inline constexpr std::size_t kWalkBatch = 8;
+/// Random-walk step (enhancement), as a fraction of the resolution: a leg of max_walk_steps
+/// steps (100, the paper's) is then 50 resolutions long, L/2 at the default resolution.
 inline constexpr double kWalkStepFraction = 0.5;
 /// Default grasp bounds, x1 in [-L/2, L], |x3| <= L (fractions of L), |theta| <= pi: every
 /// grasp an inextensible plate can reach (chord <= L) whose second edge is not more than L/2
