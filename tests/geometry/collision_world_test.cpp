@@ -192,6 +192,16 @@ TEST(CollisionWorld, PlateAboveAPlaneIsAtItsHeight) {
       EXPECT_FALSE(world.closer_than(model, pose, height * 0.999));
     }
   }
+  // A solid plate of thickness h reaches h/2 below its midline surface.
+  PlateMeshOptions solid;
+  solid.solid = true;
+  solid.thickness = 0.002;
+  const PlateCollisionModel slab(triangulate_plate(test::straight_line(0.6), 0.08, solid));
+  Pose above;
+  above.translation = V(-0.3, 0.0, 0.01);
+  EXPECT_NEAR(world.clearance(slab, above), 0.01 - 0.001, 1e-15);
+  above.translation.z() = 0.0009;
+  EXPECT_TRUE(world.in_collision(slab, above));
   Pose touching;  // lying on the plane: contact counts as collision
   EXPECT_TRUE(world.in_collision(model, touching));
   EXPECT_EQ(world.clearance(model, touching), 0.0);

@@ -94,6 +94,17 @@ TEST_F(ObstacleAssemblyFiles, LoadsAClosedCubeInEveryFormat) {
     stl += "endloop\nendfacet\n";
   }
   stl += "endsolid cube\n";
+  std::string binary_stl(80, ' ');  // header, then facet count and 50-byte facets
+  const std::uint32_t facets = 12;
+  binary_stl.append(reinterpret_cast<const char*>(&facets), sizeof facets);
+  for (int f = 0; f < 12; ++f) {
+    float values[12] = {0, 0, 0};
+    for (int k = 0; k < 3; ++k)
+      for (int axis = 0; axis < 3; ++axis)
+        values[3 + 3 * k + axis] = static_cast<float>(cube.vertices(cube.faces(f, k), axis));
+    binary_stl.append(reinterpret_cast<const char*>(values), sizeof values);
+    binary_stl.append(2, '\0');
+  }
   for (const std::string& path :
        {write("cube.off", kCubeOff), write("cube.ply", ascii_ply),
         write("cube_bin.ply", binary_ply), write("cube.obj", obj), write("cube.stl", stl)}) {
