@@ -70,8 +70,8 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
   Eigen::VectorXd step, trial_gradient;
   Eigen::MatrixXd trial_hessian;
   double radius = tuning::kInitialTrustRadius * length;
-  // After a short Newton step the Hessian is kept (a chord step: its change over < 1e-4 L is
-  // negligible for the step, and the gradient alone costs a fraction of the Hessian).
+  // After a short Newton step the Hessian is kept (chord steps: its change over such a step is
+  // negligible for the next one, and the gradient alone costs a fraction of the Hessian).
   bool hessian_current = true;
   bool convex = false;
   for (;;) {
@@ -105,10 +105,13 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
     // Short Newton steps are taken on trust: the iteration is quadratic there and the energy
     // change they predict is below the roundoff of U, so the ratio test would be noise.
     if (newton && step.lpNorm<Eigen::Infinity>() <= short_step) {
+      const double before = out.gradient.lpNorm<Eigen::Infinity>();
       q += step;
       points = trial_points;
       out.energy = energy.evaluate(points, &out.gradient, nullptr);
-      hessian_current = false;
+      // A chord step that does not reduce the gradient means the kept Hessian is too stale.
+      hessian_current = out.gradient.lpNorm<Eigen::Infinity>() >= before;
+      if (hessian_current) energy.evaluate(points, nullptr, &out.hessian);
       ++out.iterations;
       continue;
     }

@@ -25,10 +25,13 @@ inline constexpr double kEnergyNoise = 1e-13;
 inline constexpr double kInitialTrustRadius = 0.1;
 inline constexpr double kMaxTrustRadius = 1.0;
 inline constexpr double kAcceptRatio = 1e-4;
-// Newton steps shorter than this fraction of L are taken whole, without a line search: there the
-// iteration is quadratic and the energy decrease they promise is below the roundoff of U
-// (measured: on the spring-steel belt the last useful steps are 1e-6 L .. 1e-9 L).
-inline constexpr double kFullStepLength = 1e-4;
+// Newton steps shorter than this fraction of L (at a positive-definite Hessian) are taken whole,
+// without the trust-region ratio test, and the Hessian is then kept for the next steps (chord
+// steps, gradient only) while they stay this short and the gradient keeps falling. There the
+// iteration is in its quadratic regime (measured on the belt: the step after a 1e-3 L step is
+// ~1e-6 L) and the energy change a step predicts falls below the roundoff of U, so the ratio
+// test would be noise.
+inline constexpr double kFullStepLength = 1e-3;
 
 // Hessian eigenvalues within this fraction of the largest |eigenvalue| count as zero. Assembly
 // roundoff is ~1e-16 of the largest entry times a few node sums; genuine small eigenvalues go
