@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 #include "geometry/input_error.hpp"
 #include "tests/support/eigen_compare.hpp"
@@ -218,6 +220,24 @@ TEST(Solver, DefaultStartMeetsTheGraspAndColdSolvesOfTypicalGraspsAreStable) {
     EXPECT_TRUE(e.converged && e.stable) << grasp.x1 << " " << grasp.x3 << " " << grasp.theta;
     EXPECT_GT(e.min_hessian_eigenvalue, 0.0);
   }
+}
+
+TEST(Solver, ConcurrentSolvesOnOneSolverGiveTheSerialResults) {
+  const EquilibriumSolver solver(belt(10));
+  const std::vector<Grasp> grasps = {{0.4, 0.05, 0.5}, {0.45, 0.0, 0.0}, {0.15, 0.16, kPi},
+                                     {0.3, 0.2, 2.0},  {0.42, 0.1, 0.0}, {0.35, -0.1, -1.0}};
+  std::vector<ControlPoints> serial;
+  for (const Grasp& g : grasps) serial.push_back(solver.solve(g).control_points);
+  std::vector<std::vector<ControlPoints>> parallel(4);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (const Grasp& g : grasps) parallel[t].push_back(solver.solve(g).control_points);
+    });
+  for (std::thread& thread : threads) thread.join();
+  for (int t = 0; t < 4; ++t)
+    for (std::size_t i = 0; i < grasps.size(); ++i)
+      EXPECT_TRUE(test::near(parallel[t][i], serial[i], 0.0)) << "thread " << t << " grasp " << i;
 }
 
 TEST(Solver, WarmStartWithTheWrongPointCountIsBadInput) {
