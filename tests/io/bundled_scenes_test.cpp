@@ -115,6 +115,44 @@ TEST_P(BundledScene, GoalIsReachableOnlyByBending) {
 
 INSTANTIATE_TEST_SUITE_P(Meshes, BundledScene, ::testing::Values("pipes", "box", "slot"));
 
+// Signed volume enclosed by a closed mesh (m^3): positive when its faces are oriented outward.
+double signed_volume(const TriangleMesh& mesh) {
+  double six_volume = 0.0;
+  for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0)).transpose();
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(f, 1)).transpose();
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(f, 2)).transpose();
+    six_volume += a.dot(b.cross(c));
+  }
+  return six_volume / 6.0;
+}
+
+double piece_volume(const std::string& file) {
+  const ObstacleAssembly piece = ObstacleAssembly::load({ObstaclePart{file, Pose{}}});
+  return signed_volume(piece.mesh());
+}
+
+TEST(BundledMeshes, PiecesAreOutwardSolidsOfTheDesignedVolume) {
+  for (const char* name : {"pipes", "box", "slot"}) {
+    const Scene scene = read_scene(std::string(FPRM_MESHES_DIR) + "/" + name + "/scene.json");
+    for (const ObstaclePart& part : scene.obstacles)
+      EXPECT_GT(piece_volume(part.path), 0.0) << part.path;
+  }
+  // Hand-computed from the generator's dimensions: outer box minus cavity minus the opening's
+  // tunnel through the 10 mm wall. Coordinates are written with 9 digits.
+  const std::string meshes = FPRM_MESHES_DIR;
+  EXPECT_NEAR(piece_volume(meshes + "/box/box.off"),
+              0.48 * 0.18 * 0.29 - 0.46 * 0.16 * 0.27 - 0.01 * 0.12 * 0.08, 1e-9);
+  EXPECT_NEAR(piece_volume(meshes + "/slot/wall.off"), 0.01 * 0.6 * 0.7 - 0.01 * 0.11 * 0.37, 1e-9);
+  EXPECT_NEAR(piece_volume(meshes + "/slot/chamber.off"),
+              0.27 * 0.15 * 0.42 - 0.25 * 0.13 * 0.40 - 0.01 * 0.11 * 0.37, 1e-9);
+  EXPECT_NEAR(piece_volume(meshes + "/pipes/bracket_01.off"), 0.48 * 0.015 * 0.48, 1e-9);
+  // The straight main pipe, r = 40 mm, 0.7 m long: a polygon inscribed within 0.3 mm of the
+  // circle loses about 1 % of the cylinder's volume.
+  const double cylinder = std::numbers::pi * 0.04 * 0.04 * 0.7;
+  EXPECT_NEAR(piece_volume(meshes + "/pipes/pipe_08.off"), 0.99 * cylinder, 0.005 * cylinder);
+}
+
 // Witnesses that the pipes and slot goals connect to free space outside the assembly by a rigid
 // motion of the goal shape, checked at steps that move no plate point more than 2 mm (below the
 // scenes' resolution L/100 = 5 mm): a planner can solve them.
