@@ -1,5 +1,6 @@
 #include "meshes/generator/assemblies.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
