@@ -264,7 +264,7 @@ std::vector<std::size_t> FlexiblePrm::enhance(const TerminationCondition& condit
     const std::size_t end = std::min(count, begin + planner_tuning::kWalkBatch);
     tbb::parallel_for(begin, end, [&](std::size_t j) {
       std::mt19937_64 engine = random_stream(options_.seed, kWalk, first + j);
-      ends[j] = random_walk(roadmap_.node(origins[j]).configuration, engine);
+      ends[j] = random_walk(roadmap_.node(origins[j]).configuration, engine, condition);
     });
     counters_.walks += end - begin;
   }
@@ -275,7 +275,8 @@ std::vector<std::size_t> FlexiblePrm::enhance(const TerminationCondition& condit
 }
 
 std::optional<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
-                                                      std::mt19937_64& engine) const {
+                                                      std::mt19937_64& engine,
+                                                      const TerminationCondition& condition) const {
   // Direction in metric coordinates: translation (3), rotation vector scaled by L (3), grasp
   // (x1, x3, L theta), so a leg of `leg` metres moves every term comparably
   // (ConfigurationMetric). Each leg is the local planner's extend() toward the point `leg`
@@ -288,6 +289,7 @@ std::optional<Configuration> FlexiblePrm::random_walk(const Configuration& origi
   bool moved = false;
   Eigen::VectorXd direction = uniform_direction(engine, dimension);
   for (std::size_t reflection = 0; reflection <= options_.max_reflections; ++reflection) {
+    if (condition.out_of_time()) break;
     Pose pose = current.pose;
     pose.translation += leg * direction.head<3>();
     pose.rotation = rotation_vector(rotation_matrix(leg / L * direction.segment<3>(3)) *

@@ -47,7 +47,7 @@ struct PlannerStats {
 /// A walk (after the paper's reference [9]) is up to max_reflections + 1 straight legs in a
 /// random direction of the 9-D space, each max_walk_steps half-resolution steps long at most and
 /// followed with LocalPlanner::extend() until blocked; after a blocked leg the next direction is
-/// mirrored away from it. The time budget is checked between nodes and walk batches.
+/// mirrored away from it. The time budget is checked between nodes and between walk legs.
 ///
 /// Multi-threaded with TBB (the caller bounds the threads with tbb::global_control) and
 /// deterministic: every random choice comes from a stream keyed by (seed, purpose, index), work is
@@ -96,8 +96,8 @@ class FlexiblePrm {
   void basic_step(const TerminationCondition& condition);
   std::vector<std::size_t> sample_nodes();
   std::vector<std::size_t> enhance(const TerminationCondition& condition);
-  std::optional<Configuration> random_walk(const Configuration& origin,
-                                           std::mt19937_64& engine) const;
+  std::optional<Configuration> random_walk(const Configuration& origin, std::mt19937_64& engine,
+                                           const TerminationCondition& condition) const;
   void connect(const std::vector<std::size_t>& nodes, const TerminationCondition& condition);
   LocalPath local_path(std::size_t from, std::size_t to) const;
   void build_path();

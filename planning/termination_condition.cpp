@@ -23,7 +23,9 @@ TerminationCondition& TerminationCondition::with_max_steps(std::size_t steps) {
 }
 
 bool TerminationCondition::reached(std::size_t nodes, std::size_t steps) const {
-  return nodes >= max_nodes_ || steps >= max_steps_ || Clock::now() >= deadline_;
+  return nodes >= max_nodes_ || steps >= max_steps_ || out_of_time();
 }
+
+bool TerminationCondition::out_of_time() const { return Clock::now() >= deadline_; }
 
 }  // namespace fprm

@@ -23,6 +23,8 @@ class TerminationCondition {
   /// True once the deadline has passed, the roadmap has at least max_nodes nodes, or max_steps
   /// basic steps have run. Time is the only non-deterministic limit.
   bool reached(std::size_t nodes, std::size_t steps) const;
+  /// True once the deadline has passed.
+  bool out_of_time() const;
 
  private:
   Clock::time_point deadline_ = Clock::time_point::max();

@@ -5,3 +5,9 @@ fprm_add_benchmark(fprm_planning_bench
     planner_bench.cpp
   LIBS fprm::planning TBB::tbb)
 target_include_directories(fprm_planning_bench PRIVATE ${PROJECT_SOURCE_DIR})
+
+# f-PRM on the bundled scenes pipes, box, slot with the real backends (the issue's table).
+fprm_add_benchmark(fprm_planning_scene_bench
+  SOURCES
+    scene_bench.cpp
+  LIBS fprm::planning fprm::io)
