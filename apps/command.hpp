@@ -17,5 +17,7 @@ using CommandRegistrar = void (*)(CLI::App& app, Action& action);
 void add_solve_command(CLI::App& app, Action& action);
 void add_mesh_command(CLI::App& app, Action& action);
 void add_check_command(CLI::App& app, Action& action);
+void add_plan_command(CLI::App& app, Action& action);
+void add_validate_command(CLI::App& app, Action& action);
 
 }  // namespace fprm::cli

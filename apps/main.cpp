@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   cli::Action action;
   for (cli::CommandRegistrar add :
-       {&cli::add_solve_command, &cli::add_mesh_command, &cli::add_check_command})
+       {&cli::add_solve_command, &cli::add_mesh_command, &cli::add_check_command,
+        &cli::add_plan_command, &cli::add_validate_command})
     add(app, action);
   try {
     app.parse(argc, argv);

@@ -3,6 +3,7 @@ fprm_add_test_suite(fprm_apps_tests
   SOURCES
     check_command_test.cpp
     mesh_command_test.cpp
+    plan_command_test.cpp
     solve_command_test.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(fprm_apps_tests PRIVATE

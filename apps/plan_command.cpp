@@ -1,0 +1,141 @@
+// fprm plan: an f-PRM path (paper section 3) from the scene's start to its goal, written as an
+// fprm-path file.
+
+#include <tbb/global_control.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "apps/command.hpp"
+#include "apps/exit_codes.hpp"
+#include "apps/scene_setup.hpp"
+#include "geometry/input_error.hpp"
+#include "io/path_file.hpp"
+#include "io/planner_settings.hpp"
+#include "planning/equilibrium_shape_solver.hpp"
+#include "planning/flexible_prm.hpp"
+
+namespace fprm::cli {
+
+namespace {
+
+struct PlanFlags {
+  std::string scene;
+  std::string out = "path.json";
+  std::optional<std::uint64_t> seed;
+  std::optional<double> max_time;
+  int threads = 0;
+  bool rigid = false;
+  bool quiet = false;
+  bool json_stats = false;
+};
+
+nlohmann::json stats_json(const PlannerStats& stats, PlannerStatus status, double seconds,
+                          const PlannerSettings& settings, int threads) {
+  return {{"status", std::string(to_string(status))},
+          {"seed", settings.options.seed},
+          {"rigid", settings.options.rigid},
+          {"threads", threads},
+          {"seconds", seconds},
+          {"nodes", stats.nodes},
+          {"edges", stats.edges},
+          {"components", stats.components},
+          {"basic_steps", stats.basic_steps},
+          {"local_plans", stats.local_plans},
+          {"local_plan_successes", stats.local_plan_successes},
+          {"equilibria", stats.equilibria},
+          {"collision_checks", stats.collision_checks},
+          {"grasps_sampled", stats.grasps_sampled},
+          {"grasps_admissible", stats.grasps_admissible},
+          {"random_walks", stats.walks},
+          {"phase_seconds",
+           {{"sampling", stats.sampling_seconds},
+            {"connection", stats.connection_seconds},
+            {"enhancement", stats.enhancement_seconds},
+            {"path", stats.path_seconds}}}};
+}
+
+void print_summary(std::ostream& out, const nlohmann::json& stats) {
+  out << "fprm plan: " << stats["status"].get<std::string>() << " in " << std::fixed
+      << std::setprecision(2) << stats["seconds"].get<double>() << " s: " << stats["nodes"]
+      << " nodes, " << stats["edges"] << " edges, " << stats["components"] << " components; "
+      << stats["local_plan_successes"] << "/" << stats["local_plans"] << " local plans, "
+      << stats["equilibria"] << " equilibria, " << stats["collision_checks"]
+      << " collision checks; time: sampling " << stats["phase_seconds"]["sampling"].get<double>()
+      << " s, connection " << stats["phase_seconds"]["connection"].get<double>()
+      << " s, enhancement " << stats["phase_seconds"]["enhancement"].get<double>() << " s\n";
+}
+
+int run_plan(const PlanFlags& flags) {
+  const auto started = std::chrono::steady_clock::now();
+  const Scene scene = read_scene(flags.scene);
+  PlannerSettings settings =
+      parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace);
+  if (flags.seed) settings.options.seed = *flags.seed;
+  if (flags.max_time) {
+    if (!(*flags.max_time > 0))
+      throw InputError("", "--max-time", std::to_string(*flags.max_time), "must be positive");
+    settings.max_time = *flags.max_time;
+  }
+  if (flags.rigid) settings.options.rigid = true;
+  if (flags.threads < 0)
+    throw InputError("", "--threads", std::to_string(flags.threads), "must be positive");
+  const int threads =
+      flags.threads > 0
+          ? flags.threads
+          : tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+  const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, threads);
+
+  const SceneSetup setup(scene);
+  const EquilibriumShapeSolver solver(scene.plate);
+  FlexiblePrm planner(scene.plate, solver, setup.validator, settings.options);
+  planner.set_query(setup.start, setup.goal);
+  TerminationCondition budget = TerminationCondition::after_seconds(settings.max_time);
+  if (settings.max_nodes > 0) budget.with_max_nodes(settings.max_nodes);
+  const PlannerStatus status = planner.solve(budget);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  const nlohmann::json stats = stats_json(planner.stats(), status, seconds, settings, threads);
+  if (!flags.quiet) print_summary(std::cerr, stats);
+  if (flags.json_stats) std::cout << stats.dump(2) << "\n";
+  if (status != PlannerStatus::solved) {
+    std::cerr << "fprm: no path within the budget (" << to_string(status) << ")\n";
+    return exit_code::no_path;
+  }
+  nlohmann::json path_stats = stats;
+  path_stats["waypoints"] = planner.path().size();
+  write_path_file(flags.out, PathFile{scene.plate, planner.path(), path_stats});
+  if (!flags.quiet)
+    std::cerr << "fprm plan: wrote " << planner.path().size() << " waypoints to " << flags.out
+              << "\n";
+  return exit_code::ok;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, Action& action) {
+  auto flags = std::make_shared<PlanFlags>();
+  CLI::App* command = app.add_subcommand(
+      "plan",
+      "Plan a quasi-static, collision-free path from the scene's start to its goal (exit 0 "
+      "found, 3 no path within the budget, 2 bad input)");
+  command->add_option("scene", flags->scene, "Scene file (fprm-scene JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option("--out", flags->out, "Path file to write (default path.json)");
+  command->add_option("--seed", flags->seed, "Random seed (default: the scene's planner.seed)");
+  command->add_option("--max-time", flags->max_time,
+                      "Wall-time budget, s (default: the scene's planner.max_time, else 60)");
+  command->add_option("--threads", flags->threads, "Worker threads (default: all cores)");
+  command->add_flag("--rigid", flags->rigid,
+                    "Rigid baseline: keep the start's grasp and shape all the way");
+  command->add_flag("--quiet", flags->quiet, "No summary on stderr");
+  command->add_flag("--json-stats", flags->json_stats, "Print the statistics as JSON on stdout");
+  command->callback([flags, &action] { action = [flags] { return run_plan(*flags); }; });
+}
+
+}  // namespace fprm::cli

@@ -1,0 +1,19 @@
+#include "apps/scene_setup.hpp"
+
+namespace fprm::cli {
+
+namespace {
+
+Configuration configuration(const ConfigurationSpec& spec) {
+  return Configuration{spec.grasp, spec.pose, spec.control_points.value_or(ControlPoints())};
+}
+
+}  // namespace
+
+SceneSetup::SceneSetup(const Scene& scene)
+    : world(ObstacleAssembly::load(scene.obstacles)),
+      validator(scene.plate, world, ValidityRules{scene.workspace, scene.clearance, {}}),
+      start(configuration(scene.start)),
+      goal(configuration(scene.goal)) {}
+
+}  // namespace fprm::cli

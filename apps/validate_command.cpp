@@ -1,0 +1,102 @@
+// fprm validate: re-checks a path file against its scene, independently of the planner that
+// wrote it (FORMATS.md "Path file").
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "apps/command.hpp"
+#include "apps/exit_codes.hpp"
+#include "apps/scene_setup.hpp"
+#include "geometry/input_error.hpp"
+#include "io/path_file.hpp"
+#include "io/planner_settings.hpp"
+#include "mechanics/equilibrium.hpp"
+#include "planning/path_validator.hpp"
+
+namespace fprm::cli {
+
+namespace {
+
+struct ValidateFlags {
+  std::string scene, path;
+  bool json = false;
+};
+
+// The validator re-minimizes with twice the writer's default quadrature, so that a path is only
+// accepted if its equilibria do not depend on the quadrature (FORMATS.md asks writers for that).
+SolveOptions independent_quadrature(const Plate& plate) {
+  SolveOptions options;
+  options.simpson_intervals = 2 * default_simpson_intervals(plate.control_points);
+  return options;
+}
+
+void require_same_plate(const Plate& scene, const Plate& path, const std::string& file) {
+  const bool same = scene.length == path.length && scene.width == path.width &&
+                    scene.thickness == path.thickness &&
+                    scene.material.youngs_modulus == path.material.youngs_modulus &&
+                    scene.material.poisson_ratio == path.material.poisson_ratio &&
+                    scene.material.yield_strain == path.material.yield_strain;
+  if (!same) throw InputError(file, "plate", "", "is not the scene's plate");
+}
+
+int run_validate(const ValidateFlags& flags) {
+  const Scene scene = read_scene(flags.scene);
+  const PathFile path = read_path_file(flags.path);
+  require_same_plate(scene.plate, path.plate, flags.path);
+  const PlannerSettings settings =
+      parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace);
+  const SceneSetup setup(scene);
+  const EquilibriumSolver solver(path.plate, independent_quadrature(path.plate));
+  const PathRules rules{settings.options.resolution};
+  const PathReport report =
+      validate_path(path.waypoints, setup.start, setup.goal, solver, setup.validator, rules);
+
+  if (flags.json) {
+    nlohmann::json problems = nlohmann::json::array();
+    for (const PathProblem& problem : report.problems)
+      problems.push_back({{"waypoint", problem.waypoint}, {"problem", problem.what}});
+    std::cout << nlohmann::json{{"valid", report.valid()},
+                                {"waypoints", report.waypoints},
+                                {"largest_step", report.largest_step},
+                                {"resolution", rules.resolution},
+                                {"largest_equilibrium_drift", report.largest_equilibrium_drift},
+                                {"largest_energy", report.largest_energy},
+                                {"length", report.length},
+                                {"problems", problems}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::cout << std::setprecision(4) << flags.path << ": " << report.waypoints
+              << " waypoints; largest step " << report.largest_step << " m (resolution "
+              << rules.resolution << " m); largest re-minimization drift "
+              << report.largest_equilibrium_drift << " m; largest energy " << report.largest_energy
+              << " J\n";
+    const std::size_t shown = std::min<std::size_t>(report.problems.size(), 20);
+    for (std::size_t i = 0; i < shown; ++i)
+      std::cout << "  waypoint " << report.problems[i].waypoint << ": " << report.problems[i].what
+                << "\n";
+    if (report.problems.size() > shown)
+      std::cout << "  ... and " << report.problems.size() - shown << " more problems\n";
+    std::cout << (report.valid() ? "valid" : "NOT valid") << "\n";
+  }
+  return report.valid() ? exit_code::ok : exit_code::not_valid;
+}
+
+}  // namespace
+
+void add_validate_command(CLI::App& app, Action& action) {
+  auto flags = std::make_shared<ValidateFlags>();
+  CLI::App* command = app.add_subcommand(
+      "validate",
+      "Re-check a path file against its scene: grasps, equilibria, elastic limits, "
+      "collisions, workspace and step size (exit 0 valid, 5 not valid, 2 bad input)");
+  command->add_option("scene", flags->scene, "Scene file")->required()->check(CLI::ExistingFile);
+  command->add_option("path", flags->path, "Path file (fprm-path JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_flag("--json", flags->json, "Print one JSON object instead of a summary");
+  command->callback([flags, &action] { action = [flags] { return run_validate(*flags); }; });
+}
+
+}  // namespace fprm::cli

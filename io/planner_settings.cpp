@@ -1,0 +1,68 @@
+#include "io/planner_settings.hpp"
+
+#include "geometry/input_error.hpp"
+#include "io/json_reader.hpp"
+
+namespace fprm {
+
+namespace {
+
+std::size_t count(const JsonObjectReader& reader, const std::string& key, std::size_t fallback,
+                  std::size_t minimum) {
+  const std::optional<int> value = reader.optional_integer(key);
+  if (!value) return fallback;
+  if (*value < static_cast<int>(minimum))
+    reader.fail(key, "must be at least " + std::to_string(minimum));
+  return static_cast<std::size_t>(*value);
+}
+
+GraspBounds read_grasp_bounds(const JsonObjectReader& reader) {
+  reader.reject_unknown_keys({"min", "max"});
+  const Eigen::Vector3d low = reader.vector3("min"), high = reader.vector3("max");
+  if ((low.array() > high.array()).any()) reader.fail("max", "must be >= min in every coordinate");
+  return {Grasp{low[0], low[1], low[2]}, Grasp{high[0], high[1], high[2]}};
+}
+
+}  // namespace
+
+PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std::string& source,
+                                       const Plate& plate, const Eigen::AlignedBox3d& workspace) {
+  const JsonObjectReader reader(planner, source, "planner");
+  reader.reject_unknown_keys({"seed", "max_time", "resolution", "poses_per_grasp",
+                              "enhancement_nodes", "neighbors", "grasps_per_step",
+                              "max_reflections", "max_walk_steps", "max_nodes", "grasp_bounds",
+                              "rigid"});
+  PlannerSettings settings;
+  PlannerOptions& options = settings.options;
+  if (const auto seed = reader.optional_integer("seed")) {
+    if (*seed < 0) reader.fail("seed", "must be a non-negative whole number");
+    options.seed = static_cast<std::uint64_t>(*seed);
+  }
+  if (const auto time = reader.optional_number("max_time")) {
+    if (*time <= 0) reader.fail("max_time", "must be a positive number of seconds");
+    settings.max_time = *time;
+  }
+  if (const auto resolution = reader.optional_number("resolution")) {
+    if (*resolution <= 0 || *resolution > plate.length)
+      reader.fail("resolution", "must be a positive length in metres, at most the plate's length");
+    options.resolution = *resolution;
+  }
+  options.poses_per_grasp = count(reader, "poses_per_grasp", options.poses_per_grasp, 1);
+  options.enhancement_nodes = count(reader, "enhancement_nodes", options.enhancement_nodes, 0);
+  options.neighbors = count(reader, "neighbors", options.neighbors, 1);
+  options.grasps_per_step = count(reader, "grasps_per_step", options.grasps_per_step, 1);
+  options.max_reflections = count(reader, "max_reflections", options.max_reflections, 0);
+  options.max_walk_steps = count(reader, "max_walk_steps", options.max_walk_steps, 1);
+  settings.max_nodes = count(reader, "max_nodes", 0, 0);
+  if (reader.has("grasp_bounds"))
+    options.grasp_bounds = read_grasp_bounds(reader.object("grasp_bounds"));
+  if (reader.has("rigid")) {
+    if (!reader.member("rigid").is_boolean()) reader.fail("rigid", "must be true or false");
+    options.rigid = reader.member("rigid").get<bool>();
+  }
+  options.workspace = workspace;
+  settings.options = resolved(options, plate);
+  return settings;
+}
+
+}  // namespace fprm
