@@ -34,8 +34,10 @@ inline constexpr std::size_t kConnectionWave = 4;
 /// (fixed, not the thread count, so that results do not depend on the number of threads).
 inline constexpr std::size_t kWalkBatch = 8;
 /// Random-walk step (enhancement), as a fraction of the resolution: a leg of max_walk_steps
-/// steps (100, the paper's) is then 50 resolutions long, L/2 at the default resolution.
-inline constexpr double kWalkStepFraction = 0.5;
+/// steps (100, the paper's) is then 20 resolutions long, L/5 at the default resolution, so a walk
+/// of 11 legs explores about 2 L around its difficult node. Measured on meshes/slot: legs of L/2
+/// spent the whole 60 s budget of the first basic step in the walks.
+inline constexpr double kWalkStepFraction = 0.2;
 /// Default grasp bounds, x1 in [-L/2, L], |x3| <= L (fractions of L), |theta| <= pi: every
 /// grasp an inextensible plate can reach (chord <= L) whose second edge is not more than L/2
 /// behind the first, at any tangent angle — U-turns (x1 = 0, x3 = 2L/pi, theta = pi) included.
