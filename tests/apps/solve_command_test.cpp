@@ -61,6 +61,9 @@ struct BadInput {
   std::string expected_in_message;
 };
 
+// Test names and logs show the case's name, not its bytes.
+void PrintTo(const BadInput& bad, std::ostream* out) { *out << bad.name; }
+
 class SolveBadInput : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(SolveBadInput, ExitsWithTwoAndNamesTheCulprit) {
