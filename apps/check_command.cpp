@@ -13,8 +13,6 @@
 #include "geometry/plate_surface.hpp"
 #include "io/equilibrium_json.hpp"
 #include "io/scene_file.hpp"
-#include "mechanics/elastic_limits.hpp"
-#include "mechanics/equilibrium.hpp"
 
 namespace fprm::cli {
 
@@ -34,12 +32,8 @@ nlohmann::json distance_json(double distance) {
 int run_check(const CheckFlags& flags) {
   const Scene scene = read_scene(flags.scene);
   const Grasp grasp = grasp_flag(flags.grasp);
-  const Pose pose{vector3_flag("--translation", flags.translation),
-                  vector3_flag("--rotation", flags.rotation)};
-
-  const Equilibrium shape = EquilibriumSolver(scene.plate).solve(grasp);
-  if (!shape.converged) throw std::runtime_error("the equilibrium solver did not converge");
-  const ElasticCheck elastic = check_elastic_limits(scene.plate, grasp, shape.control_points);
+  const Pose pose = pose_flags(flags.translation, flags.rotation);
+  const auto [shape, elastic] = solve_shape(scene.plate, grasp);
   const bool in_workspace = scene.workspace.contains(pose.translation);
 
   const CollisionWorld world(ObstacleAssembly::load(scene.obstacles));

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "geometry/input_error.hpp"
 
@@ -22,6 +23,17 @@ Eigen::Vector3d vector3_flag(const std::string& flag, const std::vector<double>&
   for (double value : values)
     if (!std::isfinite(value)) throw InputError("", flag, joined(values), "must be finite numbers");
   return Eigen::Vector3d(values[0], values[1], values[2]);
+}
+
+Pose pose_flags(const std::vector<double>& translation, const std::vector<double>& rotation) {
+  return Pose{vector3_flag("--translation", translation), vector3_flag("--rotation", rotation)};
+}
+
+SolvedShape solve_shape(const Plate& plate, const Grasp& grasp) {
+  Equilibrium equilibrium = EquilibriumSolver(plate).solve(grasp);
+  if (!equilibrium.converged) throw std::runtime_error("the equilibrium solver did not converge");
+  ElasticCheck elastic = check_elastic_limits(plate, grasp, equilibrium.control_points);
+  return {std::move(equilibrium), std::move(elastic)};
 }
 
 Grasp grasp_flag(const std::vector<double>& values) {

@@ -6,7 +6,9 @@
 
 #include <Eigen/Core>
 
-#include "mechanics/grasp.hpp"
+#include "geometry/rigid_transform.hpp"
+#include "mechanics/elastic_limits.hpp"
+#include "mechanics/equilibrium.hpp"
 
 namespace fprm::cli {
 
@@ -15,5 +17,16 @@ Grasp grasp_flag(const std::vector<double>& values);
 
 /// A three-number flag such as --translation; throws InputError naming `flag` unless finite.
 Eigen::Vector3d vector3_flag(const std::string& flag, const std::vector<double>& values);
+
+/// --translation X Y Z and --rotation RX RY RZ as a pose.
+Pose pose_flags(const std::vector<double>& translation, const std::vector<double>& rotation);
+
+/// The equilibrium for `grasp` from the solver's default start and its elastic-limit check, for
+/// commands that need a shape; throws std::runtime_error (exit 1) if the solver did not converge.
+struct SolvedShape {
+  Equilibrium equilibrium;
+  ElasticCheck elastic;
+};
+SolvedShape solve_shape(const Plate& plate, const Grasp& grasp);
 
 }  // namespace fprm::cli

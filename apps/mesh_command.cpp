@@ -13,8 +13,6 @@
 #include "geometry/plate_surface.hpp"
 #include "io/mesh_file.hpp"
 #include "io/plate_file.hpp"
-#include "mechanics/elastic_limits.hpp"
-#include "mechanics/equilibrium.hpp"
 
 namespace fprm::cli {
 
@@ -35,11 +33,8 @@ int write_plate_mesh(const MeshFlags& flags) {
                      "meshing a plate needs --plate, --grasp and --out (or use --inspect)");
   const PlateSpec spec = read_plate_file(flags.plate_file);
   const Grasp grasp = grasp_flag(flags.grasp);
-  const Pose pose{vector3_flag("--translation", flags.translation),
-                  vector3_flag("--rotation", flags.rotation)};
-  const Equilibrium shape = EquilibriumSolver(spec.plate).solve(grasp);
-  if (!shape.converged) throw std::runtime_error("the equilibrium solver did not converge");
-  const ElasticCheck check = check_elastic_limits(spec.plate, grasp, shape.control_points);
+  const Pose pose = pose_flags(flags.translation, flags.rotation);
+  const auto [shape, check] = solve_shape(spec.plate, grasp);
   if (!check.admissible)
     std::cerr << "fprm: warning: this shape is not admissible: " << check.reason << "\n";
 
