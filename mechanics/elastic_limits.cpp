@@ -74,9 +74,14 @@ ElasticCheck check_elastic_limits(const Plate& plate, const Grasp& grasp,
   return check;
 }
 
+double locking_threshold(const Plate& plate) {
+  const double slenderness = plate.thickness / plate.length;
+  return std::max(kLockingStretchingShare, kLockingThicknessFactor * slenderness * slenderness);
+}
+
 bool locking_suspected(const Plate& plate, const Equilibrium& equilibrium) {
   return grasp_reachable(plate, equilibrium.grasp) &&
-         stretching_share(equilibrium.energy) > kLockingStretchingShare;
+         stretching_share(equilibrium.energy) > locking_threshold(plate);
 }
 
 }  // namespace fprm

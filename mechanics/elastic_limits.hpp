@@ -35,17 +35,24 @@ inline constexpr int kElasticLimitSamples = 257;
 ElasticCheck check_elastic_limits(const Plate& plate, const Grasp& grasp,
                                   const ControlPoints& points, int samples = kElasticLimitSamples);
 
-/// Stretching share above which locking_suspected() fires. Measured on the spring-steel belt
-/// (L = 0.5 m, W = 0.06 m, h = 0.5 mm) at the grasps (0.4, 0.05, 0.5), (0.45, 0, 0),
-/// (0.15, 0.16, pi): 8 control points 0.33–0.94, 10 points 0.011–0.022 (both locked: energy
-/// 9–330 % above the converged value), 16 points 2.5e-6–4.6e-5, 24 points 8e-7–9e-6 (converged
-/// to 1e-4). 1e-3 lies between, a factor > 10 from both groups.
+/// Stretching share above which locking_suspected() fires on thin plates. Measured on the
+/// spring-steel belt (L = 0.5 m, W = 0.06 m, h = 0.5 mm) at the grasps (0.4, 0.05, 0.5),
+/// (0.45, 0, 0), (0.15, 0.16, pi): 8 control points 0.33–0.94, 10 points 0.011–0.022 (both
+/// locked: energy 9–330 % above the converged value), 16 points 2.5e-6–4.6e-5, 24 points
+/// 8e-7–9e-6 (converged to 1e-4). 1e-3 lies between, a factor > 10 from both groups.
 inline constexpr double kLockingStretchingShare = 1e-3;
 
-/// True if the Bézier model is probably too coarse for this plate (membrane locking): the grasp
-/// is reachable (so an almost inextensible shape exists) yet the equilibrium stores more than
-/// kLockingStretchingShare of its energy in stretching. Its strain and curvature checks are then
-/// not trustworthy; more control points are needed.
+/// Factor c of the thickness term c (h/L)^2 of locking_threshold(). A converged (unlocked) shape
+/// stores a physical stretching share of about 9 (h/L)^2 (the membrane strain that equilibrates
+/// the bending moment; measured 1e-3–3.6e-3 at h = 10 mm, L = 0.5 m, 24 control points, where
+/// 9 (h/L)^2 = 3.6e-3). 50 keeps a factor > 5 above that; on the belt 50 (h/L)^2 = 5e-5, so the
+/// thin-plate threshold kLockingStretchingShare still decides there.
+inline constexpr double kLockingThicknessFactor = 50.0;
+
+/// Stretching share above which locking_suspected() fires for `plate`:
+/// max(kLockingStretchingShare, kLockingThicknessFactor (h/L)^2), dimensionless.
+double locking_threshold(const Plate& plate);
+
 bool locking_suspected(const Plate& plate, const Equilibrium& equilibrium);
 
 }  // namespace fprm

@@ -90,5 +90,22 @@ TEST(Locking, IndicatorSeparatesLockedFromConvergedCounts) {
   }
 }
 
+TEST(Locking, ThickPlateConvergedShapeIsNotFlagged) {
+  // h = 10 mm on L = 0.5 m: a converged 24-point shape keeps a physical stretching share of
+  // ~9 (h/L)^2 = 3.6e-3, above the thin-plate threshold 1e-3 but below 50 (h/L)^2 = 0.02.
+  Plate plate = belt(24);
+  plate.thickness = 0.01;
+  EXPECT_NEAR(locking_threshold(plate), 0.02, 1e-15);
+  EXPECT_DOUBLE_EQ(locking_threshold(belt(8)), kLockingStretchingShare);
+  const EquilibriumSolver solver(plate);
+  for (const Grasp& grasp :
+       {Grasp{0.4, 0.05, 0.5}, Grasp{0.45, 0.0, 0.0}, Grasp{0.15, 0.16, std::numbers::pi}}) {
+    const Equilibrium e = solver.solve(grasp);
+    ASSERT_TRUE(e.converged && e.stable);
+    EXPECT_GT(stretching_share(e.energy), 1e-4);  // physical stretching, not roundoff
+    EXPECT_FALSE(locking_suspected(plate, e)) << stretching_share(e.energy);
+  }
+}
+
 }  // namespace
 }  // namespace fprm
