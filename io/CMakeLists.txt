@@ -7,7 +7,11 @@ fprm_add_module(io
     path_file.cpp
     planner_settings.cpp
     plate_file.cpp
+    png_file.cpp
+    render_camera.cpp
+    render_frames.cpp
     scene_file.cpp
+    scene_renderer.cpp
   HEADERS
     atomic_file.hpp
     equilibrium_json.hpp
@@ -16,6 +20,10 @@ fprm_add_module(io
     path_file.hpp
     planner_settings.hpp
     plate_file.hpp
+    png_file.hpp
+    render_camera.hpp
+    render_frames.hpp
     scene_file.hpp
+    scene_renderer.hpp
   PUBLIC_DEPS fprm::planning nlohmann_json::nlohmann_json
-  PRIVATE_DEPS CGAL::CGAL)
+  PRIVATE_DEPS CGAL::CGAL embree PNG::PNG TBB::tbb)

@@ -3,8 +3,10 @@ fprm_add_test_suite(fprm_io_tests
     atomic_file_test.cpp
     bundled_scenes_test.cpp
     json_reader_test.cpp
+    png_file_test.cpp
     scene_file_test.cpp
-  LIBS fprm::io)
+    scene_renderer_test.cpp
+  LIBS fprm::io TBB::tbb)
 
 # The committed meshes/{pipes,box,slot} are exactly what meshes/generator writes.
 add_test(NAME fprm_bundled_meshes_up_to_date
