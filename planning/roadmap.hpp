@@ -54,7 +54,9 @@ class Roadmap {
   const ConfigurationMetric& metric() const { return metric_; }
 
   /// Up to k nodes nearest to `query` by the metric, nearest first (ties by index), excluding
-  /// `exclude` if given. Candidates come from the R^15 embedding index and are reranked.
+  /// `exclude` if given. Approximate: the 2k nearest in the R^15 embedding (exact, R*-tree) are
+  /// reranked by the metric, so a true neighbour can be missed only where the embedding's
+  /// distortion (at most pi/2, large rotations only) reorders them.
   std::vector<std::size_t> nearest(const Configuration& query, std::size_t k,
                                    std::optional<std::size_t> exclude = std::nullopt) const;
 
