@@ -26,8 +26,11 @@ struct MinimizerOutcome {
   Eigen::MatrixXd hessian;
 };
 
-/// Modified Newton with backtracking line search and negative-curvature escape. `points` holds
-/// the start (its four fixed control points already set) and receives the result.
+/// Newton's method: at a positive-definite Hessian the Newton step (Cholesky) with a
+/// backtracking Armijo line search, short steps taken whole with chord follow-ups; at an
+/// indefinite one a trust-region step from the eigendecomposition with a deterministic
+/// negative-curvature escape. `points` holds the start (its four fixed control points already
+/// set) and receives the result.
 MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSettings& settings,
                                  ControlPoints& points);
 

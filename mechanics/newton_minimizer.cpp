@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mechanics/hessian_modification.hpp"
+#include "mechanics/line_search.hpp"
 #include "mechanics/minimizer.hpp"
 #include "mechanics/solver_tuning.hpp"
 
@@ -61,6 +62,7 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
                                  ControlPoints& points) {
   const double length = energy.plate().length;
   const double short_step = tuning::kFullStepLength * length;
+  const double longest_step = tuning::kMaxTrustRadius * length;
   MinimizerOutcome out;
   Eigen::VectorXd q = energy.free_coordinates_of(points);
   out.energy = energy.evaluate(points, &out.gradient, &out.hessian);
@@ -75,46 +77,61 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
   bool hessian_current = true;
   bool convex = false;
   for (;;) {
-    // The plain Newton step when the Hessian is positive definite and the step fits the trust
-    // region; else the trust-region step from the eigendecomposition.
+    // At a positive-definite Hessian: the Newton step with a backtracking (Armijo) line search.
+    // Else: the trust-region step from the eigendecomposition, which escapes saddles.
     if (hessian_current) {
       cholesky.compute(out.hessian);
       convex = cholesky.info() == Eigen::Success;
     }
-    bool newton = false;
     if (convex) {
       step = -cholesky.solve(out.gradient);
-      newton = step.norm() <= radius;
-      if (newton && (out.gradient.lpNorm<Eigen::Infinity>() <= settings.gradient_tolerance ||
-                     step.lpNorm<Eigen::Infinity>() <= settings.step_tolerance)) {
+      const double move = step.lpNorm<Eigen::Infinity>();
+      if (out.gradient.lpNorm<Eigen::Infinity>() <= settings.gradient_tolerance ||
+          move <= settings.step_tolerance) {
         out.converged = true;
         break;
       }
-    }
-    if (!hessian_current && !(newton && step.lpNorm<Eigen::Infinity>() <= short_step)) {
-      energy.evaluate(points, nullptr, &out.hessian);  // left the chord regime: refresh
+      if (!hessian_current && move > short_step) {
+        energy.evaluate(points, nullptr, &out.hessian);  // left the chord regime: refresh
+        hessian_current = true;
+        continue;
+      }
+      if (out.iterations >= settings.max_iterations) break;
+      ++out.iterations;
+      // Short Newton steps are taken on trust: the iteration is quadratic there and the energy
+      // change they predict is below the roundoff of U, so a decrease test would be noise.
+      if (move <= short_step) {
+        const double before = out.gradient.lpNorm<Eigen::Infinity>();
+        q += step;
+        energy.set_free_coordinates(q, points);
+        out.energy = energy.evaluate(points, &out.gradient, nullptr);
+        // A chord step that reduces the gradient by less than kChordContraction means the kept
+        // Hessian is too stale: a fresh one restores quadratic convergence.
+        hessian_current =
+            out.gradient.lpNorm<Eigen::Infinity>() > tuning::kChordContraction * before;
+        if (hessian_current) energy.evaluate(points, nullptr, &out.hessian);
+        continue;
+      }
+      // A long step: the quadratic model may overshoot (stretching is stiff and nonlinear in
+      // the control points), so backtrack until the energy decreases enough. Steps beyond
+      // longest_step are scaled down first, since such a move is no longer a shape of this plate.
+      if (move > longest_step) step *= longest_step / move;
+      EnergyLine line(energy, points, q, step);
+      double trial_energy = 0.0;
+      const double alpha =
+          backtracking_step(line, out.energy, out.gradient.dot(step), 0.0, &trial_energy);
+      if (alpha == 0.0) break;  // no decrease along the Newton direction: stalled at roundoff
+      q += alpha * step;
+      energy.set_free_coordinates(q, points);
+      out.energy = energy.evaluate(points, &out.gradient, &out.hessian);
       hessian_current = true;
       continue;
     }
     if (out.iterations >= settings.max_iterations) break;
-    if (!newton) {
-      spectrum.compute(out.hessian);
-      step = trust_region_step(energy, spectrum, out.gradient, radius);
-    }
+    ++out.iterations;
+    spectrum.compute(out.hessian);
+    step = trust_region_step(energy, spectrum, out.gradient, radius);
     energy.set_free_coordinates(q + step, trial_points);
-    // Short Newton steps are taken on trust: the iteration is quadratic there and the energy
-    // change they predict is below the roundoff of U, so the ratio test would be noise.
-    if (newton && step.lpNorm<Eigen::Infinity>() <= short_step) {
-      const double before = out.gradient.lpNorm<Eigen::Infinity>();
-      q += step;
-      points = trial_points;
-      out.energy = energy.evaluate(points, &out.gradient, nullptr);
-      // A chord step that does not reduce the gradient means the kept Hessian is too stale.
-      hessian_current = out.gradient.lpNorm<Eigen::Infinity>() >= before;
-      if (hessian_current) energy.evaluate(points, nullptr, &out.hessian);
-      ++out.iterations;
-      continue;
-    }
     const double predicted = out.gradient.dot(step) + 0.5 * step.dot(out.hessian * step);
     const double trial_energy = energy.evaluate(trial_points, &trial_gradient, &trial_hessian);
     const double ratio = (trial_energy - out.energy) / std::min(predicted, -1e-300);
@@ -122,7 +139,7 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
     if (!finite || ratio < 0.25) {
       radius = 0.25 * std::min(radius, step.norm());
     } else if (ratio > 0.75 && step.norm() >= 0.8 * radius) {
-      radius = std::min(2.0 * radius, tuning::kMaxTrustRadius * length);
+      radius = std::min(2.0 * radius, longest_step);
     }
     if (finite && ratio > tuning::kAcceptRatio) {
       q += step;
@@ -133,7 +150,6 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
     } else if (radius < 1e-15 * length) {
       break;  // no model step decreases the energy: stalled at roundoff
     }
-    ++out.iterations;
   }
   return out;
 }

@@ -18,8 +18,10 @@ inline constexpr int kMaxWolfeTrials = 40;
 // ~1e-15): energy differences below this times |U| are noise.
 inline constexpr double kEnergyNoise = 1e-13;
 
-// Trust region of the Newton minimizer (Nocedal & Wright algorithm 4.1: shrink by 4 below a
-// ratio of 1/4, double above 3/4 at the boundary, accept above kAcceptRatio), in units of L:
+// Trust region of the Newton minimizer at an indefinite Hessian (Nocedal & Wright algorithm
+// 4.1: shrink by 4 below a ratio of 1/4, double above 3/4 at the boundary, accept above
+// kAcceptRatio), in units of L; kMaxTrustRadius also caps the Newton step at a positive-definite
+// Hessian before its backtracking line search:
 // start at 0.1 L (a typical shape change between the default start and the minimum), never
 // beyond L (a larger change of a control point is no longer a shape of this plate).
 inline constexpr double kInitialTrustRadius = 0.1;
@@ -32,6 +34,12 @@ inline constexpr double kAcceptRatio = 1e-4;
 // ~1e-6 L) and the energy change a step predicts falls below the roundoff of U, so the ratio
 // test would be noise.
 inline constexpr double kFullStepLength = 1e-3;
+// A chord step must shrink max |dU/dq| at least this much, else the Hessian is refreshed. A
+// chord step costs a gradient, ~1/4 of a gradient + Hessian evaluation at 16 points (measured);
+// a fresh Newton step converges quadratically, so a chord contraction weaker than ~1/4 per
+// gradient evaluation is slower than refreshing (measured on the 16-point belt: warm steps whose
+// chord phase contracted by ~0.27 per step took 9 chord steps, 3 after the refresh).
+inline constexpr double kChordContraction = 0.25;
 
 // Hessian eigenvalues within this fraction of the largest |eigenvalue| count as zero. Assembly
 // roundoff is ~1e-16 of the largest entry times a few node sums; genuine small eigenvalues go

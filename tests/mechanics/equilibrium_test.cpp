@@ -124,8 +124,9 @@ TEST(WarmStart, StaysOnTheBranchOfTheStartInFewIterations) {
   const Equilibrium next = solver.solve(stepped, down.control_points);
   EXPECT_TRUE(next.converged && next.stable);
   EXPECT_LT(midpoint_height(next), -0.05);
-  // Measured (chord steps counted): 17 iterations at 16 points, where near-null modes of the
-  // high-degree basis make the trust region cautious, and 4 at the paper's 8.
+  // Measured (chord steps counted): 16 iterations at 16 points (the kinked start next to the
+  // moved edge is indefinite: 3 trust-region steps, then 9 line-searched Newton steps along the
+  // stretching valley), and 4 at the paper's 8.
   EXPECT_LE(next.iterations, 20);
   const EquilibriumSolver paper(belt(8));
   const Equilibrium start = paper.solve(Grasp{0.4, 0.05, 0.5});
