@@ -4,6 +4,7 @@ add_executable(fprm
   main.cpp
   mesh_command.cpp
   plan_command.cpp
+  render_command.cpp
   scene_setup.cpp
   solve_command.cpp
   validate_command.cpp)

@@ -173,7 +173,9 @@ RgbImage SceneRenderer::render(const std::vector<ColouredMesh>& plates, const Ca
     return colour;
   };
 
-  RgbImage image(width, height);
+  const auto index = [width](int x, int y) { return std::size_t(y) * width + x; };
+  std::vector<Eigen::Vector3d> colours(std::size_t(width) * height);
+  std::vector<unsigned> plate_ids(colours.size());
   const int samples = std::max(1, options.samples_per_axis);
   tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
     for (int y = rows.begin(); y < rows.end(); ++y)
@@ -185,9 +187,29 @@ RgbImage SceneRenderer::render(const std::vector<ColouredMesh>& plates, const Ca
             const double py = y + (j + 0.5) / samples;
             sum += trace(camera.ray_direction(px, py, width, height), py);
           }
-        sum /= samples * samples;
+        colours[index(x, y)] = sum / (samples * samples);
+        const Eigen::Vector3f centre =
+            camera.ray_direction(x + 0.5, y + 0.5, width, height).cast<float>();
+        plate_ids[index(x, y)] = intersect(plate_scene.get(), origin, centre, 0.0f,
+                                           std::numeric_limits<float>::infinity())
+                                     .geometry;
+      }
+  });
+
+  RgbImage image(width, height);
+  tbb::parallel_for(tbb::blocked_range<int>(0, height), [&](const tbb::blocked_range<int>& rows) {
+    for (int y = rows.begin(); y < rows.end(); ++y)
+      for (int x = 0; x < width; ++x) {
+        const unsigned id = plate_ids[index(x, y)];
+        const bool edge = (x > 0 && plate_ids[index(x - 1, y)] != id) ||
+                          (x + 1 < width && plate_ids[index(x + 1, y)] != id) ||
+                          (y > 0 && plate_ids[index(x, y - 1)] != id) ||
+                          (y + 1 < height && plate_ids[index(x, y + 1)] != id);
+        Eigen::Vector3d colour = colours[index(x, y)];
+        if (edge)
+          colour = (1 - options.outline) * colour + options.outline * options.outline_colour;
         std::uint8_t* pixel = image.pixel(x, y);
-        for (int k = 0; k < 3; ++k) pixel[k] = to_byte(sum[k]);
+        for (int k = 0; k < 3; ++k) pixel[k] = to_byte(colour[k]);
       }
   });
   return image;

@@ -1,7 +1,7 @@
 #pragma once
 /// Ray-traced pictures of an obstacle assembly and plates in it (`fprm render`, like the paper's
 /// Figures 3 and 4): opaque plates, lightly transparent obstacles, Lambert + ambient shading under
-/// a headlight. Embree lives behind this wall.
+/// a headlight, dark plate outlines. Embree lives behind this wall.
 
 #include <Eigen/Core>
 #include <memory>
@@ -34,6 +34,11 @@ struct ShadingOptions {
   double diffuse = 0.65;   ///< extra light, times |n . view|, from the headlight
   double specular = 0.15;  ///< white highlight on plates, times |n . view|^shininess
   double shininess = 30.0;
+  /// Plate outlines: a pixel whose centre ray meets a different plate (or none) than one of its
+  /// four neighbours is blended this much towards outline_colour, so overlapping plates of
+  /// neighbouring colours stay apart.
+  double outline = 0.7;
+  Eigen::Vector3d outline_colour = Eigen::Vector3d(0.08, 0.08, 0.10);
   /// Regular sub-pixel grid per axis (2: four rays per pixel); deterministic anti-aliasing.
   int samples_per_axis = 2;
   /// Obstacle surfaces composited along one ray before the rest is taken as seen through.

@@ -4,8 +4,9 @@ fprm_add_test_suite(fprm_apps_tests
     check_command_test.cpp
     mesh_command_test.cpp
     plan_command_test.cpp
+    render_command_test.cpp
     solve_command_test.cpp
-  LIBS nlohmann_json::nlohmann_json)
+  LIBS nlohmann_json::nlohmann_json fprm::io)
 target_compile_definitions(fprm_apps_tests PRIVATE
   FPRM_EXECUTABLE="$<TARGET_FILE:fprm>"
   FPRM_ASSIMP="${FPRM_ASSIMP_EXECUTABLE}")

@@ -113,6 +113,29 @@ TEST(SceneRenderer, PlateFacingTheHeadlightHasItsLambertColour) {
   EXPECT_TRUE(test::near(pixel_colour(image, 0, 0), background, 1.5 / 255));
 }
 
+TEST(SceneRenderer, PlateEdgesAreOutlined) {
+  ShadingOptions plain;
+  plain.outline = 0.0;
+  const std::vector<ColouredMesh> plate{
+      {square_facing_x(Eigen::Vector3d(2, 0, 0), 1.0), Eigen::Vector3d(0.5, 0.2, 0.1)}};
+  const RgbImage outlined = SceneRenderer(TriangleMesh{}).render(plate, camera_along_x(), 40, 40);
+  const RgbImage unlined =
+      SceneRenderer(TriangleMesh{}, plain).render(plate, camera_along_x(), 40, 40);
+  // The square spans tan(angle) in [-0.25, 0.25] of tan(30 deg) = 0.577, i.e. pixel centres
+  // 11.5 .. 28.5 along the middle row: the outline is the last background pixel and the first
+  // plate pixel on either side, each darker than without outlines.
+  std::vector<int> changed;
+  for (int x = 0; x < 40; ++x) {
+    const double with = pixel_colour(outlined, x, 20).sum();
+    const double without = pixel_colour(unlined, x, 20).sum();
+    if (with != without) {
+      changed.push_back(x);
+      EXPECT_LT(with, 0.75 * without) << "pixel " << x;
+    }
+  }
+  EXPECT_EQ(changed, (std::vector<int>{10, 11, 28, 29}));
+}
+
 TEST(SceneRenderer, ObstacleInFrontLetsThePlateShowThrough) {
   const ShadingOptions options;
   const SceneRenderer renderer(square_facing_x(Eigen::Vector3d(1, 0, 0), 0.5), options);
