@@ -7,6 +7,7 @@ fprm_add_module(geometry
     obstacle_assembly.cpp
     plate_surface.cpp
     rigid_transform.cpp
+    swept_volume.cpp
     triangle_distance.cpp
     triangle_mesh.cpp
     triangle_tree.cpp
@@ -18,6 +19,7 @@ fprm_add_module(geometry
     obstacle_assembly.hpp
     plate_surface.hpp
     rigid_transform.hpp
+    swept_volume.hpp
     triangle_distance.hpp
     triangle_mesh.hpp
     triangle_tree.hpp

@@ -5,5 +5,6 @@ fprm_add_test_suite(fprm_geometry_tests
     obstacle_assembly_test.cpp
     plate_surface_test.cpp
     rigid_transform_test.cpp
+    swept_volume_test.cpp
     triangle_distance_test.cpp
   LIBS fprm::geometry CGAL::CGAL fcl)
