@@ -17,6 +17,7 @@
 #include "io/planner_settings.hpp"
 #include "planning/equilibrium_shape_solver.hpp"
 #include "planning/flexible_prm.hpp"
+#include "planning/path_smoother.hpp"
 
 namespace fprm::cli {
 
@@ -30,6 +31,7 @@ struct PlanFlags {
   int threads = 0;
   bool rigid = false;
   bool quiet = false;
+  bool smooth = true;
   bool json_stats = false;
 };
 
@@ -67,6 +69,27 @@ void print_summary(std::ostream& out, const nlohmann::json& stats) {
       << " collision checks; time: sampling " << stats["phase_seconds"]["sampling"].get<double>()
       << " s, connection " << stats["phase_seconds"]["connection"].get<double>()
       << " s, enhancement " << stats["phase_seconds"]["enhancement"].get<double>() << " s\n";
+}
+
+nlohmann::json quality_json(const PathQuality& quality) {
+  return {{"length", quality.length}, {"max_energy", quality.max_energy}, {"cost", quality.cost}};
+}
+
+nlohmann::json smoothing_json(const SmoothingResult& result,
+                              std::chrono::steady_clock::time_point started) {
+  return {{"before", quality_json(result.before)},
+          {"after", quality_json(result.after)},
+          {"attempts", result.attempts},
+          {"shortcuts", result.shortcuts},
+          {"seconds",
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()}};
+}
+
+void print_smoothing(std::ostream& out, const SmoothingResult& result) {
+  out << std::setprecision(3) << "fprm plan: smoothing took " << result.shortcuts << " of "
+      << result.attempts << " shortcuts: plate motion " << result.before.length << " m -> "
+      << result.after.length << " m, largest energy " << result.before.max_energy << " J -> "
+      << result.after.max_energy << " J\n";
 }
 
 int run_plan(const PlanFlags& flags) {
@@ -107,11 +130,21 @@ int run_plan(const PlanFlags& flags) {
     return exit_code::no_path;
   }
   nlohmann::json path_stats = stats;
-  path_stats["waypoints"] = planner.path().size();
-  write_path_file(flags.out, PathFile{scene.plate, planner.path(), path_stats});
+  std::vector<Configuration> path = planner.path();
+  if (flags.smooth) {
+    const auto smoothing_started = std::chrono::steady_clock::now();
+    SmoothingOptions smoothing;
+    smoothing.seed = settings.options.seed;
+    SmoothingResult smoothed = smooth_path(path, scene.plate, planner.local_planner(),
+                                           solver.solver().energy(), smoothing);
+    path = std::move(smoothed.path);
+    path_stats["smoothing"] = smoothing_json(smoothed, smoothing_started);
+    if (!flags.quiet) print_smoothing(std::cerr, smoothed);
+  }
+  path_stats["waypoints"] = path.size();
+  write_path_file(flags.out, PathFile{scene.plate, path, path_stats});
   if (!flags.quiet)
-    std::cerr << "fprm plan: wrote " << planner.path().size() << " waypoints to " << flags.out
-              << "\n";
+    std::cerr << "fprm plan: wrote " << path.size() << " waypoints to " << flags.out << "\n";
   return exit_code::ok;
 }
 
@@ -133,6 +166,8 @@ void add_plan_command(CLI::App& app, Action& action) {
   command->add_option("--threads", flags->threads, "Worker threads (default: all cores)");
   command->add_flag("--rigid", flags->rigid,
                     "Rigid baseline: keep the start's grasp and shape all the way");
+  command->add_flag("--smooth,!--no-smooth", flags->smooth,
+                    "Shortcut the path under the same constraints (default on)");
   command->add_flag("--quiet", flags->quiet, "No summary on stderr");
   command->add_flag("--json-stats", flags->json_stats, "Print the statistics as JSON on stdout");
   command->callback([flags, &action] { action = [flags] { return run_plan(*flags); }; });

@@ -9,6 +9,7 @@ fprm_add_module(planning
     flexible_prm.cpp
     local_planner.cpp
     nearest_neighbors.cpp
+    path_smoother.cpp
     path_validator.cpp
     planner_options.cpp
     random_streams.cpp
@@ -25,6 +26,7 @@ fprm_add_module(planning
     flexible_prm.hpp
     local_planner.hpp
     nearest_neighbors.hpp
+    path_smoother.hpp
     path_validator.hpp
     planner_options.hpp
     random_streams.hpp
