@@ -105,13 +105,20 @@ int run_render(const RenderFlags& flags) {
   }
 
   std::vector<ColouredMesh> plates;
-  Eigen::AlignedBox3d motion;
+  Eigen::Index vertex_count = 0;
   for (std::size_t i = 0; i < snapshots.size(); ++i) {
     const double s = snapshots.size() == 1 ? 0.0 : double(i) / double(snapshots.size() - 1);
     plates.push_back(
         {transformed(triangulate_plate(BezierCurve(snapshots[i].shape), width), snapshots[i].pose),
          path_colour(s)});
-    motion.extend(bounds(plates.back().mesh));
+    vertex_count += plates.back().mesh.vertices.rows();
+  }
+  // The camera frames every vertex of every drawn plate: the plate's motion, not the assembly.
+  Eigen::Matrix3Xd motion(3, vertex_count);
+  Eigen::Index column = 0;
+  for (const ColouredMesh& plate : plates) {
+    motion.middleCols(column, plate.mesh.vertices.rows()) = plate.mesh.vertices.transpose();
+    column += plate.mesh.vertices.rows();
   }
   const Camera camera = frame_camera(motion, double(size.width) / size.height);
   const SceneRenderer renderer(ObstacleAssembly::load(scene.obstacles).mesh());

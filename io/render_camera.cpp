@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fprm {
 
@@ -21,7 +22,27 @@ Eigen::Vector2d Camera::project(const Eigen::Vector3d& p, int width, int height)
   return {(sx + 1) * width / 2, (1 - sy) * height / 2};
 }
 
-Camera frame_camera(const Eigen::AlignedBox3d& box, double aspect, const FramingOptions& options) {
+namespace {
+
+// Least distance from `target` along the view at which every point is inside the margin: a
+// point at offset p from the target, seen from distance D, sits at depth D - p.towards_eye and
+// must satisfy |p.right| <= (D - p.towards_eye) tan_x (likewise up), which is linear in D.
+double framing_distance(const Camera& camera, const Eigen::Matrix3Xd& points,
+                        const Eigen::Vector3d& target, double tan_x, double tan_y) {
+  double distance = 0.0;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Eigen::Vector3d p = points.col(i) - target;
+    const double along = -p.dot(camera.forward);
+    distance = std::max({distance, along + std::abs(p.dot(camera.right)) / tan_x,
+                         along + std::abs(p.dot(camera.up)) / tan_y});
+  }
+  // Points that are all one point still need a camera in front of them.
+  return std::max(distance, 1e-3);
+}
+
+}  // namespace
+
+Camera frame_camera(const Eigen::Matrix3Xd& points, double aspect, const FramingOptions& options) {
   Camera camera;
   camera.vertical_field_of_view = options.vertical_field_of_view;
   camera.aspect = aspect;
@@ -33,24 +54,36 @@ Camera frame_camera(const Eigen::AlignedBox3d& box, double aspect, const Framing
   camera.right = camera.forward.cross(world_up).normalized();
   camera.up = camera.right.cross(camera.forward);
 
-  // A corner at offset p from the centre, seen from distance D, sits at depth D - p.towards_eye
-  // and must satisfy |p.right| <= (D - depth offset) tan(half angle) / margin; the least D
-  // meeting this for all eight corners and both axes frames the box.
   const double tan_y = std::tan(options.vertical_field_of_view / 2) / options.margin;
   const double tan_x = tan_y * aspect;
-  const Eigen::Vector3d centre = box.center();
-  double distance = 0.0;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Eigen::Vector3d p =
-        box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)) - centre;
-    const double along = p.dot(towards_eye);
-    distance = std::max({distance, along + std::abs(p.dot(camera.right)) / tan_x,
-                         along + std::abs(p.dot(camera.up)) / tan_y});
+  // Aim at the box centre, then move the aim sideways by the offset of the projections' midpoint
+  // (perspective makes the nearer side look larger); a few rounds centre it to well under 1 %.
+  Eigen::Vector3d target = 0.5 * (points.rowwise().minCoeff() + points.rowwise().maxCoeff());
+  double distance = framing_distance(camera, points, target, tan_x, tan_y);
+  for (int round = 0; round < 8; ++round) {
+    camera.eye = target + distance * towards_eye;
+    Eigen::Array2d low = Eigen::Array2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Array2d high = -low;
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      const Eigen::Vector3d d = points.col(i) - camera.eye;
+      const double depth = d.dot(camera.forward);
+      const Eigen::Array2d s(d.dot(camera.right) / depth, d.dot(camera.up) / depth);
+      low = low.min(s);
+      high = high.max(s);
+    }
+    const Eigen::Array2d middle = 0.5 * (low + high);
+    target += distance * (middle.x() * camera.right + middle.y() * camera.up);
+    distance = framing_distance(camera, points, target, tan_x, tan_y);
   }
-  // A box of one point still needs a camera in front of it.
-  distance = std::max(distance, 1e-3);
-  camera.eye = centre + distance * towards_eye;
+  camera.eye = target + distance * towards_eye;
   return camera;
+}
+
+Camera frame_camera(const Eigen::AlignedBox3d& box, double aspect, const FramingOptions& options) {
+  Eigen::Matrix3Xd corners(3, 8);
+  for (int c = 0; c < 8; ++c)
+    corners.col(c) = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
+  return frame_camera(corners, aspect, options);
 }
 
 }  // namespace fprm

@@ -37,10 +37,15 @@ struct FramingOptions {
   double margin = 1.2;
 };
 
-/// The camera looking at `box` from direction options.view_from, with world z as the image's up
-/// (or world y when the view is vertical), its field of view fixed and its distance the least
-/// at which every corner of `box` projects inside the image shrunk by options.margin; the box
-/// centre projects to the image centre. Preconditions: `box` not empty, aspect > 0.
+/// The camera looking at `points` (3 x N, world frame, m) from direction options.view_from,
+/// with world z as the image's up (or world y when the view is vertical), its field of view
+/// fixed, aimed so the points' projections are centred in the image (to 1 % of its size), and
+/// its distance the least at which every point projects inside the image shrunk by
+/// options.margin. Preconditions: N >= 1, aspect > 0.
+Camera frame_camera(const Eigen::Matrix3Xd& points, double aspect,
+                    const FramingOptions& options = {});
+
+/// frame_camera of the eight corners of `box` (not empty).
 Camera frame_camera(const Eigen::AlignedBox3d& box, double aspect,
                     const FramingOptions& options = {});
 

@@ -52,29 +52,50 @@ TEST(RenderCamera, ProjectInvertsRayDirection) {
   }
 }
 
-TEST(RenderCamera, FramesTheBoxTightlyWithinTheMargin) {
-  const Eigen::AlignedBox3d box(Eigen::Vector3d(0.2, -0.1, 0.0), Eigen::Vector3d(0.9, 0.4, 0.15));
-  for (double aspect : {4.0 / 3.0, 0.5, 2.0}) {
-    const int width = static_cast<int>(std::lround(300 * aspect)), height = 300;
-    const FramingOptions options;
-    const Camera camera = frame_camera(box, double(width) / height, options);
-    EXPECT_NEAR(camera.forward.dot(camera.right), 0.0, 1e-12);
-    EXPECT_NEAR(camera.forward.dot(camera.up), 0.0, 1e-12);
-    EXPECT_GT(camera.up.z(), 0.0);  // world z shows as up in the picture
-    EXPECT_TRUE(test::near(camera.project(box.center(), width, height),
-                           Eigen::Vector2d(width / 2.0, height / 2.0), 1e-9));
-    // Inside the inner 1/margin of the image, and touching it (within 0.1 %) on some side.
-    double reach = 0.0;
-    for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector2d p = camera.project(
-          box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)), width, height);
-      const double rx = std::abs(p.x() - width / 2.0) / (width / 2.0);
-      const double ry = std::abs(p.y() - height / 2.0) / (height / 2.0);
-      EXPECT_LE(std::max(rx, ry), 1 / options.margin + 1e-9);
-      reach = std::max({reach, rx, ry});
-    }
-    EXPECT_NEAR(reach, 1 / options.margin, 1e-3) << "aspect " << aspect;
+// Every point inside the inner 1/margin of the image, one touching it (within 0.1 %), and the
+// projections' extent centred to 1 % of the image.
+void expect_tightly_framed(const Eigen::Matrix3Xd& points, double aspect) {
+  const int height = 300, width = static_cast<int>(std::lround(height * aspect));
+  const FramingOptions options;
+  const Camera camera = frame_camera(points, double(width) / height, options);
+  EXPECT_NEAR(camera.forward.dot(camera.right), 0.0, 1e-12);
+  EXPECT_NEAR(camera.forward.dot(camera.up), 0.0, 1e-12);
+  EXPECT_GT(camera.up.z(), 0.0);  // world z shows as up in the picture
+  Eigen::Array2d low = Eigen::Array2d::Constant(1e300), high = -low;
+  double reach = 0.0;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Eigen::Vector2d p = camera.project(points.col(i), width, height);
+    const Eigen::Array2d r((p.x() - width / 2.0) / (width / 2.0),
+                           (p.y() - height / 2.0) / (height / 2.0));
+    low = low.min(r);
+    high = high.max(r);
+    reach = std::max(reach, r.abs().maxCoeff());
   }
+  EXPECT_LE(reach, 1 / options.margin + 1e-9);
+  EXPECT_NEAR(reach, 1 / options.margin, 1e-3) << "aspect " << aspect;
+  EXPECT_LT((0.5 * (low + high)).abs().maxCoeff(), 0.02) << "aspect " << aspect;
+}
+
+TEST(RenderCamera, FramesABoxTightlyAndCentred) {
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(0.2, -0.1, 0.0), Eigen::Vector3d(0.9, 0.4, 0.15));
+  Eigen::Matrix3Xd corners(3, 8);
+  for (int c = 0; c < 8; ++c)
+    corners.col(c) = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
+  for (double aspect : {4.0 / 3.0, 0.5, 2.0}) {
+    expect_tightly_framed(corners, aspect);
+    const Camera from_box = frame_camera(box, aspect);
+    EXPECT_TRUE(test::near(from_box.eye, frame_camera(corners, aspect).eye, 0.0));
+  }
+}
+
+TEST(RenderCamera, FramesAnArcOfPointsTightlyAndCentred) {
+  // A bent strip's midline far from the origin: lopsided under perspective.
+  Eigen::Matrix3Xd arc(3, 50);
+  for (int i = 0; i < 50; ++i) {
+    const double a = M_PI * i / 49;
+    arc.col(i) = Eigen::Vector3d(2 + 0.3 * std::cos(a), 1 + 0.05 * i / 49.0, 0.3 * std::sin(a));
+  }
+  for (double aspect : {4.0 / 3.0, 0.5, 2.0}) expect_tightly_framed(arc, aspect);
 }
 
 TEST(RenderFrames, EvenlySpacedIndicesWithEndsAndNoRepeats) {
