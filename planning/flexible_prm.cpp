@@ -117,6 +117,7 @@ void FlexiblePrm::clear() {
   counters_ = PlannerStats{};
   local_plans_ = 0;
   local_plan_successes_ = 0;
+  plan_solves_ = walk_solves_ = walk_legs_ = 0;
   solves_at_clear_ = solver_.solves();
   checks_at_clear_ = validator_.checks();
 }
@@ -153,12 +154,9 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   }
   if (solved() || condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
   // Step 3 and the query retry.
-  {
-    PhaseTimer timer(counters_.enhancement_seconds);
-    fresh = enhance(condition);
-  }
+  enhance(condition);
+  if (solved()) return;
   PhaseTimer timer(counters_.connection_seconds);
-  connect(fresh, condition);
   connect({query_->start, query_->goal}, condition);
 }
 
@@ -211,6 +209,7 @@ LocalPath FlexiblePrm::local_path(std::size_t from, std::size_t to) const {
   LocalPath path =
       local_planner_.plan(roadmap_.node(from).configuration, roadmap_.node(to).configuration);
   if (path.success()) local_plan_successes_.fetch_add(1, std::memory_order_relaxed);
+  plan_solves_.fetch_add(path.solves, std::memory_order_relaxed);
   return path;
 }
 
@@ -242,41 +241,71 @@ void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
   }
 }
 
-std::vector<std::size_t> FlexiblePrm::enhance(const TerminationCondition& condition) {
+void FlexiblePrm::enhance(const TerminationCondition& condition) {
   const std::size_t count = options_.enhancement_nodes;
-  if (count == 0) return {};
+  if (count == 0) return;
   std::vector<double> difficulty(roadmap_.node_count());
   for (std::size_t i = 0; i < difficulty.size(); ++i) {
     const RoadmapNode& node = roadmap_.node(i);
     difficulty[i] = double(node.failures) / double(node.attempts + 1);
   }
-  if (std::accumulate(difficulty.begin(), difficulty.end(), 0.0) <= 0.0) return {};
+  if (std::accumulate(difficulty.begin(), difficulty.end(), 0.0) <= 0.0) return;
   std::mt19937_64 selection = random_stream(options_.seed, kWalkSelection, counters_.basic_steps);
   std::discrete_distribution<std::size_t> pick(difficulty.begin(), difficulty.end());
+  // Query bias: every kQueryWalkPeriod-th walk starts from a node of the goal's component, the
+  // next such one from the start's, alternately; the others from difficult nodes.
+  std::vector<std::size_t> goal_side, start_side;
+  for (std::size_t i = 0; i < roadmap_.node_count(); ++i) {
+    if (roadmap_.same_component(i, query_->goal)) goal_side.push_back(i);
+    if (roadmap_.same_component(i, query_->start)) start_side.push_back(i);
+  }
   std::vector<std::size_t> origins(count);
-  for (std::size_t& origin : origins) origin = pick(selection);
+  for (std::size_t j = 0; j < count; ++j) {
+    const std::size_t period = planner_tuning::kQueryWalkPeriod;
+    if (j % period != 0) {
+      origins[j] = pick(selection);
+      continue;
+    }
+    const std::vector<std::size_t>& side = (j / period) % 2 == 0 ? goal_side : start_side;
+    origins[j] = side[std::uniform_int_distribution<std::size_t>(0, side.size() - 1)(selection)];
+  }
   const std::uint64_t first = next_walk_;
   next_walk_ += count;
-  std::vector<std::optional<Configuration>> ends(count);
-  // In batches, so that a time budget can stop the phase; batch boundaries do not change results.
+  // In batches, so that a time budget can stop the phase and a solved query ends it; each
+  // batch's walks join the roadmap as chains of edges from their origins (what a walk explored
+  // belongs to its origin's component), and the chain ends are connected to their neighbours
+  // before the next batch. Batch boundaries are fixed, so results do not depend on threads.
   for (std::size_t begin = 0; begin < count; begin += planner_tuning::kWalkBatch) {
-    if (condition.reached(roadmap_.node_count(), counters_.basic_steps)) break;
+    if (solved() || condition.reached(roadmap_.node_count(), counters_.basic_steps)) break;
     const std::size_t end = std::min(count, begin + planner_tuning::kWalkBatch);
-    tbb::parallel_for(begin, end, [&](std::size_t j) {
-      std::mt19937_64 engine = random_stream(options_.seed, kWalk, first + j);
-      ends[j] = random_walk(roadmap_.node(origins[j]).configuration, engine, condition);
-    });
+    std::vector<std::vector<Configuration>> chains(end - begin);
+    {
+      PhaseTimer timer(counters_.enhancement_seconds);
+      tbb::parallel_for(begin, end, [&](std::size_t j) {
+        std::mt19937_64 engine = random_stream(options_.seed, kWalk, first + j);
+        chains[j - begin] = random_walk(roadmap_.node(origins[j]).configuration, engine, condition);
+      });
+    }
     counters_.walks += end - begin;
+    std::vector<std::size_t> ends;
+    for (std::size_t j = begin; j < end; ++j) {
+      std::size_t previous = origins[j];
+      for (Configuration& c : chains[j - begin]) {
+        const std::size_t next = roadmap_.add_node(std::move(c));
+        roadmap_.add_edge(previous, next);
+        previous = next;
+      }
+      counters_.walk_nodes += chains[j - begin].size();
+      if (previous != origins[j]) ends.push_back(previous);
+    }
+    PhaseTimer timer(counters_.connection_seconds);
+    connect(ends, condition);
   }
-  std::vector<std::size_t> added;
-  for (std::optional<Configuration>& end : ends)
-    if (end) added.push_back(roadmap_.add_node(std::move(*end)));
-  return added;
 }
 
-std::optional<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
-                                                      std::mt19937_64& engine,
-                                                      const TerminationCondition& condition) const {
+std::vector<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
+                                                    std::mt19937_64& engine,
+                                                    const TerminationCondition& condition) const {
   // Direction in metric coordinates: translation (3), rotation vector scaled by L (3), grasp
   // (x1, x3, L theta), so a leg of `leg` metres moves every term comparably
   // (ConfigurationMetric). Each leg is the local planner's extend() toward the point `leg`
@@ -285,8 +314,8 @@ std::optional<Configuration> FlexiblePrm::random_walk(const Configuration& origi
   const double leg =
       double(options_.max_walk_steps) * planner_tuning::kWalkStepFraction * options_.resolution;
   const int dimension = options_.rigid ? 6 : 9;
+  std::vector<Configuration> chain;
   Configuration current = origin;
-  bool moved = false;
   Eigen::VectorXd direction = uniform_direction(engine, dimension);
   for (std::size_t reflection = 0; reflection <= options_.max_reflections; ++reflection) {
     if (condition.out_of_time()) break;
@@ -302,9 +331,20 @@ std::optional<Configuration> FlexiblePrm::random_walk(const Configuration& origi
       grasp.theta = std::clamp(grasp.theta + leg / L * direction[8], b.min.theta, b.max.theta);
     }
     LocalPath path = local_planner_.extend(current, grasp, pose);
-    if (path.configurations.size() > 1) {
+    walk_legs_.fetch_add(1, std::memory_order_relaxed);
+    walk_solves_.fetch_add(path.solves, std::memory_order_relaxed);
+    // A leg that reached its target is exactly what local_path(current, end) replays (plan() is
+    // extend() plus the end-shape test, passed at distance zero). A blocked leg's end is kept
+    // only if the local planner connects it on its own terms, so that every chain edge replays.
+    bool keep = path.configurations.size() > 1 && path.success();
+    if (path.configurations.size() > 1 && !keep) {
+      const LocalPath replay = local_planner_.plan(current, path.configurations.back());
+      walk_solves_.fetch_add(replay.solves, std::memory_order_relaxed);
+      keep = replay.success();
+    }
+    if (keep) {
       current = std::move(path.configurations.back());
-      moved = true;
+      chain.push_back(current);
     }
     // Reflect: a fresh random direction, mirrored into the half-space away from the last one
     // when that one was blocked.
@@ -313,8 +353,7 @@ std::optional<Configuration> FlexiblePrm::random_walk(const Configuration& origi
     if (!path.success() && along > 0.0) fresh -= 2.0 * along * direction;
     direction = fresh.normalized();
   }
-  if (!moved) return std::nullopt;
-  return current;
+  return chain;
 }
 
 void FlexiblePrm::build_path() {
@@ -347,6 +386,9 @@ PlannerStats FlexiblePrm::stats() const {
   out.components = roadmap_.component_count();
   out.local_plans = local_plans_.load();
   out.local_plan_successes = local_plan_successes_.load();
+  out.plan_equilibria = plan_solves_.load();
+  out.walk_equilibria = walk_solves_.load();
+  out.walk_legs = walk_legs_.load();
   out.equilibria = solver_.solves() - solves_at_clear_;
   out.collision_checks = validator_.checks() - checks_at_clear_;
   return out;

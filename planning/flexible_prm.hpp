@@ -34,6 +34,10 @@ struct PlannerStats {
   std::uint64_t equilibria = 0;        ///< solves by the ShapeSolver (all of its calls)
   std::uint64_t collision_checks = 0;  ///< configurations checked by the validator (all its calls)
   std::size_t grasps_sampled = 0, grasps_admissible = 0, walks = 0;
+  std::uint64_t walk_legs = 0;        ///< straight legs followed by the random walks
+  std::uint64_t walk_nodes = 0;       ///< leg ends added to the roadmap as walk chains
+  std::uint64_t plan_equilibria = 0;  ///< of `equilibria`, solved by local plans (edges)
+  std::uint64_t walk_equilibria = 0;  ///< of `equilibria`, solved along random-walk legs
   double sampling_seconds = 0.0, connection_seconds = 0.0, enhancement_seconds = 0.0,
          path_seconds = 0.0;
 };
@@ -42,12 +46,15 @@ struct PlannerStats {
 /// equilibrium cold, keep admissible ones and the valid ones of N random poses each (step 1);
 /// connect every new node to its K nearest nodes outside its component (step 2); then run M
 /// random walks with reflections from nodes picked with probability proportional to
-/// failures/(attempts+1), add the walk ends and connect them (step 3); finally retry the query's
-/// start and goal against their K nearest. Repeats until start and goal share a component.
+/// failures/(attempts+1) (every planner_tuning::kQueryWalkPeriod-th walk from the goal's or the
+/// start's component instead), add each walk to the roadmap as a chain of edges from its origin
+/// and connect the chain's end (step 3); finally retry the query's start and goal against their
+/// K nearest. Repeats until start and goal share a component.
 /// A walk (after the paper's reference [9]) is up to max_reflections + 1 straight legs in a
-/// random direction of the 9-D space, each max_walk_steps half-resolution steps long at most and
-/// followed with LocalPlanner::extend() until blocked; after a blocked leg the next direction is
-/// mirrored away from it. The time budget is checked between nodes and between walk legs.
+/// random direction of the 9-D space, each max_walk_steps steps of kWalkStepFraction resolutions
+/// long at most and followed with LocalPlanner::extend() until blocked; every leg end the local
+/// planner replays becomes a chain node; after a blocked leg the next direction is mirrored away
+/// from it. The time budget is checked between nodes and between walk legs.
 ///
 /// Multi-threaded with TBB (the caller bounds the threads with tbb::global_control) and
 /// deterministic: every random choice comes from a stream keyed by (seed, purpose, index), work is
@@ -95,9 +102,9 @@ class FlexiblePrm {
   Configuration checked_endpoint(const Configuration& given, const char* field) const;
   void basic_step(const TerminationCondition& condition);
   std::vector<std::size_t> sample_nodes();
-  std::vector<std::size_t> enhance(const TerminationCondition& condition);
-  std::optional<Configuration> random_walk(const Configuration& origin, std::mt19937_64& engine,
-                                           const TerminationCondition& condition) const;
+  void enhance(const TerminationCondition& condition);
+  std::vector<Configuration> random_walk(const Configuration& origin, std::mt19937_64& engine,
+                                         const TerminationCondition& condition) const;
   void connect(const std::vector<std::size_t>& nodes, const TerminationCondition& condition);
   LocalPath local_path(std::size_t from, std::size_t to) const;
   void build_path();
@@ -113,6 +120,7 @@ class FlexiblePrm {
   std::vector<Configuration> path_;
   std::uint64_t next_grasp_sample_ = 0, next_walk_ = 0;
   mutable std::atomic<std::uint64_t> local_plans_{0}, local_plan_successes_{0};
+  mutable std::atomic<std::uint64_t> plan_solves_{0}, walk_solves_{0}, walk_legs_{0};
   PlannerStats counters_;  ///< fields other than the atomics and the live sizes
   std::uint64_t solves_at_clear_ = 0, checks_at_clear_ = 0;
 };

@@ -33,7 +33,7 @@ LocalPath LocalPlanner::extend(const Configuration& from, const Grasp& grasp,
   path.configurations.push_back(from);
   path.outcome = rigid_phase(from, pose, path.configurations);
   if (path.outcome == LocalPlanOutcome::success)
-    path.outcome = grasp_phase(grasp, path.configurations);
+    path.outcome = grasp_phase(grasp, path.configurations, path.solves);
   return path;
 }
 
@@ -82,8 +82,8 @@ LocalPlanOutcome LocalPlanner::rigid_phase(const Configuration& from, const Pose
   return valid == poses.size() ? LocalPlanOutcome::success : LocalPlanOutcome::rigid_motion_invalid;
 }
 
-LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target,
-                                           std::vector<Configuration>& out) const {
+LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Configuration>& out,
+                                           std::size_t& solves) const {
   const Configuration start = out.back();  // the shape of `from`, at the target pose
   const double L = plate_.length;
   const double grasp_length =
@@ -99,18 +99,26 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target,
       candidate.grasp = s_next == 1.0 ? target : interpolate(start.grasp, target, s_next);
       candidate.pose = start.pose;
       ShapeResult solved = solver_.solve(candidate.grasp, current.shape);
+      ++solves;
       if (!solved.admissible) return LocalPlanOutcome::inadmissible;
       candidate.shape = std::move(solved.shape);
       const double moved = displacement_bound(plate_, current, candidate);
+      // Along a continuous branch the motion is about proportional to the grasp step, so the
+      // next step is scaled by the measured motion (aiming below the resolution) instead of
+      // halved or doubled blindly: fewer rejected solves per edge.
+      const double scale = moved > 0.0
+                               ? planner_tuning::kGraspStepTarget * options_.resolution / moved
+                               : planner_tuning::kGraspStepMaxGrowth;
       if (moved > options_.resolution) {
-        if (0.5 * h * grasp_length < options_.min_grasp_step) return LocalPlanOutcome::snap_through;
-        h *= 0.5;
+        const double h_min = options_.min_grasp_step / grasp_length;
+        if (h <= h_min) return LocalPlanOutcome::snap_through;
+        h = std::max(h_min, h * std::min(0.5, scale));
         continue;
       }
       if (!validator_.is_valid(candidate)) return LocalPlanOutcome::deformation_invalid;
       out.push_back(std::move(candidate));
       s = s_next;
-      if (moved <= 0.5 * options_.resolution) h = std::min(1.0, 2.0 * h);
+      h = std::min(1.0, h * std::clamp(scale, 1.0, planner_tuning::kGraspStepMaxGrowth));
     }
   }
   return LocalPlanOutcome::success;

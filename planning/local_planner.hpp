@@ -30,6 +30,7 @@ std::string_view to_string(LocalPlanOutcome outcome);
 struct LocalPath {
   LocalPlanOutcome outcome = LocalPlanOutcome::success;
   std::vector<Configuration> configurations;
+  std::size_t solves = 0;  ///< equilibria computed for this path (ShapeSolver calls)
   bool success() const { return outcome == LocalPlanOutcome::success; }
 };
 
@@ -38,7 +39,8 @@ struct LocalPath {
 ///    steps, refined until consecutive poses satisfy the resolution bound, all checked through the
 ///    validator's one-shape fast path before any mechanics;
 /// 2. grasp phase at the pose of `to`: the grasp moves along the straight segment, with adaptive
-///    steps (doubled after easy steps, halved when the shape moves more than the resolution); each
+///    steps (each scaled by the plate's measured motion per step, planner_tuning::
+///    kGraspStepTarget, and retried smaller when the shape moves more than the resolution); each
 ///    sample is solved warm-started from the previous shape so the plate follows one branch;
 /// 3. the end shape must be `to`'s stored shape within shape_match_tolerance.
 /// Deterministic; const and thread-safe if the solver and validator are.
@@ -62,7 +64,8 @@ class LocalPlanner {
  private:
   LocalPlanOutcome rigid_phase(const Configuration& from, const Pose& target,
                                std::vector<Configuration>& out) const;
-  LocalPlanOutcome grasp_phase(const Grasp& target, std::vector<Configuration>& out) const;
+  LocalPlanOutcome grasp_phase(const Grasp& target, std::vector<Configuration>& out,
+                               std::size_t& solves) const;
 
   const Plate& plate_;
   const ShapeSolver& solver_;

@@ -18,11 +18,17 @@ inline constexpr double kResolutionFraction = 0.01;
 /// An edge's end shape must match the target node's within this fraction of L (FORMATS.md's
 /// equilibrium tolerance 1e-3 L).
 inline constexpr double kShapeMatchFraction = 1e-3;
-/// Snap-through test: if halving the grasp step down to this length (metres, as a fraction of the
-/// resolution, in the metric of ConfigurationMetric) still moves the plate by more than the
-/// resolution, the equilibrium branch is discontinuous there. A continuous branch moves a point
+/// Snap-through test: if a grasp step of this length (metres, as a fraction of the resolution, in
+/// the metric of ConfigurationMetric) still moves the plate by more than the resolution, the
+/// equilibrium branch is discontinuous there. A continuous branch moves a point
 /// by a bounded multiple of the grasp step; 1/64 allows a sixty-fold amplification near a fold.
 inline constexpr double kMinGraspStepFraction = 1.0 / 64.0;
+/// Adaptive grasp steps: the next step is scaled so that the plate would move this fraction of
+/// the resolution if motion were proportional to the step (the margin absorbs the curvature of
+/// the branch and the solver's tolerance), growing by at most kGraspStepMaxGrowth per step (the
+/// doubling of the original scheme).
+inline constexpr double kGraspStepTarget = 0.8;
+inline constexpr double kGraspStepMaxGrowth = 2.0;
 /// Nearest-neighbour candidates fetched in the R^15 embedding per neighbour wanted before
 /// reranking by the true metric (the embedding distorts distances by at most pi/2).
 inline constexpr std::size_t kNeighborOversampling = 2;
@@ -38,6 +44,11 @@ inline constexpr std::size_t kWalkBatch = 8;
 /// of 11 legs explores about 2 L around its difficult node. Measured on meshes/slot: legs of L/2
 /// spent the whole 60 s budget of the first basic step in the walks.
 inline constexpr double kWalkStepFraction = 0.2;
+/// Every kQueryWalkPeriod-th random walk of a basic step starts from the query's components
+/// (goal's and start's alternately) instead of a difficult node: the narrow passages of the
+/// bundled scenes lie at the goal, whose component the walks then grow (a quarter of the
+/// walks, chosen on meshes/slot; see FlexiblePrm).
+inline constexpr std::size_t kQueryWalkPeriod = 4;
 /// Default grasp bounds, x1 in [-L/2, L], |x3| <= L (fractions of L), |theta| <= pi: every
 /// grasp an inextensible plate can reach (chord <= L) whose second edge is not more than L/2
 /// behind the first, at any tangent angle — U-turns (x1 = 0, x3 = 2L/pi, theta = pi) included.

@@ -75,6 +75,10 @@ void BM_Scene(benchmark::State& state, const std::string& name) {
   state.counters["local_plans"] = double(s.local_plans);
   state.counters["equilibria"] = double(s.equilibria);
   state.counters["checks"] = double(s.collision_checks);
+  state.counters["plan_equilibria"] = double(s.plan_equilibria);
+  state.counters["walk_equilibria"] = double(s.walk_equilibria);
+  state.counters["walk_legs"] = double(s.walk_legs);
+  state.counters["walk_nodes"] = double(s.walk_nodes);
   state.counters["sampling_s"] = s.sampling_seconds;
   state.counters["connection_s"] = s.connection_seconds;
   state.counters["enhancement_s"] = s.enhancement_seconds;
