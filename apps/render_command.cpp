@@ -83,6 +83,8 @@ int run_render(const RenderFlags& flags) {
   if (flags.frames < 0 || flags.frames > 1000)
     throw InputError("", "--frames", std::to_string(flags.frames), "must be 0 to 1000");
   check_writable_directory(fs::path(flags.out).parent_path(), "--out", flags.out);
+  if (fs::is_directory(flags.out))
+    throw InputError("", "--out", flags.out, "is a directory; name the PNG file to write");
   if (!flags.each_frame.empty()) {
     std::error_code error;
     fs::create_directories(flags.each_frame, error);

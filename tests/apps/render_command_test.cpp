@@ -163,7 +163,8 @@ TEST(RenderCommand, BadInputExitsTwoAndLeavesNoFile) {
         "--out " + out + " --size 100000x2", "--out " + out + " --frames -1",
         "--out " + out + " --path " + temp_path("no_such_path.json"),
         "--out " + temp_path("no_such_dir") + "/x.png --each-frame " + frames.string(),
-        "--out " + out + " --path " + scene}) {
+        "--out " + out + " --path " + scene,
+        "--out " + fs::temp_directory_path().string() + " --each-frame " + frames.string()}) {
     const auto render = test::run_fprm("render " + scene + " " + arguments);
     EXPECT_EQ(render.exit_code, 2) << arguments << "\n" << render.err;
     EXPECT_NE(render.err.find("fprm: "), std::string::npos) << render.err;
