@@ -7,6 +7,7 @@ add_executable(fprm
   render_command.cpp
   scene_setup.cpp
   solve_command.cpp
+  sweep_command.cpp
   validate_command.cpp)
 target_include_directories(fprm PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fprm PRIVATE fprm::io CLI11::CLI11 TBB::tbb)

@@ -19,6 +19,7 @@ void add_mesh_command(CLI::App& app, Action& action);
 void add_check_command(CLI::App& app, Action& action);
 void add_plan_command(CLI::App& app, Action& action);
 void add_validate_command(CLI::App& app, Action& action);
+void add_sweep_command(CLI::App& app, Action& action);
 void add_render_command(CLI::App& app, Action& action);
 
 }  // namespace fprm::cli

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
   cli::Action action;
   for (cli::CommandRegistrar add :
        {&cli::add_solve_command, &cli::add_mesh_command, &cli::add_check_command,
-        &cli::add_plan_command, &cli::add_validate_command, &cli::add_render_command})
+        &cli::add_plan_command, &cli::add_validate_command, &cli::add_sweep_command,
+        &cli::add_render_command})
     add(app, action);
   try {
     app.parse(argc, argv);

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "geometry/input_error.hpp"
+#include "geometry/plate_surface.hpp"
 #include "geometry/triangle_distance.hpp"
 #include "geometry/triangle_tree.hpp"
 
@@ -126,6 +127,24 @@ bool input_inside(const SurfaceMesh& wrap_mesh, const TriangleMesh& soup) {
 }
 
 }  // namespace
+
+std::vector<TriangleMesh> plate_sheets(const std::vector<PlateState>& states, double width,
+                                       double chordal_tolerance) {
+  PlateMeshOptions options;
+  options.chordal_tolerance = chordal_tolerance;
+  options.width_segments = 1;
+  std::vector<TriangleMesh> sheets;
+  sheets.reserve(states.size());
+  for (const PlateState& state : states)
+    sheets.push_back(
+        transformed(triangulate_plate(BezierCurve(state.shape), width, options), state.pose));
+  return sheets;
+}
+
+double plate_sweep_margin(double offset, double thickness, double resolution,
+                          double chordal_tolerance) {
+  return offset + thickness / 2 + resolution / 2 + chordal_tolerance;
+}
 
 double mesh_distance(const TriangleMesh& a, const TriangleMesh& b) {
   double best = std::numeric_limits<double>::infinity();

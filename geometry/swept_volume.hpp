@@ -4,6 +4,8 @@
 
 #include <vector>
 
+#include "geometry/bezier_curve.hpp"
+#include "geometry/rigid_transform.hpp"
 #include "geometry/triangle_mesh.hpp"
 
 namespace fprm {
@@ -44,6 +46,29 @@ struct SweptVolume {
 /// >= 0, or no triangles; std::runtime_error when max_attempts wraps do not reach the margin.
 /// Time about O(input log input + output log input). Thread-safe (no shared state).
 SweptVolume swept_volume(const std::vector<TriangleMesh>& pieces, const SweepOptions& options);
+
+/// One sampled state of a moving plate: midline control points (plate frame) and pose.
+struct PlateState {
+  ControlPoints shape;
+  Pose pose;
+};
+
+/// The plate's midsurface at each state, in the world frame: triangulate_plate with
+/// `chordal_tolerance` (m) and one segment across the width (exact: the surface is ruled along
+/// x2), then placed by the pose. The input swept_volume wraps for a path.
+std::vector<TriangleMesh> plate_sheets(const std::vector<PlateState>& states, double width,
+                                       double chordal_tolerance);
+
+/// The margin (m) for which swept_volume(plate_sheets(...)) contains every point the plate
+/// solid occupies along the continuous motion, grown by `offset`, when no plate point travels
+/// more than `resolution` between consecutive states (FORMATS.md "Path file"):
+/// offset + thickness / 2 + resolution / 2 + chordal_tolerance. Derivation: a point x of the
+/// solid at an instant between states i and i+1 is within h/2 of a midsurface point p(t), whose
+/// trajectory from p_i to p_{i+1} is at most `resolution` long, so p(t) is within resolution / 2
+/// of p_i or of p_{i+1} (the shorter part of the trajectory), and those lie within
+/// chordal_tolerance of sheet i or i+1. Preconditions: all arguments finite and >= 0.
+double plate_sweep_margin(double offset, double thickness, double resolution,
+                          double chordal_tolerance);
 
 /// Exact least distance (m) between the triangles of `a` and those of `b` (0 when they touch;
 /// +infinity when either is empty), by a box tree over `b` and a pruned search per face of `a`.

@@ -6,6 +6,7 @@ fprm_add_test_suite(fprm_apps_tests
     plan_command_test.cpp
     render_command_test.cpp
     solve_command_test.cpp
+    sweep_command_test.cpp
   LIBS nlohmann_json::nlohmann_json fprm::io)
 target_compile_definitions(fprm_apps_tests PRIVATE
   FPRM_EXECUTABLE="$<TARGET_FILE:fprm>"
