@@ -51,9 +51,18 @@ TEST_F(LocalPlannerTest, FreeSpaceSucceedsWithinResolution) {
   const LocalPlanner planner(plate, solver, validator, options);
   const Configuration from = node({0.38, 0.0, 0.0}, {0, 0, 0}, {0, 0, 0});
   const Configuration to = node({0.30, 0.05, 0.4}, {0.1, -0.05, 0.2}, {0.3, -0.2, 0.5});
+  const std::uint64_t solves = solver.solves();
   const LocalPath path = planner.plan(from, to);
   ASSERT_TRUE(path.success()) << to_string(path.outcome);
   expect_dense_and_valid(path, validator, from, to);
+  // Every solve is counted on the path, and each is either kept as a sample or rejected (a
+  // smaller step retried); steps scaled by the measured motion reject few.
+  EXPECT_EQ(path.solves, solver.solves() - solves);
+  std::size_t deformed = 0;
+  for (std::size_t i = 1; i < path.configurations.size(); ++i)
+    deformed += path.configurations[i].grasp.x1 != path.configurations[i - 1].grasp.x1;
+  EXPECT_GE(path.solves, deformed);
+  EXPECT_LE(path.solves, deformed + deformed / 4 + 1);
   // The rigid phase comes first: the grasp does not change before the pose has arrived.
   for (const Configuration& c : path.configurations) {
     if (c.grasp.x1 != from.grasp.x1) {
