@@ -14,8 +14,9 @@ namespace fprm {
 /// Empty for count = 0. Precondition: intermediate >= 0.
 std::vector<std::size_t> frame_indices(std::size_t count, int intermediate);
 
-/// Colour (linear RGB in [0, 1]) of the plate at fraction s in [0, 1] of the drawn frames: blue
-/// at the start (s = 0) to orange at the goal (s = 1), linear in s; s is clamped to [0, 1].
+/// Colour (RGB in [0, 1]) of the plate at fraction s in [0, 1] of the drawn frames: blue at the
+/// start (s = 0, hue 220 deg) to orange at the goal (s = 1, hue 30 deg) through violet, magenta
+/// and red, hue, saturation and value linear in s; s is clamped to [0, 1].
 Eigen::Vector3d path_colour(double s);
 
 }  // namespace fprm

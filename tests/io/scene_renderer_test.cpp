@@ -110,7 +110,9 @@ TEST(RenderFrames, ColoursRunFromBlueToOrange) {
   const Eigen::Vector3d start = path_colour(0.0), goal = path_colour(1.0);
   EXPECT_GT(start.z(), start.x() + 0.5);  // blue
   EXPECT_GT(goal.x(), goal.z() + 0.5);    // orange
-  EXPECT_TRUE(test::near(path_colour(0.5), (start + goal) / 2, 1e-12));
+  // Halfway the hue is 305 degrees (magenta) at full strength, not a grey blend.
+  const Eigen::Vector3d middle = path_colour(0.5);
+  EXPECT_TRUE(test::near(middle, Eigen::Vector3d(0.9, 0.099, 0.83325), 1e-3)) << middle.transpose();
   EXPECT_TRUE(test::near(path_colour(-1.0), start, 0.0));
   EXPECT_TRUE(test::near(path_colour(2.0), goal, 0.0));
 }
