@@ -12,6 +12,7 @@ fprm_add_module(mechanics
     line_search.hpp
     minimizer.hpp
     newton_minimizer.cpp
+    quadrature.cpp
     solver_tuning.hpp
     grasp.cpp
     material.cpp
@@ -29,6 +30,7 @@ fprm_add_module(mechanics
     grasp.hpp
     material.hpp
     plate.hpp
+    quadrature.hpp
     control_point_choice.hpp
     convergence_study.hpp
     reference_comparison.hpp

@@ -74,25 +74,27 @@ double stretching_share(const EnergyParts& parts) {
 }
 
 ElasticEnergy::ElasticEnergy(const Plate& plate, int simpson_intervals)
-    : plate_(plate), intervals_(simpson_intervals), free_points_(plate.control_points - 4) {
+    : ElasticEnergy(plate, simpson_rule(simpson_intervals)) {
+  intervals_ = simpson_intervals;
+}
+
+ElasticEnergy::ElasticEnergy(const Plate& plate, const QuadratureRule& rule)
+    : plate_(plate), intervals_(0), free_points_(plate.control_points - 4) {
   if (plate.control_points < 5)
     throw std::invalid_argument("ElasticEnergy: need at least 5 control points, got " +
                                 std::to_string(plate.control_points));
-  if (simpson_intervals < 2 || simpson_intervals % 2 != 0)
-    throw std::invalid_argument("ElasticEnergy: Simpson intervals must be even and >= 2, got " +
-                                std::to_string(simpson_intervals));
+  if (rule.nodes.empty() || rule.nodes.size() != rule.weights.size())
+    throw std::invalid_argument("ElasticEnergy: empty quadrature rule or nodes without weights");
   const int n = plate.degree();
-  const int nodes = intervals_ + 1;
+  const int nodes = static_cast<int>(rule.nodes.size());
   weights_.resize(2 * nodes, n + 1);
   node_weights_.resize(nodes);
-  const double h = 1.0 / intervals_;
   const double scale = plate.width * plate.length;
   for (int j = 0; j < nodes; ++j) {
-    const double u = static_cast<double>(j) / intervals_;
+    const double u = rule.nodes[j];
     weights_.row(2 * j) = bernstein_basis(n, u, 1).transpose();
     weights_.row(2 * j + 1) = bernstein_basis(n, u, 2).transpose();
-    const double simpson = (j == 0 || j == intervals_) ? 1.0 : (j % 2 == 1 ? 4.0 : 2.0);
-    node_weights_[j] = scale * simpson * h / 3.0;
+    node_weights_[j] = scale * rule.weights[j];
   }
   const double nu = plate.material.poisson_ratio;
   const double e = plate.material.youngs_modulus / (1.0 - nu * nu);
@@ -109,7 +111,7 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
   // One fused pass over the nodes, on raw arrays: this is the planner's hot path, and for the
   // small sizes here (m = 4 .. 47 free points) loops the compiler vectorizes beat Eigen's GEMM
   // with its packing overhead several times over.
-  const int nodes = intervals_ + 1;
+  const int nodes = quadrature_nodes();
   const int m = free_points_;
   const int count = plate_.control_points;
   const int size = 2 * m;

@@ -5,6 +5,7 @@
 
 #include "geometry/bezier_curve.hpp"
 #include "mechanics/plate.hpp"
+#include "mechanics/quadrature.hpp"
 
 namespace fprm {
 
@@ -21,8 +22,9 @@ double stretching_share(const EnergyParts& parts);
 
 /// U(P) = W L ∫_0^1 [E h^3 chi^2 / (24 (1 - nu^2)) + E h eps^2 / (2 (1 - nu^2))] du over the
 /// midline B(u) = sum_i B_n^i(u) P_i, with eps = (|t| - L)/L (eq. 1), chi^2 = (t × t')^2 / |t|^6
-/// (eq. 2, squared so it stays smooth), t = B', t' = B''. The integral is composite Simpson with
-/// an even number of intervals; the Bernstein derivative weights at the nodes are precomputed.
+/// (eq. 2, squared so it stays smooth), t = B', t' = B''. The integral is a QuadratureRule
+/// (composite Simpson or Gauss–Legendre); the Bernstein derivative weights at its nodes are
+/// precomputed.
 ///
 /// Free coordinates (paper section 2.5): x1 and x3 of P_2 .. P_{n-2}, ordered all x1 first, then
 /// all x3: q = (x1(P_2), ..., x1(P_{n-2}), x3(P_2), ..., x3(P_{n-2})), size 2(n-3). The x1 block
@@ -31,12 +33,18 @@ double stretching_share(const EnergyParts& parts);
 /// Immutable after construction; every const method is thread-safe (per-call scratch only).
 class ElasticEnergy {
  public:
-  /// Precondition: plate.control_points >= 5; simpson_intervals even and >= 2 (else throws
-  /// std::invalid_argument).
+  /// Composite Simpson with `simpson_intervals` intervals. Precondition: plate.control_points
+  /// >= 5; simpson_intervals even and >= 2 (else throws std::invalid_argument).
   ElasticEnergy(const Plate& plate, int simpson_intervals);
+  /// Any rule on [0, 1]. Precondition: plate.control_points >= 5, rule not empty, nodes and
+  /// weights of equal size (else throws std::invalid_argument).
+  ElasticEnergy(const Plate& plate, const QuadratureRule& rule);
 
   const Plate& plate() const { return plate_; }
+  /// The Simpson interval count of the first constructor; 0 for a rule given explicitly.
   int simpson_intervals() const { return intervals_; }
+  /// Number of quadrature nodes (the cost of an evaluation is proportional to it).
+  int quadrature_nodes() const { return static_cast<int>(node_weights_.size()); }
   /// Number of control points n+1.
   int control_points() const { return plate_.control_points; }
   /// Size of q, 2(n-3).
@@ -72,7 +80,7 @@ class ElasticEnergy {
   // Row 2j holds d/du B_n^i(u_j), row 2j+1 holds d2/du2 B_n^i(u_j), i = 0..n: (2N) x (n+1),
   // row-major so one node's two rows are contiguous.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weights_;
-  Eigen::VectorXd node_weights_;  // Simpson weights times W L, size N = intervals + 1
+  Eigen::VectorXd node_weights_;  // quadrature weights times W L, size N (nodes)
   double bending_modulus_;        // E h^3 / (24 (1 - nu^2)), J (per unit area per chi^2 in 1/m^2)
   double stretching_modulus_;     // E h / (2 (1 - nu^2)), J/m^2 (per unit area per eps^2)
 };

@@ -19,22 +19,31 @@ const Plate& validated(const Plate& plate) {
   return plate;
 }
 
-int intervals_for(const Plate& plate, const SolveOptions& options) {
-  return options.simpson_intervals > 0 ? options.simpson_intervals
-                                       : default_simpson_intervals(plate.control_points);
+ElasticEnergy energy_for(const Plate& plate, const SolveOptions& options) {
+  if (options.quadrature == Quadrature::gauss_legendre && options.simpson_intervals <= 0) {
+    const int spans =
+        options.gauss_spans > 0 ? options.gauss_spans : default_gauss_spans(plate.control_points);
+    return ElasticEnergy(plate, gauss_legendre_rule(spans, tuning::kGaussPoints));
+  }
+  return ElasticEnergy(plate, options.simpson_intervals > 0
+                                  ? options.simpson_intervals
+                                  : default_simpson_intervals(plate.control_points));
 }
 
 }  // namespace
 
 int default_simpson_intervals(int control_points) { return std::max(64, 12 * control_points); }
 
+int default_gauss_spans(int control_points) { return 2 * control_points; }
+
 EquilibriumSolver::EquilibriumSolver(const Plate& plate, SolveOptions options)
-    : plate_(validated(plate)), options_(options), energy_(plate, intervals_for(plate, options)) {
+    : plate_(validated(plate)), options_(options), energy_(energy_for(plate, options)) {
   if (plate.control_points > tuning::kContinuationControlPoints) {
     Plate coarse = plate;
     coarse.control_points = tuning::kContinuationControlPoints;
     SolveOptions coarse_options = options;
     coarse_options.simpson_intervals = 0;  // the coarse model's own default rule
+    coarse_options.gauss_spans = 0;
     coarse_ = std::make_shared<const EquilibriumSolver>(coarse, coarse_options);
   }
 }

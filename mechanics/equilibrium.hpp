@@ -17,11 +17,20 @@ namespace fprm {
 /// Polak–Ribière+ nonlinear CG with a Wolfe line search, kept to compare against.
 enum class Minimizer { newton, conjugate_gradient };
 
+/// Quadrature of the energy integrals (eqs. 4–5). `simpson` (default): composite Simpson, as in
+/// issue 2. `gauss_legendre`: 4 Gauss points on each of gauss_spans equal spans of u.
+enum class Quadrature { simpson, gauss_legendre };
+
 /// Solver options; every default is documented here.
 struct SolveOptions {
   Minimizer method = Minimizer::newton;
-  /// Even number of Simpson intervals; 0 (default) picks default_simpson_intervals(n+1).
+  Quadrature quadrature = Quadrature::simpson;
+  /// Even number of Simpson intervals; 0 (default) picks default_simpson_intervals(n+1). A
+  /// positive value selects Simpson whatever `quadrature` says.
   int simpson_intervals = 0;
+  /// Gauss–Legendre spans (quadrature = gauss_legendre); 0 (default) picks
+  /// default_gauss_spans(n+1).
+  int gauss_spans = 0;
   /// Iteration cap; 0 (default) is 200 for Newton and 200000 for CG.
   int max_iterations = 0;
   /// Stop when max_k |dU/dq_k| <= gradient_tolerance * B / L^2 (B = bending stiffness of the
@@ -33,11 +42,17 @@ struct SolveOptions {
   double step_tolerance = 1e-9;
 };
 
-/// The Simpson rule used when SolveOptions::simpson_intervals is 0: 8 (n+1) intervals, at least
+/// The Simpson rule used when SolveOptions::simpson_intervals is 0: 12 (n+1) intervals, at least
 /// 64. Measured on the spring-steel belt (L = 0.5, h = 0.5 mm) for 8..24 control points over
 /// arcs, S-shapes, end-shortening and U-turns: the minimum then moves by < 1e-6 L and its energy
 /// by < 1e-7 relative against Simpson with 1024 intervals.
 int default_simpson_intervals(int control_points);
+
+/// Number of 4-point Gauss–Legendre spans used when SolveOptions::gauss_spans is 0: 2 (n+1),
+/// i.e. 8 (n+1) nodes, 2/3 of the default Simpson rule's. Measured on the belt (arcs, S-shape,
+/// end-shortening, U-turn) against Simpson with 1024 intervals: minimum moved by 6.5e-7 L at 8
+/// points and 3.8e-5 L at 16 (the default Simpson rule: ~1e-6 L), energy within 7e-8 relative.
+int default_gauss_spans(int control_points);
 
 /// One equilibrium.
 struct Equilibrium {

@@ -54,6 +54,11 @@ inline constexpr double kEigenvalueFloor = 1e-14;
 // shortens it when needed.
 inline constexpr double kEscapeStepLength = 0.05;
 
+// Gauss points per span of the Gauss–Legendre quadrature: 4 (exact to degree 7 per span).
+// Measured at 16 control points against Simpson with 1024 intervals: 3 points on 48 spans (144
+// nodes) moved the minimum by 9e-5 L, 4 points on 32 spans (128 nodes) by 4e-5 L.
+inline constexpr int kGaussPoints = 4;
+
 // Cold solves of more control points start from the equilibrium of this many (the paper's
 // count), degree-elevated: measured 3-6x faster for 16 and 24 points than from the Hermite curve.
 inline constexpr int kContinuationControlPoints = 8;

@@ -2,7 +2,8 @@
 // after a local-planner step, and the paper's conjugate gradients on the same problems.
 // Spring-steel belt L = 0.5 m, W = 0.06 m, h = 0.5 mm. Run with
 //   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-// and compare medians; the "iterations_per_solve" counter is the solver's own count.
+// and compare medians; the "iterations_per_solve" counter is the solver's own count. The *Gauss
+// variants use SolveOptions::quadrature = gauss_legendre (8 (n+1) nodes instead of 12 (n+1) + 1).
 
 #include <benchmark/benchmark.h>
 
@@ -20,14 +21,16 @@ const Grasp kGrasps[] = {{0.4, 0.05, 0.5}, {0.45, 0.0, 0.0}};
 // The local planner's step: 1 mm along x1 and 0.01 rad.
 Grasp stepped(const Grasp& g) { return {g.x1 + 0.001, g.x3, g.theta + 0.01}; }
 
-SolveOptions options_for(Minimizer method) {
+SolveOptions options_for(Minimizer method, Quadrature quadrature = Quadrature::simpson) {
   SolveOptions options;
   options.method = method;
+  options.quadrature = quadrature;
   return options;
 }
 
-void BM_EnergyGradientHessian(benchmark::State& state) {
-  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))));
+void energy_gradient_hessian(benchmark::State& state, Quadrature quadrature) {
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))),
+                                 options_for(Minimizer::newton, quadrature));
   const Equilibrium e = solver.solve(kGrasps[state.range(1)]);
   Eigen::VectorXd gradient;
   Eigen::MatrixXd hessian;
@@ -35,11 +38,12 @@ void BM_EnergyGradientHessian(benchmark::State& state) {
     benchmark::DoNotOptimize(solver.energy().evaluate(e.control_points, &gradient, &hessian));
     benchmark::ClobberMemory();
   }
-  state.counters["simpson_intervals"] = solver.energy().simpson_intervals();
+  state.counters["quadrature_nodes"] = solver.energy().quadrature_nodes();
 }
 
-void cold(benchmark::State& state, Minimizer method) {
-  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))), options_for(method));
+void cold(benchmark::State& state, Minimizer method, Quadrature quadrature = Quadrature::simpson) {
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))),
+                                 options_for(method, quadrature));
   const Grasp grasp = kGrasps[state.range(1)];
   Equilibrium e;
   for (auto _ : state) {
@@ -51,10 +55,11 @@ void cold(benchmark::State& state, Minimizer method) {
   state.counters["energy_J"] = e.energy.total();
 }
 
-void warm(benchmark::State& state, Minimizer method) {
-  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))), options_for(method));
+void warm(benchmark::State& state, Minimizer method, Quadrature quadrature = Quadrature::simpson) {
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))),
+                                 options_for(method, quadrature));
   const Grasp grasp = kGrasps[state.range(1)];
-  const Equilibrium start = EquilibriumSolver(solver.plate()).solve(grasp);
+  const Equilibrium start = solver.solve(grasp);
   const Grasp next = stepped(grasp);
   Equilibrium e;
   for (auto _ : state) {
@@ -66,8 +71,20 @@ void warm(benchmark::State& state, Minimizer method) {
   state.counters["energy_J"] = e.energy.total();
 }
 
+void BM_EnergyGradientHessian(benchmark::State& state) {
+  energy_gradient_hessian(state, Quadrature::simpson);
+}
+void BM_EnergyGradientHessianGauss(benchmark::State& state) {
+  energy_gradient_hessian(state, Quadrature::gauss_legendre);
+}
 void BM_NewtonCold(benchmark::State& state) { cold(state, Minimizer::newton); }
 void BM_NewtonWarm(benchmark::State& state) { warm(state, Minimizer::newton); }
+void BM_NewtonColdGauss(benchmark::State& state) {
+  cold(state, Minimizer::newton, Quadrature::gauss_legendre);
+}
+void BM_NewtonWarmGauss(benchmark::State& state) {
+  warm(state, Minimizer::newton, Quadrature::gauss_legendre);
+}
 void BM_ConjugateGradientCold(benchmark::State& state) {
   cold(state, Minimizer::conjugate_gradient);
 }
@@ -89,6 +106,9 @@ void paper_counts(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_EnergyGradientHessian)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_NewtonCold)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_NewtonWarm)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_EnergyGradientHessianGauss)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_NewtonColdGauss)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_NewtonWarmGauss)->Apply(paper_and_reference_counts);
 // CG needs thousands of iterations beyond 8 control points (tens of ms to seconds per solve),
 // so only the paper's count is timed.
 BENCHMARK(BM_ConjugateGradientCold)->Apply(paper_counts);

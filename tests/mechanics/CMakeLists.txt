@@ -6,5 +6,6 @@ fprm_add_test_suite(fprm_mechanics_tests
     elastic_limits_test.cpp
     equilibrium_test.cpp
     plate_test.cpp
+    quadrature_test.cpp
     reference_model_test.cpp
   LIBS fprm::mechanics)

@@ -172,6 +172,39 @@ TEST(EquilibriumAccuracy, AccurateQuadraturesAgreeOnConvergedShapes) {
   }
 }
 
+// The Gauss–Legendre option against Simpson with 1024 intervals (the accurate quadrature of
+// FORMATS.md): measured 6.5e-7 L and 6e-5 relative energy at 8 points (the locked plate's energy
+// is sensitive to the nodes), 3.8e-5 L and 7e-8 at 16. Tolerances are ~3x those.
+TEST(EquilibriumAccuracy, GaussLegendreFindsTheAccurateQuadraturesMinimum) {
+  struct Case {
+    int count;
+    double shape_tolerance, energy_tolerance;
+  };
+  for (const Case c : {Case{8, 2e-6, 2e-4}, Case{16, 1.2e-4, 3e-7}}) {
+    const Plate plate = belt(c.count);
+    SolveOptions gauss, simpson;
+    gauss.quadrature = Quadrature::gauss_legendre;
+    simpson.simpson_intervals = 1024;
+    const EquilibriumSolver gauss_solver(plate, gauss), reference(plate, simpson);
+    EXPECT_EQ(gauss_solver.energy().quadrature_nodes(), 8 * c.count);
+    EXPECT_EQ(gauss_solver.energy().simpson_intervals(), 0);
+    for (const Grasp& grasp : {Grasp{0.4, 0.05, 0.5}, Grasp{0.45, 0.0, 0.0}, arc_grasp(0.5, 3.0)}) {
+      const Equilibrium g = gauss_solver.solve(grasp), r = reference.solve(grasp);
+      ASSERT_TRUE(g.converged && g.stable) << c.count;
+      EXPECT_LT((g.control_points - r.control_points).cwiseAbs().maxCoeff(),
+                c.shape_tolerance * plate.length)
+          << c.count;
+      EXPECT_NEAR(g.energy.total(), r.energy.total(), c.energy_tolerance * r.energy.total())
+          << c.count;
+    }
+  }
+  // An explicit Simpson count still selects Simpson.
+  SolveOptions both;
+  both.quadrature = Quadrature::gauss_legendre;
+  both.simpson_intervals = 100;
+  EXPECT_EQ(EquilibriumSolver(belt(8), both).energy().simpson_intervals(), 100);
+}
+
 TEST(Solver, NewtonAndConjugateGradientsFindTheSameMinimum) {
   const Plate plate = belt(8);
   const EquilibriumSolver newton(plate);
