@@ -32,8 +32,8 @@ struct FramingOptions {
   Eigen::Vector3d view_from = Eigen::Vector3d(1.0, -1.6, 1.1);
   /// 30 degrees: a moderate telephoto that keeps perspective distortion of long plates small.
   double vertical_field_of_view = 0.5235987755982988;
-  /// The box fills at most 1 / margin of the image in either direction (10 % border each side
-  /// of the tighter axis).
+  /// The framed points fill at most 1 / margin of the image in either direction: a border of
+  /// about 8 % on each side of the tighter axis.
   double margin = 1.2;
 };
 

@@ -13,7 +13,8 @@
 
 namespace fprm {
 
-/// A mesh drawn opaque in one colour (linear RGB in [0, 1]), world frame.
+/// A mesh drawn opaque in one colour (RGB in [0, 1], shaded and written to the PNG without gamma
+/// conversion), world frame.
 struct ColouredMesh {
   TriangleMesh mesh;
   Eigen::Vector3d colour = Eigen::Vector3d(0.5, 0.5, 0.5);
