@@ -213,16 +213,33 @@ LocalPath FlexiblePrm::local_path(std::size_t from, std::size_t to) const {
   return path;
 }
 
+std::vector<std::size_t> FlexiblePrm::connection_candidates(std::size_t v) const {
+  // Among the nearest K * kConnectionSearchFactor, the nodes of other components only: first the
+  // nearest node of each other component (cheap merging), then the others by distance, K at most.
+  const std::vector<std::size_t> near =
+      roadmap_.nearest(roadmap_.node(v).configuration,
+                       options_.neighbors * planner_tuning::kConnectionSearchFactor, v);
+  std::vector<std::size_t> firsts, others;
+  for (const std::size_t u : near) {
+    if (roadmap_.same_component(u, v)) continue;
+    const bool seen = std::any_of(firsts.begin(), firsts.end(),
+                                  [&](std::size_t f) { return roadmap_.same_component(u, f); });
+    (seen ? others : firsts).push_back(u);
+  }
+  firsts.insert(firsts.end(), others.begin(), others.end());
+  if (firsts.size() > options_.neighbors) firsts.resize(options_.neighbors);
+  return firsts;
+}
+
 void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
                           const TerminationCondition& condition) {
-  // Each node tries its K nearest, nearest first, in waves of a fixed size evaluated in parallel
-  // and merged in order; before each wave, candidates already in the node's component are
-  // dropped (they would only add a cycle). Fixed waves keep the result independent of threads.
+  // Each node tries its candidates in waves of a fixed size evaluated in parallel and merged in
+  // order; before each wave, candidates already in the node's component are dropped (they would
+  // only add a cycle). Fixed waves keep the result independent of threads.
   const std::size_t wave_size = planner_tuning::kConnectionWave;
   for (const std::size_t v : nodes) {
     if (condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
-    const std::vector<std::size_t> candidates =
-        roadmap_.nearest(roadmap_.node(v).configuration, options_.neighbors, v);
+    const std::vector<std::size_t> candidates = connection_candidates(v);
     std::size_t next = 0;
     while (next < candidates.size()) {
       std::vector<std::size_t> wave;

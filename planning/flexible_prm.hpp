@@ -44,7 +44,8 @@ struct PlannerStats {
 
 /// The planner. Each basic step (section 3.1): sample grasps_per_step grasps, solve each
 /// equilibrium cold, keep admissible ones and the valid ones of N random poses each (step 1);
-/// connect every new node to its K nearest nodes outside its component (step 2); then run M
+/// connect every new node to up to K nearby nodes outside its component, the nearest of each other
+/// component first (step 2); then run M
 /// random walks with reflections from nodes picked with probability proportional to
 /// failures/(attempts+1) (every planner_tuning::kQueryWalkPeriod-th walk from the goal's or the
 /// start's component instead), add each walk to the roadmap as a chain of edges from its origin
@@ -106,6 +107,7 @@ class FlexiblePrm {
   std::vector<Configuration> random_walk(const Configuration& origin, std::mt19937_64& engine,
                                          const TerminationCondition& condition) const;
   void connect(const std::vector<std::size_t>& nodes, const TerminationCondition& condition);
+  std::vector<std::size_t> connection_candidates(std::size_t v) const;
   LocalPath local_path(std::size_t from, std::size_t to) const;
   void build_path();
   bool solved() const;

@@ -36,6 +36,10 @@ inline constexpr std::size_t kNeighborOversampling = 2;
 /// component: two per core on the 2-core target machine. Fixed (not the thread count) so that
 /// results do not depend on the number of threads.
 inline constexpr std::size_t kConnectionWave = 4;
+/// A node's connection candidates are its K nodes of other components found among its
+/// K * kConnectionSearchFactor nearest: random-walk chains put a node's own component all around
+/// it, so its plain K nearest are mostly its own (measured on meshes/slot).
+inline constexpr std::size_t kConnectionSearchFactor = 4;
 /// Random walks run in parallel batches of this many, with the time budget checked in between
 /// (fixed, not the thread count, so that results do not depend on the number of threads).
 inline constexpr std::size_t kWalkBatch = 8;
