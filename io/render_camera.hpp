@@ -27,8 +27,8 @@ struct Camera {
 
 /// How frame_camera places the camera. Defaults give the 3/4 view of docs/render.md.
 struct FramingOptions {
-  /// From the box centre towards the eye (normalized inside): +x, -y, +z, i.e. from the front
-  /// right and above with world z up, the view of the paper's Figures 3 and 4.
+  /// From the framed points towards the eye (normalized inside): +x, -y, +z, i.e. from the
+  /// front right and above with world z up, a 3/4 view like the paper's Figures 3 and 4.
   Eigen::Vector3d view_from = Eigen::Vector3d(1.0, -1.6, 1.1);
   /// 30 degrees: a moderate telephoto that keeps perspective distortion of long plates small.
   double vertical_field_of_view = 0.5235987755982988;
