@@ -235,13 +235,14 @@ void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
                           const TerminationCondition& condition) {
   // Each node tries its candidates in waves of a fixed size evaluated in parallel and merged in
   // order; before each wave, candidates already in the node's component are dropped (they would
-  // only add a cycle). Fixed waves keep the result independent of threads.
+  // only add a cycle). Fixed waves keep the result independent of threads; the time budget is
+  // checked between waves, as one node's waves can take seconds of grasp phases.
   const std::size_t wave_size = planner_tuning::kConnectionWave;
   for (const std::size_t v : nodes) {
     if (condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
     const std::vector<std::size_t> candidates = connection_candidates(v);
     std::size_t next = 0;
-    while (next < candidates.size()) {
+    while (next < candidates.size() && !condition.out_of_time()) {
       std::vector<std::size_t> wave;
       for (; next < candidates.size() && wave.size() < wave_size; ++next) {
         const std::size_t u = candidates[next];
