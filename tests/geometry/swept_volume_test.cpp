@@ -174,6 +174,31 @@ TEST(SweptVolume, ShrinksAnAlphaTooLargeToCertifyTheMargin) {
   EXPECT_GT(enclosed_volume(swept.mesh), 0.0);
 }
 
+TEST(PlateSheets, AreTheMidsurfacesPlacedByTheirPoses) {
+  ControlPoints straight(2, 5), bent(2, 5);
+  for (int i = 0; i < 5; ++i) {
+    straight.col(i) << 0.1 * i, 0.0;
+    bent.col(i) << 0.1 * i, (i == 2 ? 0.05 : 0.0);
+  }
+  const Pose lifted{Eigen::Vector3d(0, 0, 0.2), Eigen::Vector3d(0, 0, 0)};
+  const std::vector<TriangleMesh> sheets =
+      plate_sheets({{straight, lifted}, {bent, Pose{}}}, 0.05, 1e-3);
+  ASSERT_EQ(sheets.size(), 2u);
+  // Straight: one segment along u, one across the width: two triangles, all at x3 = 0.2.
+  EXPECT_EQ(sheets[0].faces.rows(), 2);
+  EXPECT_TRUE((sheets[0].vertices.col(2).array() == 0.2).all());
+  EXPECT_NEAR(bounds(sheets[0]).sizes().y(), 0.05, 1e-15);
+  PlateMeshOptions options;
+  options.chordal_tolerance = 1e-3;
+  options.width_segments = 1;
+  EXPECT_EQ(sheets[1].vertices, triangulate_plate(BezierCurve(bent), 0.05, options).vertices);
+}
+
+TEST(PlateSweepMargin, AddsOffsetHalfThicknessHalfResolutionAndMeshing) {
+  EXPECT_DOUBLE_EQ(plate_sweep_margin(0.002, 0.0005, 0.006, 0.0006),
+                   0.002 + 0.00025 + 0.003 + 0.0006);
+}
+
 TEST(SweptVolume, RejectsBadOptionsAndEmptyInput) {
   const std::vector<TriangleMesh> one{flat_plate(0.2, 0.05, 0.0)};
   SweepOptions options;
