@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <numeric>
 #include <sstream>
@@ -30,6 +31,23 @@ class PhaseTimer {
   double& total_;
   std::chrono::steady_clock::time_point begin_;
 };
+
+// Hash of what the grasp phase of a local plan depends on at one end: the grasp and the shape
+// (bit patterns; nodes sampled from one grasp share both exactly).
+std::uint64_t mechanical_key(const Configuration& c) {
+  std::uint64_t h = splitmix64(std::bit_cast<std::uint64_t>(c.grasp.x1));
+  for (const double x : {c.grasp.x3, c.grasp.theta})
+    h = splitmix64(h ^ std::bit_cast<std::uint64_t>(x));
+  for (Eigen::Index i = 0; i < c.shape.size(); ++i)
+    h = splitmix64(h ^ std::bit_cast<std::uint64_t>(c.shape.data()[i]));
+  return h;
+}
+
+// Outcomes of a local plan decided by the grasp phase's mechanics alone, not by the pose.
+bool mechanical_failure(LocalPlanOutcome outcome) {
+  return outcome == LocalPlanOutcome::inadmissible || outcome == LocalPlanOutcome::snap_through ||
+         outcome == LocalPlanOutcome::shape_mismatch;
+}
 
 std::string grasp_text(const Grasp& g) {
   std::ostringstream out;
@@ -114,6 +132,7 @@ void FlexiblePrm::clear() {
   clear_query();
   roadmap_.clear();
   next_grasp_sample_ = next_walk_ = 0;
+  mechanical_failures_.clear();
   counters_ = PlannerStats{};
   local_plans_ = 0;
   local_plan_successes_ = 0;
@@ -241,19 +260,35 @@ void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
   for (const std::size_t v : nodes) {
     if (condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
     const std::vector<std::size_t> candidates = connection_candidates(v);
+    const std::uint64_t from_key = mechanical_key(roadmap_.node(v).configuration);
     std::size_t next = 0;
     while (next < candidates.size() && !condition.out_of_time()) {
       std::vector<std::size_t> wave;
+      std::vector<std::uint64_t> keys;
       for (; next < candidates.size() && wave.size() < wave_size; ++next) {
         const std::size_t u = candidates[next];
-        if (!roadmap_.same_component(u, v) && roadmap_.mark_tried(u, v)) wave.push_back(u);
+        if (roadmap_.same_component(u, v) || !roadmap_.mark_tried(u, v)) continue;
+        // A grasp phase that failed mechanically between these two (grasp, shape) pairs fails
+        // at every pose: skip it (the memo only removes edges, never adds one).
+        const std::uint64_t key =
+            splitmix64(from_key ^ splitmix64(mechanical_key(roadmap_.node(u).configuration)));
+        if (mechanical_failures_.contains(key)) {
+          roadmap_.record_attempt(v, u, false);
+          ++counters_.local_plans_skipped;
+          continue;
+        }
+        wave.push_back(u);
+        keys.push_back(key);
       }
-      std::vector<char> success(wave.size(), 0);
+      std::vector<LocalPlanOutcome> outcome(wave.size());
       tbb::parallel_for(std::size_t{0}, wave.size(),
-                        [&](std::size_t i) { success[i] = local_path(v, wave[i]).success(); });
+                        [&](std::size_t i) { outcome[i] = local_path(v, wave[i]).outcome; });
+      // The memo is written in order after each wave, so what a wave sees is thread-independent.
       for (std::size_t i = 0; i < wave.size(); ++i) {
-        roadmap_.record_attempt(v, wave[i], success[i]);
-        if (success[i]) roadmap_.add_edge(v, wave[i]);
+        const bool success = outcome[i] == LocalPlanOutcome::success;
+        roadmap_.record_attempt(v, wave[i], success);
+        if (success) roadmap_.add_edge(v, wave[i]);
+        if (mechanical_failure(outcome[i])) mechanical_failures_.insert(keys[i]);
       }
     }
   }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 #include <string_view>
+#include <unordered_set>
 #include <vector>
 
 #include "planning/local_planner.hpp"
@@ -34,10 +35,11 @@ struct PlannerStats {
   std::uint64_t equilibria = 0;        ///< solves by the ShapeSolver (all of its calls)
   std::uint64_t collision_checks = 0;  ///< configurations checked by the validator (all its calls)
   std::size_t grasps_sampled = 0, grasps_admissible = 0, walks = 0;
-  std::uint64_t walk_legs = 0;        ///< straight legs followed by the random walks
-  std::uint64_t walk_nodes = 0;       ///< leg ends added to the roadmap as walk chains
-  std::uint64_t plan_equilibria = 0;  ///< of `equilibria`, solved by local plans (edges)
-  std::uint64_t walk_equilibria = 0;  ///< of `equilibria`, solved along random-walk legs
+  std::uint64_t local_plans_skipped = 0;  ///< not run: same grasps and shapes failed mechanically
+  std::uint64_t walk_legs = 0;            ///< straight legs followed by the random walks
+  std::uint64_t walk_nodes = 0;           ///< leg ends added to the roadmap as walk chains
+  std::uint64_t plan_equilibria = 0;      ///< of `equilibria`, solved by local plans (edges)
+  std::uint64_t walk_equilibria = 0;      ///< of `equilibria`, solved along random-walk legs
   double sampling_seconds = 0.0, connection_seconds = 0.0, enhancement_seconds = 0.0,
          path_seconds = 0.0;
 };
@@ -121,6 +123,9 @@ class FlexiblePrm {
   std::optional<Query> query_;
   std::vector<Configuration> path_;
   std::uint64_t next_grasp_sample_ = 0, next_walk_ = 0;
+  /// Keys of (from, to) grasp-and-shape pairs whose grasp phase failed for a pose-independent
+  /// reason (inadmissible, snap-through, shape mismatch); see connect().
+  std::unordered_set<std::uint64_t> mechanical_failures_;
   mutable std::atomic<std::uint64_t> local_plans_{0}, local_plan_successes_{0};
   mutable std::atomic<std::uint64_t> plan_solves_{0}, walk_solves_{0}, walk_legs_{0};
   PlannerStats counters_;  ///< fields other than the atomics and the live sizes

@@ -78,6 +78,7 @@ void BM_Scene(benchmark::State& state, const std::string& name) {
   state.counters["plan_equilibria"] = double(s.plan_equilibria);
   state.counters["walk_equilibria"] = double(s.walk_equilibria);
   state.counters["walk_legs"] = double(s.walk_legs);
+  state.counters["plans_skipped"] = double(s.local_plans_skipped);
   state.counters["walk_nodes"] = double(s.walk_nodes);
   state.counters["sampling_s"] = s.sampling_seconds;
   state.counters["connection_s"] = s.connection_seconds;
