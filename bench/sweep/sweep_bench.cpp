@@ -30,26 +30,10 @@ const PathFile& planned_path() {
   static const PathFile path = [] {
     const fs::path directory = fs::temp_directory_path() / "fprm_sweep_bench";
     fs::create_directories(directory);
-    std::ofstream(directory / "cube.off")
-        << "OFF\n8 12 0\n2 2 2\n2.02 2 2\n2.02 2.02 2\n2 2.02 2\n2 2 2.02\n2.02 2 2.02\n"
-           "2.02 2.02 2.02\n2 2.02 2.02\n3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n"
-           "3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
-    const nlohmann::json scene = {
-        {"format", "fprm-scene"},
-        {"version", 1},
-        {"plate",
-         {{"length", 0.5}, {"width", 0.06}, {"thickness", 0.0005}, {"material", "spring_steel"}}},
-        {"obstacles", {{{"mesh", "cube.off"}}}},
-        {"workspace", {{"min", {-1, -1, -1}}, {"max", {1, 1, 1}}}},
-        {"start", {{"grasp", {0.5, 0, 0}}, {"translation", {0, 0, 0}}, {"rotation", {0, 0, 0}}}},
-        {"goal",
-         {{"grasp", {0.45, 0, 0}}, {"translation", {0.1, 0, 0.05}}, {"rotation", {0, 0, 0.3}}}},
-        {"planner", {{"seed", 3}, {"max_time", 60}}}};
-    std::ofstream(directory / "scene.json") << scene.dump(2);
     const fs::path out = directory / "path.json";
     const std::string command = std::string(FPRM_EXECUTABLE) + " plan " +
-                                (directory / "scene.json").string() + " --out " + out.string() +
-                                " --quiet";
+                                std::string(FPRM_TEST_DATA_DIR) + "/open_scene/scene.json --out " +
+                                out.string() + " --quiet";
     if (std::system(command.c_str()) != 0) throw std::runtime_error("fprm plan failed");
     return read_path_file(out.string());
   }();

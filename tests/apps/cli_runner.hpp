@@ -43,6 +43,11 @@ inline CommandOutput run_fprm(const std::string& arguments) {
   return output;
 }
 
+/// The small open scene of tests/data/open_scene (see its README): fprm plans it in < 1 s.
+inline std::string open_scene() {
+  return std::string(FPRM_TEST_DATA_DIR) + "/open_scene/scene.json";
+}
+
 /// Writes `text` to a fresh file under the temp directory and returns its path.
 inline std::string temp_file(const std::string& name, const std::string& text) {
   const auto path = std::filesystem::temp_directory_path() /

@@ -14,33 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A 2 cm cube far from the plate's motion, and a motion that must bend the plate: from flat to
-// buckled by 10 % end-shortening while moving 0.1 m.
-std::string open_scene() {
-  const fs::path directory = fs::temp_directory_path() / "fprm_plan_scene";
-  fs::create_directories(directory);
-  std::ofstream(directory / "cube.off") << "OFF\n8 12 0\n"
-                                           "2 2 2\n2.02 2 2\n2.02 2.02 2\n2 2.02 2\n"
-                                           "2 2 2.02\n2.02 2 2.02\n2.02 2.02 2.02\n2 2.02 2.02\n"
-                                           "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n"
-                                           "3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
-  const nlohmann::json scene = {
-      {"format", "fprm-scene"},
-      {"version", 1},
-      {"plate",
-       {{"length", 0.5}, {"width", 0.06}, {"thickness", 0.0005}, {"material", "spring_steel"}}},
-      {"obstacles", {{{"mesh", "cube.off"}}}},
-      {"workspace", {{"min", {-1, -1, -1}}, {"max", {1, 1, 1}}}},
-      {"start", {{"grasp", {0.5, 0, 0}}, {"translation", {0, 0, 0}}, {"rotation", {0, 0, 0}}}},
-      {"goal",
-       {{"grasp", {0.45, 0, 0}}, {"translation", {0.1, 0, 0.05}}, {"rotation", {0, 0, 0.3}}}},
-      {"planner", {{"seed", 3}, {"max_time", 60}}}};
-  std::ofstream(directory / "scene.json") << scene.dump(2);
-  return (directory / "scene.json").string();
-}
-
 TEST(PlanCommand, FindsAValidPathThatTheValidatorAccepts) {
-  const std::string scene = open_scene();
+  const std::string scene = test::open_scene();
   const std::string out = (fs::temp_directory_path() / "fprm_plan_path.json").string();
   fs::remove(out);
   const auto plan = test::run_fprm("plan " + scene + " --out " + out + " --quiet");
@@ -59,7 +34,7 @@ TEST(PlanCommand, FindsAValidPathThatTheValidatorAccepts) {
 }
 
 TEST(PlanCommand, TheSamePathForOneAndTwoThreads) {
-  const std::string scene = open_scene();
+  const std::string scene = test::open_scene();
   std::string paths[2];
   for (int threads : {1, 2}) {
     const std::string out =
@@ -74,7 +49,7 @@ TEST(PlanCommand, TheSamePathForOneAndTwoThreads) {
 }
 
 TEST(PlanCommand, ValidateRejectsATamperedPath) {
-  const std::string scene = open_scene();
+  const std::string scene = test::open_scene();
   const std::string out = (fs::temp_directory_path() / "fprm_plan_tampered.json").string();
   ASSERT_EQ(test::run_fprm("plan " + scene + " --out " + out + " --quiet").exit_code, 0);
   auto path = nlohmann::json::parse(test::slurp(out));
@@ -89,7 +64,7 @@ TEST(PlanCommand, ValidateRejectsATamperedPath) {
 }
 
 TEST(PlanCommand, BadInputExitsTwoBeforePlanning) {
-  const std::string scene = open_scene();
+  const std::string scene = test::open_scene();
   auto run = test::run_fprm("plan " + scene + " --max-time -1");
   EXPECT_EQ(run.exit_code, 2) << run.err;
   run = test::run_fprm("validate " + scene + " /nonexistent/path.json");

@@ -16,41 +16,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A 4 cm cube beside the plate's motion (in view), and a motion that bends the plate: from flat
-// to buckled by 10 % end-shortening while moving 0.1 m (the plan test's scene, planned < 1 s).
-std::string render_scene() {
-  const fs::path directory = fs::temp_directory_path() / "fprm_render_scene";
-  fs::create_directories(directory);
-  std::ofstream(directory / "cube.off") << "OFF\n8 12 0\n"
-                                           "0.2 0.1 0 \n0.24 0.1 0\n0.24 0.14 0\n0.2 0.14 0\n"
-                                           "0.2 0.1 0.04\n0.24 0.1 0.04\n0.24 0.14 0.04\n"
-                                           "0.2 0.14 0.04\n"
-                                           "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n"
-                                           "3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
-  const nlohmann::json scene = {
-      {"format", "fprm-scene"},
-      {"version", 1},
-      {"plate",
-       {{"length", 0.5}, {"width", 0.06}, {"thickness", 0.0005}, {"material", "spring_steel"}}},
-      {"obstacles", {{{"mesh", "cube.off"}}}},
-      {"workspace", {{"min", {-1, -1, -1}}, {"max", {1, 1, 1}}}},
-      {"start", {{"grasp", {0.5, 0, 0}}, {"translation", {0, 0, 0}}, {"rotation", {0, 0, 0}}}},
-      {"goal",
-       {{"grasp", {0.45, 0, 0}}, {"translation", {0.1, 0, 0.05}}, {"rotation", {0, 0, 0.3}}}},
-      {"planner", {{"seed", 3}, {"max_time", 60}}}};
-  std::ofstream(directory / "scene.json") << scene.dump(2);
-  return (directory / "scene.json").string();
-}
-
 std::string temp_path(const std::string& name) {
   return (fs::temp_directory_path() / ("fprm_render_" + name)).string();
 }
 
-// The planned path of render_scene(), planned once for the whole suite.
+// The planned path of test::open_scene(), planned once for the whole suite.
 const std::string& planned_path() {
   static const std::string path = [] {
     const std::string out = temp_path("path.json");
-    const auto plan = test::run_fprm("plan " + render_scene() + " --out " + out + " --quiet");
+    const auto plan = test::run_fprm("plan " + test::open_scene() + " --out " + out + " --quiet");
     EXPECT_EQ(plan.exit_code, 0) << plan.err;
     return out;
   }();
@@ -80,7 +54,7 @@ TEST(RenderCommand, StartAndGoalPictureHasTheAskedSizeAndBothPlateColours) {
   const std::string out = temp_path("start_goal.png");
   fs::remove(out);
   const auto render =
-      test::run_fprm("render " + render_scene() + " --out " + out + " --size 160x120");
+      test::run_fprm("render " + test::open_scene() + " --out " + out + " --size 160x120");
   ASSERT_EQ(render.exit_code, 0) << render.err;
   const RgbImage image = read_png(out);
   EXPECT_EQ(image.width, 160);
@@ -93,7 +67,7 @@ TEST(RenderCommand, StartAndGoalPictureHasTheAskedSizeAndBothPlateColours) {
 
 TEST(RenderCommand, PathPictureChangesWhenThePathChanges) {
   const std::string out = temp_path("path.png");
-  const auto render = test::run_fprm("render " + render_scene() + " --path " + planned_path() +
+  const auto render = test::run_fprm("render " + test::open_scene() + " --path " + planned_path() +
                                      " --out " + out + " --size 160x120 --frames 2");
   ASSERT_EQ(render.exit_code, 0) << render.err;
   const RgbImage original = read_png(out);
@@ -108,7 +82,7 @@ TEST(RenderCommand, PathPictureChangesWhenThePathChanges) {
     waypoints[i]["translation"][2] = waypoints[i]["translation"][2].get<double>() + 0.03;
   const std::string lifted = test::temp_file("render_lifted.json", path.dump());
   const std::string out_lifted = temp_path("path_lifted.png");
-  ASSERT_EQ(test::run_fprm("render " + render_scene() + " --path " + lifted + " --out " +
+  ASSERT_EQ(test::run_fprm("render " + test::open_scene() + " --path " + lifted + " --out " +
                            out_lifted + " --size 160x120 --frames 2")
                 .exit_code,
             0);
@@ -122,8 +96,8 @@ TEST(RenderCommand, PathPictureChangesWhenThePathChanges) {
   EXPECT_GT(differing, 200u);
 
   // Same input, same bytes.
-  ASSERT_EQ(test::run_fprm("render " + render_scene() + " --path " + planned_path() + " --out " +
-                           out + " --size 160x120 --frames 2")
+  ASSERT_EQ(test::run_fprm("render " + test::open_scene() + " --path " + planned_path() +
+                           " --out " + out + " --size 160x120 --frames 2")
                 .exit_code,
             0);
   EXPECT_EQ(read_png(out).pixels, original.pixels);
@@ -134,8 +108,8 @@ TEST(RenderCommand, EachFrameWritesOnePicturePerDrawnConfiguration) {
   fs::remove_all(frames);
   const std::string out = temp_path("frames.png");
   const auto render =
-      test::run_fprm("render " + render_scene() + " --path " + planned_path() + " --out " + out +
-                     " --size 80x60 --frames 2 --each-frame " + frames.string());
+      test::run_fprm("render " + test::open_scene() + " --path " + planned_path() + " --out " +
+                     out + " --size 80x60 --frames 2 --each-frame " + frames.string());
   ASSERT_EQ(render.exit_code, 0) << render.err;
   const std::size_t waypoints =
       nlohmann::json::parse(test::slurp(planned_path()))["waypoints"].size();
@@ -153,7 +127,7 @@ TEST(RenderCommand, EachFrameWritesOnePicturePerDrawnConfiguration) {
 }
 
 TEST(RenderCommand, BadInputExitsTwoAndLeavesNoFile) {
-  const std::string scene = render_scene();
+  const std::string scene = test::open_scene();
   const std::string out = temp_path("bad.png");
   const fs::path frames = temp_path("bad_frames");
   fs::remove(out);

@@ -23,33 +23,6 @@ namespace fs = std::filesystem;
 
 constexpr double kLength = 0.5, kWidth = 0.06, kThickness = 0.0005;
 
-// The open scene of plan_command_test: a 2 cm cube far away; resolution L/100 = 5 mm.
-std::string open_scene() {
-  const fs::path directory = fs::temp_directory_path() / "fprm_sweep_scene";
-  fs::create_directories(directory);
-  std::ofstream(directory / "cube.off") << "OFF\n8 12 0\n"
-                                           "2 2 2\n2.02 2 2\n2.02 2.02 2\n2 2.02 2\n"
-                                           "2 2 2.02\n2.02 2 2.02\n2.02 2.02 2.02\n2 2.02 2.02\n"
-                                           "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n"
-                                           "3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
-  const nlohmann::json scene = {
-      {"format", "fprm-scene"},
-      {"version", 1},
-      {"plate",
-       {{"length", kLength},
-        {"width", kWidth},
-        {"thickness", kThickness},
-        {"material", "spring_steel"}}},
-      {"obstacles", {{{"mesh", "cube.off"}}}},
-      {"workspace", {{"min", {-1, -1, -1}}, {"max", {1, 1, 1}}}},
-      {"start", {{"grasp", {0.5, 0, 0}}, {"translation", {0, 0, 0}}, {"rotation", {0, 0, 0}}}},
-      {"goal",
-       {{"grasp", {0.45, 0, 0}}, {"translation", {0.1, 0, 0.05}}, {"rotation", {0, 0, 0.3}}}},
-      {"planner", {{"seed", 3}, {"max_time", 60}}}};
-  std::ofstream(directory / "scene.json") << scene.dump(2);
-  return (directory / "scene.json").string();
-}
-
 // The flat plate (its straight shape is the equilibrium of grasp (L, 0, 0)) lifted along x3 by
 // `height` in `steps` equal steps.
 std::string lifted_path(double height, int steps, const std::string& name) {
@@ -100,7 +73,7 @@ long assimp_faces(const std::string& path) {
 }
 
 TEST(SweepCommand, LiftedFlatPlateSweepsABoxGrownByTheCertifiedMargin) {
-  const std::string scene = open_scene();
+  const std::string scene = test::open_scene();
   const double height = 0.04, offset = 0.002;
   const std::string path = lifted_path(height, 10, "sweep_lifted.json");  // 4 mm steps
   const std::string out = (fs::temp_directory_path() / "fprm_sweep_lifted.ply").string();
@@ -163,7 +136,7 @@ TEST(SweepCommand, LiftedFlatPlateSweepsABoxGrownByTheCertifiedMargin) {
 }
 
 TEST(SweepCommand, PlannedPathSweepContainsEveryWaypointPlate) {
-  const std::string scene = open_scene();
+  const std::string scene = test::open_scene();
   const std::string path = (fs::temp_directory_path() / "fprm_sweep_planned.json").string();
   ASSERT_EQ(test::run_fprm("plan " + scene + " --out " + path + " --quiet").exit_code, 0);
   const std::string out = (fs::temp_directory_path() / "fprm_sweep_planned.off").string();
@@ -190,7 +163,7 @@ TEST(SweepCommand, PlannedPathSweepContainsEveryWaypointPlate) {
 }
 
 TEST(SweepCommand, BadInputExitsTwoAndLeavesNoFile) {
-  const std::string scene = open_scene();
+  const std::string scene = test::open_scene();
   const std::string path = lifted_path(0.01, 2, "sweep_small.json");
   const std::string far = lifted_path(0.05, 2, "sweep_far.json");  // 25 mm steps > 5 mm
   const fs::path out = fs::temp_directory_path() / "fprm_sweep_bad.ply";
