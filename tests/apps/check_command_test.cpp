@@ -50,8 +50,9 @@ TEST(CheckCommand, AnInadmissibleShapeIsNotValid) {
 }
 
 TEST(CheckCommand, BadInputExitsTwo) {
-  auto run = test::run_fprm("check /nonexistent/scene.json --grasp 0.5 0 0 --translation 0 0 0 "
-                            "--rotation 0 0 0");
+  auto run = test::run_fprm(
+      "check /nonexistent/scene.json --grasp 0.5 0 0 --translation 0 0 0 "
+      "--rotation 0 0 0");
   EXPECT_EQ(run.exit_code, 2);
   run = test::run_fprm("check " + kSlot + " --grasp 0.5 0 0 --translation 0 0 --rotation 0 0 0");
   EXPECT_EQ(run.exit_code, 2);
