@@ -10,6 +10,7 @@
 #include "apps/exit_codes.hpp"
 #include "apps/flag_values.hpp"
 #include "geometry/collision_world.hpp"
+#include "geometry/input_error.hpp"
 #include "geometry/plate_surface.hpp"
 #include "io/equilibrium_json.hpp"
 #include "io/scene_file.hpp"
@@ -21,6 +22,7 @@ namespace {
 struct CheckFlags {
   std::string scene;
   std::vector<double> grasp, translation, rotation;
+  std::string warm_start;
   bool json = false;
 };
 
@@ -33,7 +35,14 @@ int run_check(const CheckFlags& flags) {
   const Scene scene = read_scene(flags.scene);
   const Grasp grasp = grasp_flag(flags.grasp);
   const Pose pose = pose_flags(flags.translation, flags.rotation);
-  const auto [shape, elastic] = solve_shape(scene.plate, grasp);
+  const ConfigurationSpec* branch = flags.warm_start == "start"  ? &scene.start
+                                    : flags.warm_start == "goal" ? &scene.goal
+                                                                 : nullptr;
+  if (branch && !branch->control_points)
+    throw InputError(scene.path, flags.warm_start + ".control_points", "",
+                     "is needed by --warm-start " + flags.warm_start + " but the scene has none");
+  const auto [shape, elastic] =
+      solve_shape(scene.plate, grasp, branch ? &*branch->control_points : nullptr);
   const bool in_workspace = scene.workspace.contains(pose.translation);
 
   const CollisionWorld world(ObstacleAssembly::load(scene.obstacles));
@@ -89,6 +98,11 @@ void add_check_command(CLI::App& app, Action& action) {
   command->add_option("--rotation", flags->rotation, "Rotation vector rx ry rz (rad)")
       ->required()
       ->expected(3);
+  command
+      ->add_option("--warm-start", flags->warm_start,
+                   "Solve from the scene's start or goal control points (which equilibrium is "
+                   "meant where a grasp has several), not the default start")
+      ->check(CLI::IsMember({"start", "goal"}));
   command->add_flag("--json", flags->json, "Print one JSON object instead of a summary");
   command->callback([flags, &action] { action = [flags] { return run_check(*flags); }; });
 }

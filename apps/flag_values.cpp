@@ -29,8 +29,9 @@ Pose pose_flags(const std::vector<double>& translation, const std::vector<double
   return Pose{vector3_flag("--translation", translation), vector3_flag("--rotation", rotation)};
 }
 
-SolvedShape solve_shape(const Plate& plate, const Grasp& grasp) {
-  Equilibrium equilibrium = EquilibriumSolver(plate).solve(grasp);
+SolvedShape solve_shape(const Plate& plate, const Grasp& grasp, const ControlPoints* warm_start) {
+  const EquilibriumSolver solver(plate);
+  Equilibrium equilibrium = warm_start ? solver.solve(grasp, *warm_start) : solver.solve(grasp);
   if (!equilibrium.converged) throw std::runtime_error("the equilibrium solver did not converge");
   ElasticCheck elastic = check_elastic_limits(plate, grasp, equilibrium.control_points);
   return {std::move(equilibrium), std::move(elastic)};

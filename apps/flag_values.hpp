@@ -21,12 +21,14 @@ Eigen::Vector3d vector3_flag(const std::string& flag, const std::vector<double>&
 /// --translation X Y Z and --rotation RX RY RZ as a pose.
 Pose pose_flags(const std::vector<double>& translation, const std::vector<double>& rotation);
 
-/// The equilibrium for `grasp` from the solver's default start and its elastic-limit check, for
-/// commands that need a shape; throws std::runtime_error (exit 1) if the solver did not converge.
+/// The equilibrium for `grasp` — from `warm_start` when given (2 x (n+1) control points), else
+/// from the solver's default start — and its elastic-limit check, for commands that need a
+/// shape; throws std::runtime_error (exit 1) if the solver did not converge.
 struct SolvedShape {
   Equilibrium equilibrium;
   ElasticCheck elastic;
 };
-SolvedShape solve_shape(const Plate& plate, const Grasp& grasp);
+SolvedShape solve_shape(const Plate& plate, const Grasp& grasp,
+                        const ControlPoints* warm_start = nullptr);
 
 }  // namespace fprm::cli

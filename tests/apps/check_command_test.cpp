@@ -49,6 +49,21 @@ TEST(CheckCommand, AnInadmissibleShapeIsNotValid) {
   EXPECT_FALSE(json["admissibility_reason"].get<std::string>().empty());
 }
 
+TEST(CheckCommand, WarmStartFromTheScenesGoalShape) {
+  const auto json = check_json(
+      "--grasp 0.0 0.3183 3.1416 --translation 0.0554 0 0.0408 --rotation 0 0 0 --warm-start goal",
+      0);
+  EXPECT_TRUE(json["valid"].get<bool>());
+  // The goal's U-turn keeps its clearance to the opening's rim.
+  EXPECT_GT(json["clearance"].get<double>(), 0.02);
+  // The slot scene's start gives no control points to start from.
+  const auto run = test::run_fprm("check " + kSlot +
+                                  " --grasp 0.5 0 0 --translation 0 0 0 --rotation 0 0 0 "
+                                  "--warm-start start");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("start.control_points"), std::string::npos) << run.err;
+}
+
 TEST(CheckCommand, BadInputExitsTwo) {
   auto run = test::run_fprm(
       "check /nonexistent/scene.json --grasp 0.5 0 0 --translation 0 0 0 "
