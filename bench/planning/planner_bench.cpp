@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include "bench/planning/planner_counters.hpp"
 #include "planning/flexible_prm.hpp"
 #include "tests/planning/slot_world.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
@@ -32,14 +33,7 @@ void BM_SlotWorld(benchmark::State& state) {
     benchmark::DoNotOptimize(planner.path().data());
   }
   state.counters["solved"] = solved;
-  state.counters["nodes"] = double(stats.nodes);
-  state.counters["edges"] = double(stats.edges);
-  state.counters["local_plans"] = double(stats.local_plans);
-  state.counters["equilibria"] = double(stats.equilibria);
-  state.counters["checks"] = double(stats.collision_checks);
-  state.counters["sampling_s"] = stats.sampling_seconds;
-  state.counters["connection_s"] = stats.connection_seconds;
-  state.counters["enhancement_s"] = stats.enhancement_seconds;
+  bench::report_planner_stats(state, stats);
 }
 
 // seed 1..10 × {flexible, rigid}.

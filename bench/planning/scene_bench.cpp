@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/planning/planner_counters.hpp"
 #include "io/scene_file.hpp"
 #include "planning/collision_validator.hpp"
 #include "planning/equilibrium_shape_solver.hpp"
@@ -70,20 +71,7 @@ void BM_Scene(benchmark::State& state, const std::string& name) {
   const PlannerStats& s = run.stats;
   state.counters["solved"] = run.solved;
   state.counters["seconds"] = run.seconds;
-  state.counters["nodes"] = double(s.nodes);
-  state.counters["edges"] = double(s.edges);
-  state.counters["local_plans"] = double(s.local_plans);
-  state.counters["equilibria"] = double(s.equilibria);
-  state.counters["checks"] = double(s.collision_checks);
-  state.counters["plan_equilibria"] = double(s.plan_equilibria);
-  state.counters["walk_equilibria"] = double(s.walk_equilibria);
-  state.counters["walk_legs"] = double(s.walk_legs);
-  state.counters["plans_skipped"] = double(s.local_plans_skipped);
-  state.counters["walk_nodes"] = double(s.walk_nodes);
-  state.counters["sampling_s"] = s.sampling_seconds;
-  state.counters["connection_s"] = s.connection_seconds;
-  state.counters["enhancement_s"] = s.enhancement_seconds;
-  state.counters["path_s"] = s.path_seconds;
+  bench::report_planner_stats(state, s);
   runs()[name + (options.rigid ? " rigid" : " flexible")].push_back(run);
 }
 
