@@ -145,19 +145,35 @@ bool FlexiblePrm::solved() const {
   return query_ && roadmap_.same_component(query_->start, query_->goal);
 }
 
-PlannerStatus FlexiblePrm::solve(const TerminationCondition& condition) {
+void FlexiblePrm::restore(Roadmap roadmap, StreamPositions positions) {
+  clear();
+  roadmap_ = std::move(roadmap);
+  next_grasp_sample_ = positions.grasp_samples;
+  next_walk_ = positions.walks;
+}
+
+PlannerStatus FlexiblePrm::solve(const TerminationCondition& condition, ProgressCallback progress) {
   if (!query_) return PlannerStatus::no_query;
   if (query_->goal_infeasible) return PlannerStatus::goal_infeasible;
   path_.clear();
+  progress_ = std::move(progress);
   for (;;) {
     if (solved()) {
       build_path();
+      progress_ = {};
       return PlannerStatus::solved;
     }
-    if (condition.reached(roadmap_.node_count(), counters_.basic_steps))
+    if (condition.reached(roadmap_.node_count(), counters_.basic_steps)) {
+      progress_ = {};
       return PlannerStatus::budget_exhausted;
+    }
     basic_step(condition);
+    report_progress();
   }
+}
+
+void FlexiblePrm::report_progress() const {
+  if (progress_) progress_(stats());
 }
 
 void FlexiblePrm::basic_step(const TerminationCondition& condition) {
@@ -351,8 +367,11 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
       counters_.walk_nodes += chains[j - begin].size();
       if (previous != origins[j]) ends.push_back(previous);
     }
-    PhaseTimer timer(counters_.connection_seconds);
-    connect(ends, condition);
+    {
+      PhaseTimer timer(counters_.connection_seconds);
+      connect(ends, condition);
+    }
+    report_progress();
   }
 }
 

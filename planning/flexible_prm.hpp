@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <random>
 #include <string_view>
@@ -79,8 +80,12 @@ class FlexiblePrm {
   /// valid, solve() returns goal_infeasible.
   void set_query(const Configuration& start, const Configuration& goal);
 
+  /// Called with the current stats after every basic step and every batch of random walks
+  /// (a progress display; it must not call back into the planner).
+  using ProgressCallback = std::function<void(const PlannerStats&)>;
+
   /// Grows the roadmap until the query is solved or `condition` is reached.
-  PlannerStatus solve(const TerminationCondition& condition);
+  PlannerStatus solve(const TerminationCondition& condition, ProgressCallback progress = {});
 
   /// Dense path of the last successful solve(): start to goal, consecutive configurations at most
   /// the resolution apart (displacement_bound), every one checked valid and admissible.
@@ -92,6 +97,20 @@ class FlexiblePrm {
   void clear();
 
   PlannerStats stats() const;
+
+  /// How many grasp samples and random walks have drawn their random streams since clear().
+  /// Saved with a roadmap, so that growing it after restore() draws fresh samples, not the same
+  /// ones again.
+  struct StreamPositions {
+    std::uint64_t grasp_samples = 0, walks = 0;
+  };
+  StreamPositions stream_positions() const { return {next_grasp_sample_, next_walk_}; }
+
+  /// Replaces the roadmap by `roadmap` (typically read back from a file written after an earlier
+  /// solve() on the same scene and options) and continues its random streams at `positions`;
+  /// forgets the query, the failure memo and the counters. Set a query next.
+  void restore(Roadmap roadmap, StreamPositions positions);
+
   const Roadmap& roadmap() const { return roadmap_; }
   const PlannerOptions& options() const { return options_; }
   const LocalPlanner& local_planner() const { return local_planner_; }
@@ -113,6 +132,7 @@ class FlexiblePrm {
   LocalPath local_path(std::size_t from, std::size_t to) const;
   void build_path();
   bool solved() const;
+  void report_progress() const;
 
   const Plate& plate_;
   const ShapeSolver& solver_;
@@ -122,6 +142,7 @@ class FlexiblePrm {
   Roadmap roadmap_;
   std::optional<Query> query_;
   std::vector<Configuration> path_;
+  ProgressCallback progress_;  ///< of the running solve()
   std::uint64_t next_grasp_sample_ = 0, next_walk_ = 0;
   /// Keys of (from, to) grasp-and-shape pairs whose grasp phase failed for a pose-independent
   /// reason (inadmissible, snap-through, shape mismatch); see connect().
