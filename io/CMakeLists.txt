@@ -8,6 +8,7 @@ fprm_add_module(io
     planner_settings.cpp
     plate_file.cpp
     png_file.cpp
+    roadmap_file.cpp
     render_camera.cpp
     render_frames.cpp
     scene_file.cpp
@@ -21,6 +22,7 @@ fprm_add_module(io
     planner_settings.hpp
     plate_file.hpp
     png_file.hpp
+    roadmap_file.hpp
     render_camera.hpp
     render_frames.hpp
     scene_file.hpp

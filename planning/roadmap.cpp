@@ -25,9 +25,13 @@ Roadmap::Roadmap(Roadmap&&) noexcept = default;
 Roadmap& Roadmap::operator=(Roadmap&&) noexcept = default;
 
 std::size_t Roadmap::add_node(Configuration configuration) {
+  return add_node(RoadmapNode{std::move(configuration)});
+}
+
+std::size_t Roadmap::add_node(RoadmapNode node) {
   const std::size_t index = nodes_.size();
-  index_.add(index, metric_.embed(configuration));
-  nodes_.push_back(RoadmapNode{std::move(configuration)});
+  index_.add(index, metric_.embed(node.configuration));
+  nodes_.push_back(std::move(node));
   components_sets_->rank.push_back(0);
   components_sets_->parent.push_back(index);  // a new singleton set
   ++components_;

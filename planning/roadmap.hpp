@@ -38,11 +38,17 @@ class Roadmap {
   Roadmap& operator=(Roadmap&&) noexcept;
 
   std::size_t add_node(Configuration configuration);
+  /// Adds a node with its attempt and failure counts, as read back from a saved roadmap
+  /// (io/roadmap_file.hpp); otherwise the same as add_node(configuration).
+  std::size_t add_node(RoadmapNode node);
   /// Adds the edge and merges the endpoints' components. Precondition: from != to, both exist.
   void add_edge(std::size_t from, std::size_t to);
   /// Counts a local-plan attempt between a and b (for difficulty, section 3.1 step 3).
   void record_attempt(std::size_t a, std::size_t b, bool success);
-  /// Marks the unordered pair as tried; false if it had been tried before.
+  /// Marks the unordered pair as tried; false if it had been tried before. Not saved with a
+  /// roadmap (io/roadmap_file.hpp): FlexiblePrm only connects nodes added in the current run
+  /// (new samples, walk ends, the new query's start and goal), so no pair of restored nodes is
+  /// ever looked up again.
   bool mark_tried(std::size_t a, std::size_t b);
 
   bool same_component(std::size_t a, std::size_t b) const;

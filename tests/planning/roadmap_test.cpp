@@ -61,5 +61,24 @@ TEST(Roadmap, NearestExcludesAndTriedPairsAreUnordered) {
   EXPECT_TRUE(roadmap.mark_tried(2, 7));
 }
 
+TEST(Roadmap, ARestoredNodeKeepsItsCountersAndIsFoundLikeAnyOther) {
+  Roadmap built{ConfigurationMetric(1.0)}, restored{ConfigurationMetric(1.0)};
+  for (int i = 0; i < 5; ++i) built.add_node(at(i));
+  built.record_attempt(1, 2, false);
+  built.record_attempt(1, 3, true);
+  built.add_edge(1, 3);
+  // Restoring = the nodes with their counters in order, then the edges in order.
+  for (std::size_t i = 0; i < built.node_count(); ++i) restored.add_node(built.node(i));
+  for (const RoadmapEdge& edge : built.edges()) restored.add_edge(edge.from, edge.to);
+  EXPECT_EQ(restored.node(1).attempts, 2u);
+  EXPECT_EQ(restored.node(1).failures, 1u);
+  EXPECT_EQ(restored.node(2).failures, 1u);
+  EXPECT_EQ(restored.node(0).attempts, 0u);
+  EXPECT_EQ(restored.component_count(), built.component_count());
+  EXPECT_TRUE(restored.same_component(1, 3));
+  EXPECT_EQ(restored.nearest(at(2.2), 3), built.nearest(at(2.2), 3));
+  EXPECT_EQ(restored.edges().front().length, built.edges().front().length);
+}
+
 }  // namespace
 }  // namespace fprm
