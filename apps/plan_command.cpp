@@ -1,10 +1,12 @@
 // fprm plan: an f-PRM path (paper section 3) from the scene's start to its goal, written as an
-// fprm-path file.
+// fprm-path file; optionally on a roadmap saved by an earlier run (--roadmap), written back grown.
 
 #include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -15,6 +17,7 @@
 #include "geometry/input_error.hpp"
 #include "io/path_file.hpp"
 #include "io/planner_settings.hpp"
+#include "io/roadmap_file.hpp"
 #include "planning/equilibrium_shape_solver.hpp"
 #include "planning/flexible_prm.hpp"
 #include "planning/path_smoother.hpp"
@@ -26,6 +29,7 @@ namespace {
 struct PlanFlags {
   std::string scene;
   std::string out = "path.json";
+  std::string roadmap;  ///< empty: plan from scratch and save nothing
   std::optional<std::uint64_t> seed;
   std::optional<double> max_time;
   int threads = 0;
@@ -33,6 +37,46 @@ struct PlanFlags {
   bool quiet = false;
   bool smooth = true;
   bool json_stats = false;
+};
+
+/// The progress line is redrawn at most this often (s): ten updates per second read as live
+/// without flooding a slow terminal.
+constexpr double kProgressInterval = 0.1;
+
+/// One self-overwriting status line on stderr while the planner runs, drawn only when stderr is a
+/// terminal (tests and logs see nothing) and at most once per kProgressInterval.
+class ProgressLine {
+ public:
+  ProgressLine(bool enabled, std::chrono::steady_clock::time_point started)
+      : enabled_(enabled && ::isatty(2) == 1), started_(started) {}
+
+  void update(const PlannerStats& stats) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (drawn_ && std::chrono::duration<double>(now - last_).count() < kProgressInterval) return;
+    last_ = now;
+    drawn_ = true;
+    // solve() returns as soon as start and goal share a component, so while it runs they do not.
+    std::fprintf(stderr,
+                 "\rfprm plan: %zu nodes, %zu edges, %zu components, %.1f s, start and goal not "
+                 "connected yet\x1b[K",
+                 stats.nodes, stats.edges, stats.components,
+                 std::chrono::duration<double>(now - started_).count());
+    std::fflush(stderr);
+  }
+
+  /// Erases the line (if one was drawn), so that the summary starts on a clean line.
+  void clear() {
+    if (!drawn_) return;
+    std::fprintf(stderr, "\r\x1b[K");
+    std::fflush(stderr);
+    drawn_ = false;
+  }
+
+ private:
+  bool enabled_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point started_, last_;
 };
 
 nlohmann::json stats_json(const PlannerStats& stats, PlannerStatus status, double seconds,
@@ -120,14 +164,40 @@ int run_plan(const PlanFlags& flags) {
   const SceneSetup setup(scene);
   const EquilibriumShapeSolver solver(scene.plate);
   FlexiblePrm planner(scene.plate, solver, setup.validator, settings.options);
+  std::optional<RoadmapContext> roadmap_context_used;
+  nlohmann::json roadmap_stats;
+  if (!flags.roadmap.empty()) {
+    roadmap_context_used = roadmap_context(scene, planner.options());
+    roadmap_stats = {{"file", flags.roadmap}, {"loaded_nodes", 0}, {"loaded_edges", 0}};
+    if (std::filesystem::exists(flags.roadmap)) {
+      RoadmapFile saved = read_roadmap_file(flags.roadmap, *roadmap_context_used);
+      roadmap_stats["loaded_nodes"] = saved.roadmap.node_count();
+      roadmap_stats["loaded_edges"] = saved.roadmap.edge_count();
+      planner.restore(std::move(saved.roadmap), saved.streams);
+    }
+  }
   planner.set_query(setup.start, setup.goal);
   TerminationCondition budget = TerminationCondition::after_seconds(settings.max_time);
   if (settings.max_nodes > 0) budget.with_max_nodes(settings.max_nodes);
-  const PlannerStatus status = planner.solve(budget);
+  ProgressLine progress(!flags.quiet, started);
+  const PlannerStatus status =
+      planner.solve(budget, [&progress](const PlannerStats& now) { progress.update(now); });
+  progress.clear();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  const nlohmann::json stats = stats_json(planner.stats(), status, seconds, settings, threads);
+  nlohmann::json stats = stats_json(planner.stats(), status, seconds, settings, threads);
+  if (roadmap_context_used) {
+    // Solved or not, the grown roadmap is worth keeping for the next run.
+    write_roadmap_file(flags.roadmap, *roadmap_context_used, planner.roadmap(),
+                       planner.stream_positions());
+    stats["roadmap"] = roadmap_stats;
+    if (!flags.quiet)
+      std::cerr << "fprm plan: roadmap " << flags.roadmap << ": loaded "
+                << roadmap_stats["loaded_nodes"] << " nodes, saved "
+                << planner.roadmap().node_count() << " nodes and " << planner.roadmap().edge_count()
+                << " edges\n";
+  }
   if (!flags.quiet) print_summary(std::cerr, stats);
   if (flags.json_stats) std::cout << stats.dump(2) << "\n";
   if (status != PlannerStatus::solved) {
@@ -165,6 +235,10 @@ void add_plan_command(CLI::App& app, Action& action) {
       ->required()
       ->check(CLI::ExistingFile);
   command->add_option("--out", flags->out, "Path file to write (default path.json)");
+  command->add_option("--roadmap", flags->roadmap,
+                      "Roadmap file (fprm-roadmap): if it exists, plan on it (it must have been "
+                      "built for this scene, plate and resolution); afterwards write the grown "
+                      "roadmap to it, solved or not");
   command->add_option("--seed", flags->seed, "Random seed (default: the scene's planner.seed)");
   command->add_option("--max-time", flags->max_time,
                       "Wall-time budget, s (default: the scene's planner.max_time, else 60)");

@@ -1,11 +1,13 @@
 // fprm plan and fprm validate end to end on a small open scene: a path is found, written as a
-// valid fprm-path file, is the same for any thread count, and a tampered path is rejected.
+// valid fprm-path file, is the same for any thread count, and a tampered path is rejected; a saved
+// roadmap (--roadmap) solves the scene again with less work and is refused for another scene.
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "tests/apps/cli_runner.hpp"
 
@@ -69,6 +71,70 @@ TEST(PlanCommand, BadInputExitsTwoBeforePlanning) {
   EXPECT_EQ(run.exit_code, 2) << run.err;
   run = test::run_fprm("validate " + scene + " /nonexistent/path.json");
   EXPECT_EQ(run.exit_code, 2);
+}
+
+/// The open scene with `planner` merged into its planner object and the goal moved to
+/// `goal_translation` if given, written to a temporary file (mesh path made absolute).
+std::string open_scene_variant(const std::string& name, const nlohmann::json& planner,
+                               const std::optional<nlohmann::json>& goal_translation = {}) {
+  auto scene = nlohmann::json::parse(test::slurp(test::open_scene()));
+  scene["obstacles"][0]["mesh"] =
+      (fs::path(test::open_scene()).parent_path() / "cube.off").string();
+  scene["planner"].update(planner);
+  if (goal_translation) scene["goal"]["translation"] = *goal_translation;
+  return test::temp_file(name, scene.dump());
+}
+
+TEST(PlanCommand, ASavedRoadmapSolvesTheSceneAgainWithFewerEquilibria) {
+  // Goal 0.25 m sideways, behind the cube: the straight motion hits it, so the first run needs a
+  // basic step of sampling while the second connects to the saved roadmap.
+  const std::string scene =
+      open_scene_variant("behind_cube.json", nlohmann::json::object(), nlohmann::json{0, 0.25, 0});
+  const std::string roadmap = (fs::temp_directory_path() / "fprm_plan_roadmap.json").string();
+  const std::string out = (fs::temp_directory_path() / "fprm_plan_roadmap_path.json").string();
+  fs::remove(roadmap);
+  nlohmann::json stats[2];
+  for (int run = 0; run < 2; ++run) {
+    const auto plan = test::run_fprm("plan " + scene + " --roadmap " + roadmap + " --out " + out +
+                                     " --json-stats");
+    ASSERT_EQ(plan.exit_code, 0) << plan.err;
+    stats[run] = nlohmann::json::parse(plan.out);
+    ASSERT_TRUE(fs::exists(roadmap));
+    // Not a terminal: no progress line.
+    EXPECT_EQ(plan.err.find('\r'), std::string::npos);
+  }
+  EXPECT_EQ(stats[0]["roadmap"]["loaded_nodes"], 0);
+  EXPECT_EQ(stats[1]["roadmap"]["loaded_nodes"], stats[0]["nodes"]);
+  EXPECT_GT(stats[0]["basic_steps"].get<int>(), 0);
+  EXPECT_EQ(stats[1]["basic_steps"].get<int>(), 0);
+  EXPECT_LT(stats[1]["equilibria"].get<double>(), 0.6 * stats[0]["equilibria"].get<double>());
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(roadmap))["format"], "fprm-roadmap");
+  const auto validate = test::run_fprm("validate " + scene + " " + out);
+  EXPECT_EQ(validate.exit_code, 0) << validate.err;
+  fs::remove(roadmap);
+}
+
+TEST(PlanCommand, ARoadmapOfAnotherResolutionOrADamagedOneExitsTwoNamingTheFile) {
+  const std::string roadmap = (fs::temp_directory_path() / "fprm_plan_other.json").string();
+  fs::remove(roadmap);
+  const std::string out = (fs::temp_directory_path() / "fprm_plan_other_path.json").string();
+  ASSERT_EQ(test::run_fprm("plan " + test::open_scene() + " --quiet --roadmap " + roadmap +
+                           " --out " + out)
+                .exit_code,
+            0);
+  const std::string saved = test::slurp(roadmap);
+  const std::string finer = open_scene_variant("finer.json", {{"resolution", 0.004}});
+  auto plan = test::run_fprm("plan " + finer + " --quiet --roadmap " + roadmap + " --out " + out);
+  EXPECT_EQ(plan.exit_code, 2) << plan.err;
+  EXPECT_NE(plan.err.find(roadmap), std::string::npos) << plan.err;
+  EXPECT_NE(plan.err.find("built_for.resolution"), std::string::npos) << plan.err;
+  EXPECT_EQ(test::slurp(roadmap), saved);  // a refused roadmap is left as it was
+
+  std::ofstream(roadmap, std::ios::trunc) << saved.substr(0, saved.size() / 2);
+  plan = test::run_fprm("plan " + test::open_scene() + " --quiet --roadmap " + roadmap);
+  EXPECT_EQ(plan.exit_code, 2) << plan.err;
+  EXPECT_NE(plan.err.find(roadmap), std::string::npos) << plan.err;
+  fs::remove(roadmap);
 }
 
 }  // namespace
