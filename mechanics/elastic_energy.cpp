@@ -104,10 +104,14 @@ ElasticEnergy::ElasticEnergy(const Plate& plate, const QuadratureRule& rule)
 }
 
 EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gradient,
-                                     bool all_points, Eigen::MatrixXd* hessian) const {
-  if (p.cols() != plate_.control_points)
-    throw std::invalid_argument("ElasticEnergy: expected " + std::to_string(plate_.control_points) +
-                                " control points, got " + std::to_string(p.cols()));
+                                     bool all_points, Eigen::MatrixXd* hessian,
+                                     const ControlPoints* motion,
+                                     Eigen::VectorXd* gradient_rate) const {
+  for (const ControlPoints* points : {&p, motion})
+    if (points && points->cols() != plate_.control_points)
+      throw std::invalid_argument("ElasticEnergy: expected " +
+                                  std::to_string(plate_.control_points) + " control points, got " +
+                                  std::to_string(points->cols()));
   // One fused pass over the nodes, on raw arrays: this is the planner's hot path, and for the
   // small sizes here (m = 4 .. 47 free points) loops the compiler vectorizes beat Eigen's GEMM
   // with its packing overhead several times over.
@@ -131,7 +135,15 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
     hessian->setZero(size, size);
     h = hessian->data();  // column-major: H(r, c) = h[c * size + r]
   }
+  double* rate_x = nullptr;
+  double* rate_z = nullptr;
+  if (gradient_rate) {
+    gradient_rate->setZero(size);
+    rate_x = gradient_rate->data();
+    rate_z = rate_x + m;
+  }
   const double* x = p.data();  // column-major 2 x (n+1): x1 of P_i at x[2i], x3 at x[2i+1]
+  const double* y = motion ? motion->data() : nullptr;
   const double inv_length = 1.0 / plate_.length;
   EnergyParts parts;
   for (int j = 0; j < nodes; ++j) {
@@ -147,7 +159,7 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
     const double w = node_weights_[j];
     const NodeDensity d =
         node_density(tx, dx, tz, dz, inv_length, bending_modulus_, stretching_modulus_,
-                     gradient != nullptr, hessian != nullptr);
+                     gradient != nullptr, hessian != nullptr || gradient_rate != nullptr);
     parts.bending += w * bending_modulus_ * d.bending;
     parts.stretching += w * stretching_modulus_ * d.stretching;
     if (gradient) {
@@ -157,6 +169,24 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
       for (int k = 0; k < kept; ++k) {
         grad_x[k] += g[0] * ak[k] + g[1] * bk[k];
         grad_z[k] += g[2] * ak[k] + g[3] * bk[k];
+      }
+    }
+    if (gradient_rate) {
+      // The node variables' rate along the motion, through the node Hessian, spread over the
+      // free points like the gradient.
+      Vector4 v = Vector4::Zero();  // (t_x, t'_x, t_z, t'_z) rates
+      for (int i = 0; i < count; ++i) {
+        v[0] += a[i] * y[2 * i];
+        v[1] += b[i] * y[2 * i];
+        v[2] += a[i] * y[2 * i + 1];
+        v[3] += b[i] * y[2 * i + 1];
+      }
+      const Vector4 r = w * (d.hessian * v);
+      const double* af = a + 2;
+      const double* bf = b + 2;
+      for (int k = 0; k < m; ++k) {
+        rate_x[k] += r[0] * af[k] + r[1] * bf[k];
+        rate_z[k] += r[2] * af[k] + r[3] * bf[k];
       }
     }
     if (hessian) {
@@ -200,6 +230,12 @@ EnergyParts ElasticEnergy::parts(const ControlPoints& p) const {
 double ElasticEnergy::evaluate(const ControlPoints& p, Eigen::VectorXd* gradient,
                                Eigen::MatrixXd* hessian) const {
   return integrate(p, gradient, false, hessian).total();
+}
+
+double ElasticEnergy::evaluate(const ControlPoints& p, Eigen::VectorXd& gradient,
+                               Eigen::MatrixXd& hessian, const ControlPoints& motion,
+                               Eigen::VectorXd& gradient_rate) const {
+  return integrate(p, &gradient, false, &hessian, &motion, &gradient_rate).total();
 }
 
 Eigen::Matrix2Xd ElasticEnergy::gradient_all(const ControlPoints& p) const {

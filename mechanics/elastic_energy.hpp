@@ -58,6 +58,14 @@ class ElasticEnergy {
   double evaluate(const ControlPoints& p, Eigen::VectorXd* gradient,
                   Eigen::MatrixXd* hessian) const;
 
+  /// U in J, the gradient and the Hessian as evaluate(), and in the same pass the rate of change
+  /// of that gradient when the control points move along `motion` (2 x (n+1), m):
+  /// d/ds dU/dq (p + s motion) at s = 0, size free_coordinates(), N/m. For a motion of the fixed
+  /// points only, this is the mixed derivative d2U/(dq dP) times the motion: the right-hand side
+  /// of an equilibrium's sensitivity to its grasp.
+  double evaluate(const ControlPoints& p, Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian,
+                  const ControlPoints& motion, Eigen::VectorXd& gradient_rate) const;
+
   /// dU/dP_i for every control point, 2 x (n+1), N: column i = (dU/dx1_i, dU/dx3_i). Used for
   /// the forces at the grasped edges.
   Eigen::Matrix2Xd gradient_all(const ControlPoints& p) const;
@@ -69,10 +77,13 @@ class ElasticEnergy {
 
  private:
   // The one integration loop behind every public method: energy parts, and when asked the
-  // gradient (over all control points or only the free ones, as x1 block then x3 block) and the
-  // free-coordinate Hessian.
+  // gradient (over all control points or only the free ones, as x1 block then x3 block), the
+  // free-coordinate Hessian and the gradient's rate along a motion.
+  // `motion` and `gradient_rate` (both or neither) add the directional derivative of the free
+  // gradient.
   EnergyParts integrate(const ControlPoints& p, Eigen::VectorXd* gradient, bool all_points,
-                        Eigen::MatrixXd* hessian) const;
+                        Eigen::MatrixXd* hessian, const ControlPoints* motion = nullptr,
+                        Eigen::VectorXd* gradient_rate = nullptr) const;
 
   Plate plate_;
   int intervals_;

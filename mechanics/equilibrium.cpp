@@ -1,5 +1,6 @@
 #include "mechanics/equilibrium.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -60,11 +61,43 @@ Equilibrium EquilibriumSolver::solve(const Grasp& grasp) const {
   return solve(grasp, default_start(grasp));
 }
 
-Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& warm_start) const {
-  if (warm_start.cols() != plate_.control_points)
-    throw InputError("", "control_points", std::to_string(warm_start.cols()),
+void EquilibriumSolver::require_point_count(const ControlPoints& points) const {
+  if (points.cols() != plate_.control_points)
+    throw InputError("", "control_points", std::to_string(points.cols()),
                      "expected " + std::to_string(plate_.control_points) +
                          " control points (the plate's count)");
+}
+
+ControlPoints EquilibriumSolver::predicted_start(const Grasp& grasp,
+                                                 const ControlPoints& warm_start,
+                                                 const Grasp& warm_grasp) const {
+  require_point_count(warm_start);
+  ControlPoints before = warm_start;
+  apply_grasp(plate_, warm_grasp, before);
+  ControlPoints after = before;
+  apply_grasp(plate_, grasp, after);
+  const ControlPoints motion = after - before;  // nonzero at P(n-1) and Pn only
+  Eigen::VectorXd gradient, rate;
+  Eigen::MatrixXd hessian;
+  energy_.evaluate(before, gradient, hessian, motion, rate);
+  const Eigen::LLT<Eigen::MatrixXd> cholesky(hessian);
+  if (cholesky.info() != Eigen::Success) return after;
+  Eigen::VectorXd step = -cholesky.solve(gradient + rate);
+  const double move = step.lpNorm<Eigen::Infinity>();
+  const double longest = tuning::kMaxPredictorStep * plate_.length;
+  if (move > longest) step *= longest / move;
+  energy_.set_free_coordinates(energy_.free_coordinates_of(before) + step, after);
+  return after;
+}
+
+Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& warm_start,
+                                     const Grasp& warm_grasp) const {
+  if (options_.method != Minimizer::newton) return solve(grasp, warm_start);
+  return solve(grasp, predicted_start(grasp, warm_start, warm_grasp));
+}
+
+Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& warm_start) const {
+  require_point_count(warm_start);
   Equilibrium result;
   result.grasp = grasp;
   result.control_points = warm_start;

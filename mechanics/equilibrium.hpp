@@ -94,12 +94,37 @@ class EquilibriumSolver {
   /// if the column count is not n+1.
   Equilibrium solve(const Grasp& grasp, const ControlPoints& warm_start) const;
 
+  /// Predictor–corrector continuation: the equilibrium for `grasp` continued from
+  /// `warm_start`, an equilibrium (2 x (n+1)) of the nearby grasp `warm_grasp`. Newton starts
+  /// from predicted_start() instead of warm_start, so a small grasp step converges in a few
+  /// iterations (the plain warm start first has to undo the kink that moving the grasped points
+  /// alone puts next to the moved edge). Same branch and same result, to the solver tolerance,
+  /// as solve(grasp, warm_start). The conjugate-gradient method (the paper's) uses the plain warm
+  /// start. Throws InputError if the column count is not n+1.
+  Equilibrium solve(const Grasp& grasp, const ControlPoints& warm_start,
+                    const Grasp& warm_grasp) const;
+
+  /// The predictor of the continuation (first-order tangent): with q the free coordinates of
+  /// `warm_start` (its grasped points set from `warm_grasp`), g and H the gradient and Hessian
+  /// there and dg the change of g when the grasped points move from warm_grasp to `grasp`
+  /// (d2U/(dq dP) times that motion, linear in it), the start is q - H^-1 (g + dg): the
+  /// equilibrium's sensitivity dq/dgrasp = -H^-1 d(dU/dq)/dgrasp applied to the grasp step, plus
+  /// the Newton correction of any residual g. Its error is second order in the grasp step. Moves
+  /// of the free points beyond tuning::kMaxPredictorStep L are scaled down to that (near a fold
+  /// the sensitivity grows without bound). Returns warm_start itself, with the new grasp's
+  /// points, when H is not positive definite (not a stable equilibrium: no tangent to follow).
+  ControlPoints predicted_start(const Grasp& grasp, const ControlPoints& warm_start,
+                                const Grasp& warm_grasp) const;
+
   /// dU/d(x1, x3, theta) of the grasp at an equilibrium (N, N, N·m), by the envelope theorem:
   /// the gradient over P(n-1) and Pn (gradient_all) times their derivatives w.r.t. the grasp.
   /// The force the plate exerts on the second gripper along x1 is -dU/dx1.
   Eigen::Vector3d grasp_gradient(const Equilibrium& equilibrium) const;
 
  private:
+  // Throws InputError unless `points` has n+1 columns.
+  void require_point_count(const ControlPoints& points) const;
+
   Plate plate_;
   SolveOptions options_;
   ElasticEnergy energy_;

@@ -41,6 +41,13 @@ inline constexpr double kFullStepLength = 1e-3;
 // chord phase contracted by ~0.27 per step took 9 chord steps, 3 after the refresh).
 inline constexpr double kChordContraction = 0.25;
 
+// Longest move of a free control point (fraction of L) that the continuation predictor takes:
+// the tangent dq/dgrasp grows without bound at a fold, where a first-order prediction means
+// nothing; 0.1 L is the initial trust radius (a typical shape change between a start and its
+// minimum). A local-planner step moves no point by more than its resolution (L/100 by default),
+// so ordinary predictions stay far below this.
+inline constexpr double kMaxPredictorStep = 0.1;
+
 // Hessian eigenvalues within this fraction of the largest |eigenvalue| count as zero. Assembly
 // roundoff is ~1e-16 of the largest entry times a few node sums; genuine small eigenvalues go
 // far lower than one might expect: thin-plate bending modes sit ~1e-9 below the stretching

@@ -9,7 +9,16 @@ EquilibriumShapeSolver::EquilibriumShapeSolver(const Plate& plate, SolveOptions 
 
 ShapeResult EquilibriumShapeSolver::compute(const Grasp& grasp,
                                             const ControlPoints* warm_start) const {
-  Equilibrium equilibrium = warm_start ? solver_.solve(grasp, *warm_start) : solver_.solve(grasp);
+  return judged(grasp, warm_start ? solver_.solve(grasp, *warm_start) : solver_.solve(grasp));
+}
+
+ShapeResult EquilibriumShapeSolver::compute_continued(const Grasp& grasp,
+                                                      const ControlPoints& warm_start,
+                                                      const Grasp& warm_grasp) const {
+  return judged(grasp, solver_.solve(grasp, warm_start, warm_grasp));
+}
+
+ShapeResult EquilibriumShapeSolver::judged(const Grasp& grasp, Equilibrium equilibrium) const {
   ShapeResult result;
   result.admissible =
       equilibrium.converged && equilibrium.stable &&

@@ -19,8 +19,14 @@ class EquilibriumShapeSolver final : public ShapeSolver {
 
  protected:
   ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const override;
+  /// Predictor–corrector continuation: EquilibriumSolver::solve(grasp, warm_start, warm_grasp).
+  ShapeResult compute_continued(const Grasp& grasp, const ControlPoints& warm_start,
+                                const Grasp& warm_grasp) const override;
 
  private:
+  // The ShapeResult of a solved equilibrium: its shape, admissible as the class comment says.
+  ShapeResult judged(const Grasp& grasp, Equilibrium equilibrium) const;
+
   EquilibriumSolver solver_;
 };
 

@@ -98,7 +98,7 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Conf
       Configuration candidate;
       candidate.grasp = s_next == 1.0 ? target : interpolate(start.grasp, target, s_next);
       candidate.pose = start.pose;
-      ShapeResult solved = solver_.solve(candidate.grasp, current.shape);
+      ShapeResult solved = solver_.solve(candidate.grasp, current.shape, current.grasp);
       ++solves;
       if (!solved.admissible) return LocalPlanOutcome::inadmissible;
       candidate.shape = std::move(solved.shape);

@@ -12,4 +12,15 @@ ShapeResult ShapeSolver::solve(const Grasp& grasp, const ControlPoints& warm_sta
   return compute(grasp, &warm_start);
 }
 
+ShapeResult ShapeSolver::solve(const Grasp& grasp, const ControlPoints& warm_start,
+                               const Grasp& warm_grasp) const {
+  solves_.fetch_add(1, std::memory_order_relaxed);
+  return compute_continued(grasp, warm_start, warm_grasp);
+}
+
+ShapeResult ShapeSolver::compute_continued(const Grasp& grasp, const ControlPoints& warm_start,
+                                           const Grasp& /*warm_grasp*/) const {
+  return compute(grasp, &warm_start);
+}
+
 }  // namespace fprm

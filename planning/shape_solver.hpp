@@ -28,6 +28,12 @@ class ShapeSolver {
   /// Equilibrium reached from `warm_start` (2 x (n+1)): the branch the plate is on when the grasp
   /// moves there quasi-statically from a nearby grasp with that shape.
   ShapeResult solve(const Grasp& grasp, const ControlPoints& warm_start) const;
+  /// The same continuation when `warm_start` is known to be the equilibrium of `warm_grasp`: the
+  /// same branch and shape as solve(grasp, warm_start), within the solver's tolerance, but an
+  /// implementation may use the grasp step to predict the new shape (EquilibriumShapeSolver does:
+  /// predictor–corrector continuation).
+  ShapeResult solve(const Grasp& grasp, const ControlPoints& warm_start,
+                    const Grasp& warm_grasp) const;
 
   /// Number of solves so far (thread-safe).
   std::uint64_t solves() const { return solves_.load(std::memory_order_relaxed); }
@@ -35,6 +41,10 @@ class ShapeSolver {
  protected:
   /// `warm_start` is null for a cold solve.
   virtual ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const = 0;
+  /// Continuation from the equilibrium `warm_start` of `warm_grasp`; the default ignores
+  /// warm_grasp (the plain warm start, compute(grasp, &warm_start)).
+  virtual ShapeResult compute_continued(const Grasp& grasp, const ControlPoints& warm_start,
+                                        const Grasp& warm_grasp) const;
 
  private:
   mutable std::atomic<std::uint64_t> solves_{0};

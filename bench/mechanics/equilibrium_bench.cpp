@@ -18,8 +18,6 @@ Plate belt(int control_points) {
 
 // Benchmark arguments: (control points, grasp index).
 const Grasp kGrasps[] = {{0.4, 0.05, 0.5}, {0.45, 0.0, 0.0}};
-// The local planner's step: 1 mm along x1 and 0.01 rad.
-Grasp stepped(const Grasp& g) { return {g.x1 + 0.001, g.x3, g.theta + 0.01}; }
 
 SolveOptions options_for(Minimizer method, Quadrature quadrature = Quadrature::simpson) {
   SolveOptions options;
@@ -55,15 +53,21 @@ void cold(benchmark::State& state, Minimizer method, Quadrature quadrature = Qua
   state.counters["energy_J"] = e.energy.total();
 }
 
-void warm(benchmark::State& state, Minimizer method, Quadrature quadrature = Quadrature::simpson) {
+// Warm start from the equilibrium of the previous grasp: plain (the paper's: the previous shape
+// as it is) or with the continuation predictor (ours: the previous shape moved along the
+// equilibrium's grasp sensitivity). Range 2, when given, multiplies the step (4: 4 mm, 0.04 rad).
+void warm(benchmark::State& state, Minimizer method, Quadrature quadrature, bool predictor) {
   const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))),
                                  options_for(method, quadrature));
   const Grasp grasp = kGrasps[state.range(1)];
   const Equilibrium start = solver.solve(grasp);
-  const Grasp next = stepped(grasp);
+  // The local planner's step: 1 mm along x1 and 0.01 rad, times the scale.
+  const double scale = static_cast<double>(state.range(2));
+  const Grasp next{grasp.x1 + 0.001 * scale, grasp.x3, grasp.theta + 0.01 * scale};
   Equilibrium e;
   for (auto _ : state) {
-    e = solver.solve(next, start.control_points);
+    e = predictor ? solver.solve(next, start.control_points, grasp)
+                  : solver.solve(next, start.control_points);
     benchmark::DoNotOptimize(e.energy.bending);
   }
   state.counters["iterations_per_solve"] = e.iterations;
@@ -78,18 +82,26 @@ void BM_EnergyGradientHessianGauss(benchmark::State& state) {
   energy_gradient_hessian(state, Quadrature::gauss_legendre);
 }
 void BM_NewtonCold(benchmark::State& state) { cold(state, Minimizer::newton); }
-void BM_NewtonWarm(benchmark::State& state) { warm(state, Minimizer::newton); }
+void BM_NewtonWarm(benchmark::State& state) {
+  warm(state, Minimizer::newton, Quadrature::simpson, false);
+}
+void BM_NewtonWarmPredictor(benchmark::State& state) {
+  warm(state, Minimizer::newton, Quadrature::simpson, true);
+}
 void BM_NewtonColdGauss(benchmark::State& state) {
   cold(state, Minimizer::newton, Quadrature::gauss_legendre);
 }
 void BM_NewtonWarmGauss(benchmark::State& state) {
-  warm(state, Minimizer::newton, Quadrature::gauss_legendre);
+  warm(state, Minimizer::newton, Quadrature::gauss_legendre, false);
+}
+void BM_NewtonWarmPredictorGauss(benchmark::State& state) {
+  warm(state, Minimizer::newton, Quadrature::gauss_legendre, true);
 }
 void BM_ConjugateGradientCold(benchmark::State& state) {
   cold(state, Minimizer::conjugate_gradient);
 }
 void BM_ConjugateGradientWarm(benchmark::State& state) {
-  warm(state, Minimizer::conjugate_gradient);
+  warm(state, Minimizer::conjugate_gradient, Quadrature::simpson, false);
 }
 
 void paper_and_reference_counts(benchmark::internal::Benchmark* b) {
@@ -99,16 +111,26 @@ void paper_and_reference_counts(benchmark::internal::Benchmark* b) {
 }
 
 void paper_counts(benchmark::internal::Benchmark* b) {
-  for (const int grasp : {0, 1}) b->Args({8, grasp});
+  for (const int grasp : {0, 1}) b->Args({8, grasp, 1});
+  b->Unit(benchmark::kMicrosecond);
+}
+
+// Warm steps: (control points, grasp, step scale).
+void warm_steps(benchmark::internal::Benchmark* b) {
+  for (const int count : {8, 16})
+    for (const int grasp : {0, 1})
+      for (const int scale : {1, 4}) b->Args({count, grasp, scale});
   b->Unit(benchmark::kMicrosecond);
 }
 
 BENCHMARK(BM_EnergyGradientHessian)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_NewtonCold)->Apply(paper_and_reference_counts);
-BENCHMARK(BM_NewtonWarm)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_NewtonWarm)->Apply(warm_steps);
+BENCHMARK(BM_NewtonWarmPredictor)->Apply(warm_steps);
 BENCHMARK(BM_EnergyGradientHessianGauss)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_NewtonColdGauss)->Apply(paper_and_reference_counts);
-BENCHMARK(BM_NewtonWarmGauss)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_NewtonWarmGauss)->Apply(warm_steps);
+BENCHMARK(BM_NewtonWarmPredictorGauss)->Apply(warm_steps);
 // CG needs thousands of iterations beyond 8 control points (tens of ms to seconds per solve),
 // so only the paper's count is timed.
 BENCHMARK(BM_ConjugateGradientCold)->Apply(paper_counts);

@@ -1,5 +1,6 @@
 fprm_add_test_suite(fprm_mechanics_tests
   SOURCES
+    continuation_test.cpp
     control_point_choice_test.cpp
     convergence_test.cpp
     elastic_energy_test.cpp

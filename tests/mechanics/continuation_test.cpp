@@ -1,0 +1,160 @@
+// Predictor–corrector continuation (EquilibriumSolver::solve(grasp, warm_start, warm_grasp)):
+// the predictor is a first-order tangent, and the corrected result is the plain warm start's,
+// fold included.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "mechanics/equilibrium.hpp"
+#include "tests/support/eigen_compare.hpp"
+
+namespace fprm {
+namespace {
+
+Plate belt(int control_points, double thickness = 0.0005) {
+  return Plate{0.5, 0.06, thickness, *material_preset("spring_steel"), control_points};
+}
+
+// Largest distance between two midlines at equal u, over 201 samples, m.
+double curve_distance(const ControlPoints& a, const ControlPoints& b) {
+  return (BezierCurve(a).sample(201) - BezierCurve(b).sample(201)).colwise().norm().maxCoeff();
+}
+
+Grasp step_from(const Grasp& g, double scale) {
+  return {g.x1 + 0.001 * scale, g.x3, g.theta + 0.01 * scale};
+}
+
+TEST(Continuation, PredictorErrorIsSecondOrderInTheGraspStep) {
+  for (const int count : {8, 16}) {
+    const Plate plate = belt(count);
+    const EquilibriumSolver solver(plate);
+    const Grasp grasp{0.4, 0.05, 0.5};
+    const Equilibrium start = solver.solve(grasp);
+    ASSERT_TRUE(start.converged && start.stable);
+    std::vector<double> errors;
+    for (const double scale : {4.0, 2.0, 1.0}) {
+      const Grasp next = step_from(grasp, scale);
+      const Equilibrium exact = solver.solve(next, start.control_points);
+      ASSERT_TRUE(exact.converged && exact.stable);
+      const ControlPoints predicted = solver.predicted_start(next, start.control_points, grasp);
+      ControlPoints plain = start.control_points;
+      apply_grasp(plate, next, plain);
+      EXPECT_TRUE(test::near(predicted.col(count - 1), plain.col(count - 1), 0.0));
+      const double error = curve_distance(predicted, exact.control_points);
+      const double plain_error = curve_distance(plain, exact.control_points);
+      std::printf("predictor n+1=%d step x%.0f: predicted %.2e m, plain warm start %.2e m\n", count,
+                  scale, error, plain_error);
+      EXPECT_LT(error, 0.05 * plain_error);
+      errors.push_back(error);
+    }
+    // Halving the step divides a second-order error by about 4.
+    for (std::size_t i = 1; i < errors.size(); ++i) {
+      EXPECT_GT(errors[i - 1] / errors[i], 3.0) << count;
+      EXPECT_LT(errors[i - 1] / errors[i], 5.5) << count;
+    }
+  }
+}
+
+TEST(Continuation, AlongAGraspPathGivesThePlainWarmStartsShapesInFewerIterations) {
+  for (const int count : {8, 16}) {
+    const Plate plate = belt(count);
+    const EquilibriumSolver solver(plate);
+    const Grasp from{0.4, 0.05, 0.5}, to{0.3, 0.15, 1.5};
+    const Equilibrium start = solver.solve(from);
+    ControlPoints plain = start.control_points, predicted = start.control_points;
+    Grasp previous = from;
+    int plain_iterations = 0, predictor_iterations = 0;
+    double worst = 0.0;
+    const int steps = 25;  // 4 mm along x1 and x3, 0.04 rad per step
+    for (int k = 1; k <= steps; ++k) {
+      const double s = static_cast<double>(k) / steps;
+      const Grasp grasp{from.x1 + s * (to.x1 - from.x1), from.x3 + s * (to.x3 - from.x3),
+                        from.theta + s * (to.theta - from.theta)};
+      const Equilibrium a = solver.solve(grasp, plain);
+      const Equilibrium b = solver.solve(grasp, predicted, previous);
+      ASSERT_TRUE(a.converged && a.stable && b.converged && b.stable) << count << " step " << k;
+      worst = std::max(worst, (a.control_points - b.control_points).cwiseAbs().maxCoeff());
+      plain_iterations += a.iterations;
+      predictor_iterations += b.iterations;
+      plain = a.control_points;
+      predicted = b.control_points;
+      previous = grasp;
+    }
+    std::printf(
+        "path n+1=%d: %d steps, iterations plain %d, predictor %d, largest difference "
+        "%.1e L\n",
+        count, steps, plain_iterations, predictor_iterations, worst / plate.length);
+    EXPECT_LT(worst, 1e-7 * plate.length) << count;
+    EXPECT_LT(predictor_iterations, plain_iterations) << count;
+  }
+}
+
+// The arch of EquilibriumShapeSolver's planning test: a thin belt shortened to x1 = 0.45,
+// buckled up, its second edge turned in steps of 0.02 rad; the arch folds near theta = 1.53 and
+// snaps to a shape bowed down. The continuation must snap at the same step as the plain warm
+// start, visibly (a large jump between consecutive equilibria), not earlier and not smoothly.
+TEST(Continuation, SnapsThroughAtTheSameFoldAsThePlainWarmStart) {
+  const Plate plate = belt(10, 2e-4);
+  const EquilibriumSolver solver(plate);
+  Grasp previous{0.45, 0.0, 0.0};
+  const Equilibrium start = solver.solve(previous);
+  ASSERT_GT(start.control_points(1, 4), 0.05);
+  ControlPoints plain = start.control_points, predicted = start.control_points;
+  int plain_jumps = 0, predictor_jumps = 0;
+  double jump_theta = 0.0;
+  for (int k = 1; k <= 85; ++k) {
+    const Grasp grasp{0.45, 0.0, 0.02 * k};
+    const Equilibrium a = solver.solve(grasp, plain);
+    const Equilibrium b = solver.solve(grasp, predicted, previous);
+    ASSERT_TRUE(a.converged && a.stable && b.converged && b.stable) << grasp.theta;
+    const double plain_move = curve_distance(plain, a.control_points);
+    const double predictor_move = curve_distance(predicted, b.control_points);
+    // A quasi-static step of 0.02 rad moves the arch by ~0.01 L; the snap by ~0.3 L.
+    if (plain_move > 0.1 * plate.length) {
+      ++plain_jumps;
+      jump_theta = grasp.theta;
+      EXPECT_LT(a.control_points(1, 4), -0.02);  // bowed down after the snap
+    }
+    if (predictor_move > 0.1 * plate.length) {
+      ++predictor_jumps;
+      EXPECT_EQ(grasp.theta, jump_theta) << "the continuation snapped at another step";
+    }
+    EXPECT_LT((a.control_points - b.control_points).cwiseAbs().maxCoeff(), 1e-7 * plate.length)
+        << grasp.theta;
+    plain = a.control_points;
+    predicted = b.control_points;
+    previous = grasp;
+  }
+  std::printf("fold: snap at theta %.2f\n", jump_theta);
+  EXPECT_EQ(plain_jumps, 1);
+  EXPECT_EQ(predictor_jumps, 1);
+  EXPECT_GT(jump_theta, 1.4);
+  EXPECT_LT(jump_theta, 1.65);
+}
+
+TEST(Continuation, FallsBackToThePlainWarmStartWithoutAStableStartOrForConjugateGradients) {
+  const Plate plate = belt(8);
+  const EquilibriumSolver solver(plate);
+  // The straight plate under end-shortening is a saddle: no tangent to follow.
+  ControlPoints straight(2, 8);
+  for (int i = 0; i < 8; ++i) straight.col(i) << 0.45 * i / 7.0, 0.0;
+  const Grasp shortened{0.45, 0.0, 0.0}, next{0.449, 0.0, 0.01};
+  ControlPoints expected = straight;
+  apply_grasp(plate, next, expected);
+  EXPECT_TRUE(test::near(solver.predicted_start(next, straight, shortened), expected, 0.0));
+
+  SolveOptions options;
+  options.method = Minimizer::conjugate_gradient;
+  const EquilibriumSolver cg(plate, options);
+  const Equilibrium start = cg.solve(Grasp{0.4, 0.05, 0.5});
+  const Grasp stepped{0.401, 0.05, 0.51};
+  EXPECT_TRUE(
+      test::near(cg.solve(stepped, start.control_points, Grasp{0.4, 0.05, 0.5}).control_points,
+                 cg.solve(stepped, start.control_points).control_points, 0.0));
+}
+
+}  // namespace
+}  // namespace fprm
