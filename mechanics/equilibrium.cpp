@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "geometry/input_error.hpp"
@@ -121,11 +122,19 @@ Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& wa
   result.converged = outcome.converged;
   result.iterations = outcome.iterations;
   result.gradient_norm = outcome.gradient.lpNorm<Eigen::Infinity>();
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(outcome.hessian,
-                                                                Eigen::EigenvaluesOnly);
-  const Eigen::VectorXd& lambda = spectrum.eigenvalues();
-  result.min_hessian_eigenvalue = lambda[0];
-  result.stable = lambda[0] > tuning::kEigenvalueFloor * lambda.cwiseAbs().maxCoeff();
+  if (options_.compute_min_eigenvalue) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(outcome.hessian,
+                                                                  Eigen::EigenvaluesOnly);
+    const Eigen::VectorXd& lambda = spectrum.eigenvalues();
+    result.min_hessian_eigenvalue = lambda[0];
+    result.stable = lambda[0] > tuning::kEigenvalueFloor * lambda.cwiseAbs().maxCoeff();
+  } else {
+    result.min_hessian_eigenvalue = std::numeric_limits<double>::quiet_NaN();
+    Eigen::MatrixXd shifted = outcome.hessian;
+    const double shift = tuning::kEigenvalueFloor * shifted.trace();
+    shifted.diagonal().array() -= shift;
+    result.stable = shift > 0.0 && Eigen::LLT<Eigen::MatrixXd>(shifted).info() == Eigen::Success;
+  }
   return result;
 }
 

@@ -40,6 +40,13 @@ struct SolveOptions {
   /// at a positive-definite Hessian (the step is then the distance to the minimum, to first
   /// order); this is what ends the iteration once the gradient sits at its roundoff floor.
   double step_tolerance = 1e-9;
+  /// true (default): Equilibrium::min_hessian_eigenvalue is computed (an eigendecomposition,
+  /// as costly as 0.2–0.4 Hessian evaluations) and `stable` means it exceeds kEigenvalueFloor
+  /// (1e-14) times the largest |eigenvalue|. false: min_hessian_eigenvalue is NaN and `stable`
+  /// means the Cholesky factorization of H - 1e-14 trace(H) I succeeds, a slightly stricter
+  /// test (trace(H) >= the largest eigenvalue of a positive-definite H) at 1/7–1/9 of the cost.
+  /// The planner's EquilibriumShapeSolver uses false.
+  bool compute_min_eigenvalue = true;
 };
 
 /// The Simpson rule used when SolveOptions::simpson_intervals is 0: 12 (n+1) intervals, at least
@@ -57,13 +64,15 @@ int default_gauss_spans(int control_points);
 /// One equilibrium.
 struct Equilibrium {
   Grasp grasp;
-  ControlPoints control_points;         ///< 2 x (n+1), the four grasped points exact
-  EnergyParts energy;                   ///< J
-  bool converged = false;               ///< the stopping rule of SolveOptions was met
-  int iterations = 0;                   ///< Newton or CG iterations taken
-  double gradient_norm = 0.0;           ///< max |dU/dq| at the result, N
-  double min_hessian_eigenvalue = 0.0;  ///< smallest eigenvalue of d2U/dq2 at the result, N/m
-  bool stable = false;  ///< Hessian positive definite (min eigenvalue above roundoff)
+  ControlPoints control_points;  ///< 2 x (n+1), the four grasped points exact
+  EnergyParts energy;            ///< J
+  bool converged = false;        ///< the stopping rule of SolveOptions was met
+  int iterations = 0;            ///< Newton or CG iterations taken
+  double gradient_norm = 0.0;    ///< max |dU/dq| at the result, N
+  /// Smallest eigenvalue of d2U/dq2 at the result, N/m; NaN unless
+  /// SolveOptions::compute_min_eigenvalue.
+  double min_hessian_eigenvalue = 0.0;
+  bool stable = false;  ///< Hessian positive definite (above roundoff; see SolveOptions)
 };
 
 /// Solves for equilibria of one plate. Immutable after construction; const methods are

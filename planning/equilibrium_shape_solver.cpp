@@ -4,8 +4,18 @@
 
 namespace fprm {
 
+namespace {
+
+// ShapeResult carries no eigenvalue: the cheaper Cholesky stability test suffices.
+SolveOptions without_eigenvalue(SolveOptions options) {
+  options.compute_min_eigenvalue = false;
+  return options;
+}
+
+}  // namespace
+
 EquilibriumShapeSolver::EquilibriumShapeSolver(const Plate& plate, SolveOptions options)
-    : solver_(plate, options) {}
+    : solver_(plate, without_eigenvalue(options)) {}
 
 ShapeResult EquilibriumShapeSolver::compute(const Grasp& grasp,
                                             const ControlPoints* warm_start) const {

@@ -8,7 +8,9 @@
 namespace fprm {
 
 /// Admissible = the solve converged, the Hessian is positive definite (a stable minimum, so the
-/// plate can rest there quasi-statically), and check_elastic_limits() accepts the shape.
+/// plate can rest there quasi-statically), and check_elastic_limits() accepts the shape. The
+/// solver runs with SolveOptions::compute_min_eigenvalue = false whatever `options` says (the
+/// Cholesky stability test; no eigenvalue is reported).
 /// Thread-safe (EquilibriumSolver's const methods are).
 class EquilibriumShapeSolver final : public ShapeSolver {
  public:

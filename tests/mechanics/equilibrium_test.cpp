@@ -274,6 +274,36 @@ TEST(Solver, ConcurrentSolvesOnOneSolverGiveTheSerialResults) {
       EXPECT_TRUE(test::near(parallel[t][i], serial[i], 0.0)) << "thread " << t << " grasp " << i;
 }
 
+// The Cholesky stability test (compute_min_eigenvalue = false) against the eigenvalues: the same
+// verdict on stable minima of typical grasps and on a saddle (the straight compressed plate
+// after one trust-region step is still unstable), the same shapes.
+TEST(Solver, CholeskyStabilityTestAgreesWithTheEigenvalues) {
+  for (const int count : {8, 10, 16, 24}) {
+    const Plate plate = belt(count);
+    SolveOptions cheap;
+    cheap.compute_min_eigenvalue = false;
+    const EquilibriumSolver with_eigenvalue(plate), without(plate, cheap);
+    for (const Grasp& grasp : {Grasp{0.4, 0.05, 0.5}, Grasp{0.45, 0.0, 0.0}, Grasp{0.15, 0.16, kPi},
+                               Grasp{0.3, 0.2, 2.0}}) {
+      const Equilibrium a = with_eigenvalue.solve(grasp), b = without.solve(grasp);
+      EXPECT_TRUE(a.stable && a.min_hessian_eigenvalue > 0.0) << count;
+      EXPECT_TRUE(b.stable) << count;
+      EXPECT_TRUE(std::isnan(b.min_hessian_eigenvalue));
+      EXPECT_TRUE(test::near(a.control_points, b.control_points, 0.0));
+    }
+    ControlPoints straight(2, count);
+    for (int i = 0; i < count; ++i) straight.col(i) << 0.45 * i / (count - 1.0), 0.0;
+    SolveOptions one_step, one_cheap_step = cheap;
+    one_step.max_iterations = one_cheap_step.max_iterations = 1;
+    const Equilibrium a = EquilibriumSolver(plate, one_step).solve({0.45, 0.0, 0.0}, straight);
+    const Equilibrium b =
+        EquilibriumSolver(plate, one_cheap_step).solve({0.45, 0.0, 0.0}, straight);
+    EXPECT_LT(a.min_hessian_eigenvalue, 0.0) << count;
+    EXPECT_FALSE(a.stable) << count;
+    EXPECT_FALSE(b.stable) << count;
+  }
+}
+
 TEST(Solver, WarmStartWithTheWrongPointCountIsBadInput) {
   const EquilibriumSolver solver(belt(8));
   EXPECT_THROW(solver.solve(Grasp{0.4, 0.0, 0.0}, ControlPoints::Zero(2, 7)), InputError);

@@ -6,6 +6,7 @@
 
 #include "planning/box_world_validator.hpp"
 #include "planning/local_planner.hpp"
+#include "tests/planning/toy_shape_solver.hpp"
 
 namespace fprm {
 namespace {
@@ -52,6 +53,27 @@ TEST(EquilibriumShapeSolver, AdmissibilityFollowsTheMechanics) {
   ASSERT_TRUE(up.admissible && down.admissible);
   EXPECT_GT(up.shape(1, 5), 0.05);
   EXPECT_LT(down.shape(1, 5), -0.05);
+}
+
+// The continuation overload is one counted solve with the plain warm start's result; a solver
+// without a predictor (the toy) falls back to the plain warm start.
+TEST(EquilibriumShapeSolver, ContinuationFromTheLastGraspIsThePlainWarmStartsBranch) {
+  const Plate plate = thin_belt();
+  const EquilibriumShapeSolver solver(plate);
+  const Grasp from{0.45, 0.0, 0.3}, to{0.446, 0.0, 0.32};
+  const ShapeResult start = solver.solve(from);
+  const ShapeResult plain = solver.solve(to, start.shape);
+  const ShapeResult continued = solver.solve(to, start.shape, from);
+  EXPECT_EQ(solver.solves(), 3u);
+  ASSERT_TRUE(start.admissible && plain.admissible && continued.admissible);
+  EXPECT_LT((continued.shape - plain.shape).cwiseAbs().maxCoeff(), 1e-7 * plate.length);
+
+  const test::ToyShapeSolver toy(test::test_plate());
+  const ShapeResult toy_start = toy.solve(Grasp{0.3, 0.05, 0.2});
+  const Grasp next{0.29, 0.05, 0.25};
+  EXPECT_EQ(toy.solve(next, toy_start.shape, Grasp{0.3, 0.05, 0.2}).shape,
+            toy.solve(next, toy_start.shape).shape);
+  EXPECT_EQ(toy.solves(), 3u);
 }
 
 TEST(EquilibriumShapeSolver, LocalPlannerDetectsTheRealSnapThrough) {
