@@ -137,5 +137,27 @@ TEST(PlanCommand, ARoadmapOfAnotherResolutionOrADamagedOneExitsTwoNamingTheFile)
   fs::remove(roadmap);
 }
 
+TEST(PlanCommand, OnATerminalAProgressLineIsRedrawnAndErasedBeforeTheSummary) {
+  // util-linux `script` runs the command on a pseudo-terminal (stdout and stderr both go to it).
+  if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
+  const std::string scene =
+      open_scene_variant("tty.json", nlohmann::json::object(), nlohmann::json{0, 0.25, 0});
+  const std::string out = (fs::temp_directory_path() / "fprm_plan_tty_path.json").string();
+  const std::string log = (fs::temp_directory_path() / "fprm_plan_tty.log").string();
+  const std::string command = "script -qec '" + std::string(FPRM_EXECUTABLE) + " plan " + scene +
+                              " --no-smooth --out " + out + "' /dev/null >" + log + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string text = test::slurp(log);
+  const std::size_t line = text.find("\rfprm plan: ");
+  ASSERT_NE(line, std::string::npos) << text;
+  EXPECT_NE(text.find(" nodes, ", line), std::string::npos) << text;
+  EXPECT_NE(text.find(" components, ", line), std::string::npos) << text;
+  // Erased (carriage return, erase to end of line) before the summary line.
+  const std::size_t erased = text.find("\r\x1b[Kfprm plan: solved");
+  EXPECT_NE(erased, std::string::npos) << text;
+  EXPECT_LT(line, erased);
+  fs::remove(log);
+}
+
 }  // namespace
 }  // namespace fprm
