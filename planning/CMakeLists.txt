@@ -12,6 +12,7 @@ fprm_add_module(planning
     path_smoother.cpp
     path_validator.cpp
     planner_options.cpp
+    plate_moves.cpp
     random_streams.cpp
     roadmap.cpp
     shape_solver.cpp
@@ -29,6 +30,7 @@ fprm_add_module(planning
     path_smoother.hpp
     path_validator.hpp
     planner_options.hpp
+    plate_moves.hpp
     random_streams.hpp
     roadmap.hpp
     shape_solver.hpp

@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
+#include <cmath>
+#include <iterator>
 #include <numeric>
 #include <sstream>
 
 #include "geometry/input_error.hpp"
+#include "planning/plate_moves.hpp"
 #include "planning/random_streams.hpp"
 
 namespace fprm {
@@ -16,7 +19,12 @@ namespace fprm {
 namespace {
 
 // Purposes of the random streams (random_stream's second key).
-enum Stream : std::uint64_t { kGraspSample = 1, kWalkSelection = 2, kWalk = 3 };
+enum Stream : std::uint64_t {
+  kGraspSample = 1,
+  kWalkSelection = 2,
+  kWalk = 3,
+  kSlideSelection = 4
+};
 
 class PhaseTimer {
  public:
@@ -136,7 +144,8 @@ void FlexiblePrm::clear() {
   counters_ = PlannerStats{};
   local_plans_ = 0;
   local_plan_successes_ = 0;
-  plan_solves_ = walk_solves_ = walk_legs_ = 0;
+  plan_solves_ = walk_solves_ = walk_legs_ = move_solves_ = 0;
+  slid_.clear();
   solves_at_clear_ = solver_.solves();
   checks_at_clear_ = validator_.checks();
 }
@@ -178,6 +187,10 @@ void FlexiblePrm::report_progress() const {
 
 void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   ++counters_.basic_steps;
+  // Slides first: they are cheap and grow the query's components through the narrow channels
+  // and slots that uniform sampling hardly ever hits.
+  slide_query_components(condition);
+  if (solved()) return;
   std::vector<std::size_t> fresh;
   {
     PhaseTimer timer(counters_.sampling_seconds);
@@ -322,7 +335,9 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
   std::mt19937_64 selection = random_stream(options_.seed, kWalkSelection, counters_.basic_steps);
   std::discrete_distribution<std::size_t> pick(difficulty.begin(), difficulty.end());
   // Query bias: every kQueryWalkPeriod-th walk starts from a node of the goal's component, the
-  // next such one from the start's, alternately; the others from difficult nodes.
+  // next such one from the start's, alternately; the others from difficult nodes. The query's
+  // walks are one-handed (except for the rigid baseline): fitting a part into an assembly ends
+  // with moves of one held edge, which a 9-D random direction almost never follows.
   std::vector<std::size_t> goal_side, start_side;
   for (std::size_t i = 0; i < roadmap_.node_count(); ++i) {
     if (roadmap_.same_component(i, query_->goal)) goal_side.push_back(i);
@@ -338,6 +353,9 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
     const std::vector<std::size_t>& side = (j / period) % 2 == 0 ? goal_side : start_side;
     origins[j] = side[std::uniform_int_distribution<std::size_t>(0, side.size() - 1)(selection)];
   }
+  const auto one_handed = [&](std::size_t j) {
+    return !options_.rigid && j % planner_tuning::kQueryWalkPeriod == 0;
+  };
   const std::uint64_t first = next_walk_;
   next_walk_ += count;
   // In batches, so that a time budget can stop the phase and a solved query ends it; each
@@ -352,10 +370,13 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
       PhaseTimer timer(counters_.enhancement_seconds);
       tbb::parallel_for(begin, end, [&](std::size_t j) {
         std::mt19937_64 engine = random_stream(options_.seed, kWalk, first + j);
-        chains[j - begin] = random_walk(roadmap_.node(origins[j]).configuration, engine, condition);
+        const Configuration& origin = roadmap_.node(origins[j]).configuration;
+        chains[j - begin] = one_handed(j) ? one_handed_walk(origin, engine, condition)
+                                          : random_walk(origin, engine, condition);
       });
     }
     counters_.walks += end - begin;
+    for (std::size_t j = begin; j < end; ++j) counters_.one_handed_walks += one_handed(j);
     std::vector<std::size_t> ends;
     for (std::size_t j = begin; j < end; ++j) {
       std::size_t previous = origins[j];
@@ -428,6 +449,106 @@ std::vector<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
   return chain;
 }
 
+void FlexiblePrm::slide_query_components(const TerminationCondition& condition) {
+  if (options_.rigid || options_.slide_origins == 0) return;
+  std::vector<std::size_t> goal_side, start_side;
+  for (std::size_t i = 0; i < roadmap_.node_count(); ++i) {
+    if (roadmap_.same_component(i, query_->goal)) goal_side.push_back(i);
+    if (roadmap_.same_component(i, query_->start)) start_side.push_back(i);
+  }
+  std::mt19937_64 selection = random_stream(options_.seed, kSlideSelection, counters_.basic_steps);
+  // Origins: nodes of the goal's and the start's components never slid from, uniformly, half on
+  // each side; each slides both ways along the plate. Chains join their origin's component,
+  // like random walks.
+  std::vector<std::size_t> origins;
+  for (const std::vector<std::size_t>* side : {&goal_side, &start_side}) {
+    std::vector<std::size_t> fresh;
+    std::copy_if(side->begin(), side->end(), std::back_inserter(fresh),
+                 [&](std::size_t i) { return !slid_.contains(i); });
+    for (std::size_t k = 0; k < (options_.slide_origins + 1) / 2 && !fresh.empty(); ++k) {
+      const std::size_t pick =
+          std::uniform_int_distribution<std::size_t>(0, fresh.size() - 1)(selection);
+      origins.push_back(fresh[pick]);
+      fresh.erase(fresh.begin() + static_cast<std::ptrdiff_t>(pick));
+    }
+  }
+  if (origins.empty()) return;
+  const double step = planner_tuning::kSlideStepFraction * options_.resolution;
+  std::vector<std::vector<Configuration>> chains(2 * origins.size());
+  {
+    PhaseTimer timer(counters_.enhancement_seconds);
+    tbb::parallel_for(std::size_t{0}, chains.size(), [&](std::size_t j) {
+      chains[j] =
+          slide(roadmap_.node(origins[j / 2]).configuration, j % 2 == 0 ? step : -step, condition);
+    });
+  }
+  std::vector<std::size_t> ends;
+  for (std::size_t j = 0; j < chains.size(); ++j) {
+    const std::size_t origin = origins[j / 2];
+    slid_.insert(origin);
+    std::size_t previous = origin;
+    for (Configuration& c : chains[j]) {
+      const std::size_t next = roadmap_.add_node(std::move(c));
+      roadmap_.add_edge(previous, next);
+      slid_.insert(next);
+      previous = next;
+    }
+    ++counters_.slides;
+    counters_.move_nodes += chains[j].size();
+    if (previous != origin) ends.push_back(previous);
+  }
+  PhaseTimer timer(counters_.connection_seconds);
+  connect(ends, condition);
+}
+
+std::vector<Configuration> FlexiblePrm::slide(const Configuration& origin, double step,
+                                              const TerminationCondition& condition) const {
+  // Steps of `step` metres along the plate until blocked or kSlideLengthFraction L slid. Each
+  // step is a local plan toward its slide target; one that reaches it is what local_path()
+  // replays between the chain's nodes (as for walk legs).
+  const auto steps = static_cast<std::size_t>(
+      std::ceil(planner_tuning::kSlideLengthFraction * plate_.length / std::abs(step)));
+  std::vector<Configuration> chain;
+  Configuration current = origin;
+  for (std::size_t k = 0; k < steps && !condition.out_of_time(); ++k) {
+    const SlideTarget target = slide_target(plate_, current, step);
+    LocalPath path = local_planner_.extend(current, target.grasp, target.pose);
+    move_solves_.fetch_add(path.solves, std::memory_order_relaxed);
+    if (!path.success()) break;
+    current = std::move(path.configurations.back());
+    chain.push_back(current);
+  }
+  return chain;
+}
+
+std::vector<Configuration> FlexiblePrm::one_handed_walk(
+    const Configuration& origin, std::mt19937_64& engine,
+    const TerminationCondition& condition) const {
+  // Legs in random directions of one edge's planar motion (d1, d3, L turn), each edge chosen at
+  // random per leg, in steps short enough that the local planner's rigid-then-grasp order stays
+  // close to the coordinated one-handed motion; a leg ends where a step is blocked.
+  const double L = plate_.length;
+  const double step = planner_tuning::kOneHandedStepFraction * options_.resolution;
+  std::vector<Configuration> chain;
+  Configuration current = origin;
+  for (std::size_t leg = 0; leg < planner_tuning::kOneHandedLegs; ++leg) {
+    const GraspedEdge edge =
+        std::bernoulli_distribution(0.5)(engine) ? GraspedEdge::first : GraspedEdge::second;
+    const Eigen::VectorXd direction = step * uniform_direction(engine, 3);
+    for (std::size_t k = 0; k < planner_tuning::kOneHandedLegSteps; ++k) {
+      if (condition.out_of_time()) return chain;
+      const SlideTarget target =
+          one_handed_target(current, edge, direction[0], direction[1], direction[2] / L);
+      LocalPath path = local_planner_.extend(current, target.grasp, target.pose);
+      move_solves_.fetch_add(path.solves, std::memory_order_relaxed);
+      if (!path.success()) break;
+      current = std::move(path.configurations.back());
+      chain.push_back(current);
+    }
+  }
+  return chain;
+}
+
 void FlexiblePrm::build_path() {
   PhaseTimer timer(counters_.path_seconds);
   const std::optional<std::vector<RoadmapEdge>> edges =
@@ -461,6 +582,7 @@ PlannerStats FlexiblePrm::stats() const {
   out.plan_equilibria = plan_solves_.load();
   out.walk_equilibria = walk_solves_.load();
   out.walk_legs = walk_legs_.load();
+  out.move_equilibria = move_solves_.load();
   out.equilibria = solver_.solves() - solves_at_clear_;
   out.collision_checks = validator_.checks() - checks_at_clear_;
   return out;

@@ -41,6 +41,10 @@ struct PlannerStats {
   std::uint64_t walk_nodes = 0;           ///< leg ends added to the roadmap as walk chains
   std::uint64_t plan_equilibria = 0;      ///< of `equilibria`, solved by local plans (edges)
   std::uint64_t walk_equilibria = 0;      ///< of `equilibria`, solved along random-walk legs
+  std::uint64_t slides = 0;               ///< follow-the-leader slides (see FlexiblePrm)
+  std::uint64_t one_handed_walks = 0;     ///< walks of one grasped edge (see FlexiblePrm)
+  std::uint64_t move_nodes = 0;           ///< steps of both added to the roadmap as chains
+  std::uint64_t move_equilibria = 0;      ///< of `equilibria`, solved along both
   double sampling_seconds = 0.0, connection_seconds = 0.0, enhancement_seconds = 0.0,
          path_seconds = 0.0;
 };
@@ -127,6 +131,11 @@ class FlexiblePrm {
   void enhance(const TerminationCondition& condition);
   std::vector<Configuration> random_walk(const Configuration& origin, std::mt19937_64& engine,
                                          const TerminationCondition& condition) const;
+  void slide_query_components(const TerminationCondition& condition);
+  std::vector<Configuration> slide(const Configuration& origin, double step,
+                                   const TerminationCondition& condition) const;
+  std::vector<Configuration> one_handed_walk(const Configuration& origin, std::mt19937_64& engine,
+                                             const TerminationCondition& condition) const;
   void connect(const std::vector<std::size_t>& nodes, const TerminationCondition& condition);
   std::vector<std::size_t> connection_candidates(std::size_t v) const;
   LocalPath local_path(std::size_t from, std::size_t to) const;
@@ -147,8 +156,11 @@ class FlexiblePrm {
   /// Keys of (from, to) grasp-and-shape pairs whose grasp phase failed for a pose-independent
   /// reason (inadmissible, snap-through, shape mismatch); see connect().
   std::unordered_set<std::uint64_t> mechanical_failures_;
+  /// Nodes slid from, or reached by a slide (sliding again along the same track repeats it).
+  std::unordered_set<std::size_t> slid_;
   mutable std::atomic<std::uint64_t> local_plans_{0}, local_plan_successes_{0};
-  mutable std::atomic<std::uint64_t> plan_solves_{0}, walk_solves_{0}, walk_legs_{0};
+  mutable std::atomic<std::uint64_t> plan_solves_{0}, walk_solves_{0}, walk_legs_{0},
+      move_solves_{0};
   PlannerStats counters_;  ///< fields other than the atomics and the live sizes
   std::uint64_t solves_at_clear_ = 0, checks_at_clear_ = 0;
 };

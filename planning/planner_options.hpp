@@ -53,6 +53,21 @@ inline constexpr double kWalkStepFraction = 0.2;
 /// bundled scenes lie at the goal, whose component the walks then grow (a quarter of the
 /// walks, chosen on meshes/slot; see FlexiblePrm).
 inline constexpr std::size_t kQueryWalkPeriod = 4;
+/// Follow-the-leader slides (planning/slide_motion.hpp): steps of this many resolutions (each a
+/// local plan checked at the resolution), so the slid shape leaves its track by about 1 mm per
+/// step on a strongly loaded belt (tests/planning/plate_moves_test.cpp), up to
+/// kSlideLengthFraction L in each direction: far enough to pull a plate fully out of a channel
+/// it lies in.
+inline constexpr double kSlideStepFraction = 4.0;
+inline constexpr double kSlideLengthFraction = 1.2;
+/// One-handed walks (planning/plate_moves.hpp): legs of kOneHandedLegSteps steps of
+/// kOneHandedStepFraction resolutions in the metric (d1, d3, L turn), kOneHandedLegs legs: up to
+/// 180 resolutions (1.8 L at the default resolution: enough to turn an edge by 90 degrees and
+/// move it across the plate's length), in steps small enough (a turn of 3 resolutions / L, 1.7
+/// degrees) that each step's rigid-then-grasp local plan stays near the coordinated motion.
+inline constexpr double kOneHandedStepFraction = 3.0;
+inline constexpr std::size_t kOneHandedLegSteps = 15;
+inline constexpr std::size_t kOneHandedLegs = 4;
 /// Default grasp bounds, x1 in [-L/2, L], |x3| <= L (fractions of L), |theta| <= pi: every
 /// grasp an inextensible plate can reach (chord <= L) whose second edge is not more than L/2
 /// behind the first, at any tangent angle — U-turns (x1 = 0, x3 = 2L/pi, theta = pi) included.
@@ -88,8 +103,11 @@ struct PlannerOptions {
   std::size_t neighbors = 20;           ///< K (paper: 20)
   std::size_t max_reflections = 10;     ///< per random walk (paper and its reference [9])
   std::size_t max_walk_steps = 100;     ///< per straight leg of a random walk
-  double resolution = 0.0;              ///< m; 0: L/100
-  double shape_match_tolerance = 0.0;   ///< m; 0: 1e-3 L
+  /// Nodes of the query's components slid from per basic step, both ways along the plate (half
+  /// from the goal's component, half from the start's); 0 turns slides off (the paper's f-PRM).
+  std::size_t slide_origins = 4;
+  double resolution = 0.0;             ///< m; 0: L/100
+  double shape_match_tolerance = 0.0;  ///< m; 0: 1e-3 L
   /// Sampled grasps; an empty box (min == max everywhere) means default_grasp_bounds(plate).
   /// set_query() widens the box to contain the start's and goal's grasps.
   GraspBounds grasp_bounds;

@@ -8,5 +8,6 @@ fprm_add_test_suite(fprm_planning_tests
     local_planner_test.cpp
     nearest_neighbors_test.cpp
     path_smoother_test.cpp
+    plate_moves_test.cpp
     roadmap_test.cpp
   LIBS fprm::planning TBB::tbb)

@@ -1,0 +1,128 @@
+#include "planning/plate_moves.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "geometry/bezier_curve.hpp"
+
+namespace fprm {
+
+namespace {
+
+// Arc-length table resolution: chords of the Bezier midline at this many parameters per control
+// point. The table only locates the trailing edge on the track; its point and tangent are then
+// evaluated on the curve exactly, so the table's chord error (relative ~1e-5 here) only shifts
+// the slide distance, not the shape.
+constexpr int kSamplesPerControlPoint = 32;
+
+struct PlanarFrame {
+  Eigen::Vector2d point;  // (x1, x3) in the plate frame
+  double angle = 0.0;     // tangent angle from x1 toward x3, rad
+};
+
+double signed_curvature(const BezierCurve& curve, double u) {
+  const Eigen::Vector2d d1 = curve.evaluate(u, 1), d2 = curve.evaluate(u, 2);
+  return (d1.x() * d2.y() - d1.y() * d2.x()) / std::pow(d1.norm(), 3);
+}
+
+// The frame reached from `from` after `length` metres (negative: backwards) on the circle of
+// curvature `curvature` tangent to it. (A clothoid continuing the curvature's rate was measured
+// to leave the track more: the Bezier midline's curvature rate at its ends is not reliable.)
+PlanarFrame continue_on_circle(const PlanarFrame& from, double curvature, double length) {
+  const double turn = curvature * length;
+  PlanarFrame to;
+  to.angle = from.angle + turn;
+  if (std::abs(turn) < 1e-9) {
+    to.point = from.point + length * Eigen::Vector2d(std::cos(from.angle), std::sin(from.angle));
+  } else {
+    to.point = from.point + Eigen::Vector2d(std::sin(to.angle) - std::sin(from.angle),
+                                            std::cos(from.angle) - std::cos(to.angle)) /
+                                curvature;
+  }
+  return to;
+}
+
+// The frame on the midline at arc length `s` from P0, its angle unwrapped toward `angle_hint`.
+PlanarFrame frame_at_arc_length(const BezierCurve& curve, double s, double angle_hint) {
+  const int samples = kSamplesPerControlPoint * (curve.degree() + 1);
+  const Eigen::Matrix2Xd points = curve.sample(samples);
+  double walked = 0.0;
+  double u = 1.0;
+  for (int j = 1; j < samples; ++j) {
+    const double chord = (points.col(j) - points.col(j - 1)).norm();
+    if (walked + chord >= s) {
+      u = (j - 1 + (s - walked) / chord) / double(samples - 1);
+      break;
+    }
+    walked += chord;
+  }
+  const Eigen::Vector2d tangent = curve.evaluate(u, 1);
+  const double angle = std::atan2(tangent.y(), tangent.x());
+  const double turns = std::round((angle_hint - angle) / (2.0 * std::numbers::pi));
+  return {curve.evaluate(u), angle + 2.0 * std::numbers::pi * turns};
+}
+
+double arc_length(const BezierCurve& curve) {
+  const Eigen::Matrix2Xd points = curve.sample(kSamplesPerControlPoint * (curve.degree() + 1));
+  double length = 0.0;
+  for (Eigen::Index j = 1; j < points.cols(); ++j)
+    length += (points.col(j) - points.col(j - 1)).norm();
+  return length;
+}
+
+// The grasp and pose that put the plate's first edge at `first` and its second at `second`,
+// both planar frames in the current plate frame.
+SlideTarget regrasped(const Pose& pose, const PlanarFrame& first, const PlanarFrame& second,
+                      double max_chord) {
+  // The new grasp is the second edge seen from the first edge's new frame.
+  const double c = std::cos(first.angle), s = std::sin(first.angle);
+  Eigen::Vector2d chord = second.point - first.point;
+  if (chord.norm() > max_chord) chord *= max_chord / chord.norm();
+  SlideTarget target;
+  target.grasp = Grasp{c * chord.x() + s * chord.y(), -s * chord.x() + c * chord.y(),
+                       second.angle - first.angle};
+  // The plate frame turns by the new first edge's angle about its x2 axis: x1 toward x3 is a
+  // rotation by minus that angle about x2 (right-handed).
+  const Eigen::Matrix3d rotation = rotation_matrix(pose.rotation);
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(-first.angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  target.pose.translation =
+      pose.translation + rotation * Eigen::Vector3d(first.point.x(), 0.0, first.point.y());
+  target.pose.rotation = rotation_vector(rotation * turn);
+  return target;
+}
+
+PlanarFrame second_edge(const Grasp& grasp) { return {{grasp.x1, grasp.x3}, grasp.theta}; }
+
+}  // namespace
+
+SlideTarget slide_target(const Plate& plate, const Configuration& configuration, double distance) {
+  const BezierCurve curve(configuration.shape);
+  const double length = arc_length(curve);
+  const PlanarFrame first{Eigen::Vector2d::Zero(), 0.0};
+  const PlanarFrame second = second_edge(configuration.grasp);
+  PlanarFrame new_first, new_second;
+  if (distance >= 0.0) {
+    new_first = frame_at_arc_length(curve, distance, first.angle);
+    new_second = continue_on_circle(second, signed_curvature(curve, 1.0), distance);
+  } else {
+    new_first = continue_on_circle(first, signed_curvature(curve, 0.0), distance);
+    new_second = frame_at_arc_length(curve, length + distance, second.angle);
+  }
+  return regrasped(configuration.pose, new_first, new_second, plate.length);
+}
+
+SlideTarget one_handed_target(const Configuration& configuration, GraspedEdge edge, double d1,
+                              double d3, double turn) {
+  PlanarFrame first{Eigen::Vector2d::Zero(), 0.0};
+  PlanarFrame second = second_edge(configuration.grasp);
+  PlanarFrame& moving = edge == GraspedEdge::first ? first : second;
+  moving.point += Eigen::Vector2d(d1, d3);
+  moving.angle += turn;
+  return regrasped(configuration.pose, first, second, std::numeric_limits<double>::infinity());
+}
+
+}  // namespace fprm

@@ -1,0 +1,44 @@
+#pragma once
+/// Moves a fitter makes with a part held by two edges, as targets for the local planner:
+/// follow-the-leader slides along the plate's own midline (pushing a part into, or pulling it
+/// out of, a channel, a slot or a clip) and one-handed moves (one grasped edge moves in the
+/// plate's plane while the other stays put). Insertion paths are made of such moves, and
+/// uniform sampling of the 9-D space almost never finds them in a narrow channel: the planner
+/// grows the query's components with them (see FlexiblePrm).
+
+#include "mechanics/grasp.hpp"
+#include "mechanics/plate.hpp"
+#include "planning/configuration.hpp"
+
+namespace fprm {
+
+/// Where a move aims: the grasp and pose of the slid plate. Its shape is the equilibrium
+/// the solver finds for `grasp`, warm-started from the configuration's shape.
+struct SlideTarget {
+  Grasp grasp;
+  Pose pose;
+};
+
+/// The grasp and pose that put the plate's midline on its own track moved by `distance` metres
+/// of arc length: positive toward the second grasped edge (Pn leads), negative toward the first
+/// (P0 leads). The leading edge continues beyond the track on the circle of the midline's
+/// curvature there, and the trailing edge lands on the track with its tangent. For a plate bent
+/// into a circular arc this is the rigid rotation about the arc's centre by distance / radius with
+/// the grasp unchanged; for a straight plate, the translation along it. Along a general
+/// equilibrium the slid shape leaves the track by O(distance^2) (the curvature of an elastica
+/// varies along it), so slides are taken in steps of a few resolutions.
+/// The grasp's chord is capped at the plate's length L, so that a straight plate (chord exactly L)
+/// stays admissible despite rounding. Precondition: |distance| is less than L.
+SlideTarget slide_target(const Plate& plate, const Configuration& configuration, double distance);
+
+/// The grasped edges: P0 (the plate frame's origin) and Pn.
+enum class GraspedEdge { first, second };
+
+/// The grasp and pose after `edge` moves by (d1, d3) metres along the plate frame's x1 and x3 axes
+/// and turns by `turn` radians in the plate's plane (x1 toward x3), the other edge staying where
+/// it is in the world. Moving the second edge changes only the grasp; moving the first changes
+/// the pose too.
+SlideTarget one_handed_target(const Configuration& configuration, GraspedEdge edge, double d1,
+                              double d3, double turn);
+
+}  // namespace fprm
