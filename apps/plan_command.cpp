@@ -79,6 +79,31 @@ class ProgressLine {
   std::chrono::steady_clock::time_point started_, last_;
 };
 
+/// --roadmap FILE: the file, what its roadmap must have been built for, and what was loaded.
+struct SavedRoadmap {
+  std::string file;
+  RoadmapContext context;
+  std::size_t loaded_nodes = 0, loaded_edges = 0;
+
+  /// Restores the planner from `file` if it exists (refusing one built for another context).
+  SavedRoadmap(std::string roadmap_file, const Scene& scene, FlexiblePrm& planner)
+      : file(std::move(roadmap_file)), context(roadmap_context(scene, planner.options())) {
+    if (!std::filesystem::exists(file)) return;
+    RoadmapFile saved = read_roadmap_file(file, context);
+    loaded_nodes = saved.roadmap.node_count();
+    loaded_edges = saved.roadmap.edge_count();
+    planner.restore(std::move(saved.roadmap), saved.streams);
+  }
+
+  void save(const FlexiblePrm& planner) const {
+    write_roadmap_file(file, context, planner.roadmap(), planner.stream_positions());
+  }
+
+  nlohmann::json stats() const {
+    return {{"file", file}, {"loaded_nodes", loaded_nodes}, {"loaded_edges", loaded_edges}};
+  }
+};
+
 nlohmann::json stats_json(const PlannerStats& stats, PlannerStatus status, double seconds,
                           const PlannerSettings& settings, int threads) {
   return {{"status", std::string(to_string(status))},
@@ -164,18 +189,8 @@ int run_plan(const PlanFlags& flags) {
   const SceneSetup setup(scene);
   const EquilibriumShapeSolver solver(scene.plate);
   FlexiblePrm planner(scene.plate, solver, setup.validator, settings.options);
-  std::optional<RoadmapContext> roadmap_context_used;
-  nlohmann::json roadmap_stats;
-  if (!flags.roadmap.empty()) {
-    roadmap_context_used = roadmap_context(scene, planner.options());
-    roadmap_stats = {{"file", flags.roadmap}, {"loaded_nodes", 0}, {"loaded_edges", 0}};
-    if (std::filesystem::exists(flags.roadmap)) {
-      RoadmapFile saved = read_roadmap_file(flags.roadmap, *roadmap_context_used);
-      roadmap_stats["loaded_nodes"] = saved.roadmap.node_count();
-      roadmap_stats["loaded_edges"] = saved.roadmap.edge_count();
-      planner.restore(std::move(saved.roadmap), saved.streams);
-    }
-  }
+  std::optional<SavedRoadmap> roadmap;
+  if (!flags.roadmap.empty()) roadmap.emplace(flags.roadmap, scene, planner);
   planner.set_query(setup.start, setup.goal);
   TerminationCondition budget = TerminationCondition::after_seconds(settings.max_time);
   if (settings.max_nodes > 0) budget.with_max_nodes(settings.max_nodes);
@@ -187,16 +202,14 @@ int run_plan(const PlanFlags& flags) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   nlohmann::json stats = stats_json(planner.stats(), status, seconds, settings, threads);
-  if (roadmap_context_used) {
+  if (roadmap) {
     // Solved or not, the grown roadmap is worth keeping for the next run.
-    write_roadmap_file(flags.roadmap, *roadmap_context_used, planner.roadmap(),
-                       planner.stream_positions());
-    stats["roadmap"] = roadmap_stats;
+    roadmap->save(planner);
+    stats["roadmap"] = roadmap->stats();
     if (!flags.quiet)
-      std::cerr << "fprm plan: roadmap " << flags.roadmap << ": loaded "
-                << roadmap_stats["loaded_nodes"] << " nodes, saved "
-                << planner.roadmap().node_count() << " nodes and " << planner.roadmap().edge_count()
-                << " edges\n";
+      std::cerr << "fprm plan: roadmap " << roadmap->file << ": loaded " << roadmap->loaded_nodes
+                << " nodes, saved " << planner.roadmap().node_count() << " nodes and "
+                << planner.roadmap().edge_count() << " edges\n";
   }
   if (!flags.quiet) print_summary(std::cerr, stats);
   if (flags.json_stats) std::cout << stats.dump(2) << "\n";
