@@ -17,14 +17,15 @@ namespace fprm {
 /// Polak–Ribière+ nonlinear CG with a Wolfe line search, kept to compare against.
 enum class Minimizer { newton, conjugate_gradient };
 
-/// Quadrature of the energy integrals (eqs. 4–5). `simpson` (default): composite Simpson, as in
-/// issue 2. `gauss_legendre`: 4 Gauss points on each of gauss_spans equal spans of u.
+/// Quadrature of the energy integrals (eqs. 4–5). `gauss_legendre` (default): 4 Gauss points on
+/// each of gauss_spans equal spans of u, 2/3 of Simpson's nodes for the same minimum (see
+/// default_gauss_spans). `simpson`: composite Simpson, the paper's rule (section 2.5).
 enum class Quadrature { simpson, gauss_legendre };
 
 /// Solver options; every default is documented here.
 struct SolveOptions {
   Minimizer method = Minimizer::newton;
-  Quadrature quadrature = Quadrature::simpson;
+  Quadrature quadrature = Quadrature::gauss_legendre;
   /// Even number of Simpson intervals; 0 (default) picks default_simpson_intervals(n+1). A
   /// positive value selects Simpson whatever `quadrature` says.
   int simpson_intervals = 0;
@@ -49,10 +50,10 @@ struct SolveOptions {
   bool compute_min_eigenvalue = true;
 };
 
-/// The Simpson rule used when SolveOptions::simpson_intervals is 0: 12 (n+1) intervals, at least
-/// 64. Measured on the spring-steel belt (L = 0.5, h = 0.5 mm) for 8..24 control points over
-/// arcs, S-shapes, end-shortening and U-turns: the minimum then moves by < 1e-6 L and its energy
-/// by < 1e-7 relative against Simpson with 1024 intervals.
+/// The Simpson rule used for Quadrature::simpson when SolveOptions::simpson_intervals is 0:
+/// 12 (n+1) intervals, at least 64. Measured on the spring-steel belt (L = 0.5, h = 0.5 mm) for
+/// 8..24 control points over arcs, S-shapes, end-shortening and U-turns: the minimum then moves
+/// by < 1e-6 L and its energy by < 1e-7 relative against Simpson with 1024 intervals.
 int default_simpson_intervals(int control_points);
 
 /// Number of 4-point Gauss–Legendre spans used when SolveOptions::gauss_spans is 0: 2 (n+1),

@@ -1,11 +1,24 @@
-// Hot paths of the mechanics for the planner: energy + gradient + Hessian, cold solve, warm solve
-// after a local-planner step, and the paper's conjugate gradients on the same problems.
-// Spring-steel belt L = 0.5 m, W = 0.06 m, h = 0.5 mm. Run with
+// Hot paths of the mechanics for the planner, the paper's solver configuration beside ours:
+//   paper's: conjugate gradients (BM_ConjugateGradient*), Simpson's rule, plain warm start
+//            (the previous shape as it is);
+//   ours:    Newton, Gauss–Legendre (the default), predictor warm start (BM_*Predictor*: the
+//            previous shape moved along the equilibrium's grasp sensitivity); BM_NewtonWarmPlanner
+//            adds the planner's Cholesky stability test (no eigendecomposition).
+// Every row's label names its configuration. Spring-steel belt L = 0.5 m, W = 0.06 m,
+// h = 0.5 mm. Run with
 //   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-// and compare medians; the "iterations_per_solve" counter is the solver's own count. The *Gauss
-// variants use SolveOptions::quadrature = gauss_legendre (8 (n+1) nodes instead of 12 (n+1) + 1).
+// and compare medians; "iterations_per_solve" is the solver's own count (chord steps
+// included). After the table, rows starting with "ratio," divide CPU-time medians (plain single
+// runs without repetitions) of the same problem: CG over Newton (cold, 8 points) and plain over
+// predictor warm starts.
 
 #include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "mechanics/equilibrium.hpp"
 
@@ -16,14 +29,24 @@ Plate belt(int control_points) {
   return Plate{0.5, 0.06, 0.0005, *material_preset("spring_steel"), control_points};
 }
 
-// Benchmark arguments: (control points, grasp index).
+// Benchmark arguments: (control points, grasp index[, step scale]).
 const Grasp kGrasps[] = {{0.4, 0.05, 0.5}, {0.45, 0.0, 0.0}};
 
-SolveOptions options_for(Minimizer method, Quadrature quadrature = Quadrature::simpson) {
+SolveOptions options_for(Minimizer method, Quadrature quadrature) {
   SolveOptions options;
   options.method = method;
   options.quadrature = quadrature;
   return options;
+}
+
+std::string label(Minimizer method, Quadrature quadrature, const char* start) {
+  std::string text = method == Minimizer::newton ? "Newton" : "CG";
+  text += quadrature == Quadrature::simpson ? ", Simpson" : ", Gauss";
+  if (start) text += std::string(", ") + start;
+  const bool paper = method == Minimizer::conjugate_gradient && quadrature == Quadrature::simpson;
+  const bool ours = method == Minimizer::newton && quadrature == Quadrature::gauss_legendre &&
+                    (!start || std::string(start) != "plain warm");
+  return (paper ? "paper: " : ours ? "ours: " : "") + text;
 }
 
 void energy_gradient_hessian(benchmark::State& state, Quadrature quadrature) {
@@ -37,42 +60,46 @@ void energy_gradient_hessian(benchmark::State& state, Quadrature quadrature) {
     benchmark::ClobberMemory();
   }
   state.counters["quadrature_nodes"] = solver.energy().quadrature_nodes();
+  state.SetLabel(quadrature == Quadrature::simpson ? "Simpson" : "Gauss");
 }
 
-void cold(benchmark::State& state, Minimizer method, Quadrature quadrature = Quadrature::simpson) {
+void report(benchmark::State& state, const Equilibrium& e) {
+  state.counters["iterations_per_solve"] = e.iterations;
+  state.counters["converged"] = e.converged && e.stable;
+  state.counters["energy_J"] = e.energy.total();
+}
+
+void cold(benchmark::State& state, Minimizer method, Quadrature quadrature) {
   const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))),
                                  options_for(method, quadrature));
   const Grasp grasp = kGrasps[state.range(1)];
   Equilibrium e;
   for (auto _ : state) {
     e = solver.solve(grasp);
-    benchmark::DoNotOptimize(e.energy.bending);
+    benchmark::DoNotOptimize(e.energy.total());
   }
-  state.counters["iterations_per_solve"] = e.iterations;
-  state.counters["converged"] = e.converged && e.stable;
-  state.counters["energy_J"] = e.energy.total();
+  report(state, e);
+  state.SetLabel(label(method, quadrature, "cold"));
 }
 
-// Warm start from the equilibrium of the previous grasp: plain (the paper's: the previous shape
-// as it is) or with the continuation predictor (ours: the previous shape moved along the
-// equilibrium's grasp sensitivity). Range 2, when given, multiplies the step (4: 4 mm, 0.04 rad).
+// Warm start from the equilibrium of the previous grasp, plain or with the continuation
+// predictor, after the local planner's step of 1 mm along x1 and 0.01 rad times range 2 (4: a
+// 4 mm, 0.04 rad step, which moves the belt's points by up to ~6 mm).
 void warm(benchmark::State& state, Minimizer method, Quadrature quadrature, bool predictor) {
   const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))),
                                  options_for(method, quadrature));
   const Grasp grasp = kGrasps[state.range(1)];
   const Equilibrium start = solver.solve(grasp);
-  // The local planner's step: 1 mm along x1 and 0.01 rad, times the scale.
   const double scale = static_cast<double>(state.range(2));
   const Grasp next{grasp.x1 + 0.001 * scale, grasp.x3, grasp.theta + 0.01 * scale};
   Equilibrium e;
   for (auto _ : state) {
     e = predictor ? solver.solve(next, start.control_points, grasp)
                   : solver.solve(next, start.control_points);
-    benchmark::DoNotOptimize(e.energy.bending);
+    benchmark::DoNotOptimize(e.energy.total());
   }
-  state.counters["iterations_per_solve"] = e.iterations;
-  state.counters["converged"] = e.converged && e.stable;
-  state.counters["energy_J"] = e.energy.total();
+  report(state, e);
+  state.SetLabel(label(method, quadrature, predictor ? "predictor warm" : "plain warm"));
 }
 
 void BM_EnergyGradientHessian(benchmark::State& state) {
@@ -81,15 +108,18 @@ void BM_EnergyGradientHessian(benchmark::State& state) {
 void BM_EnergyGradientHessianGauss(benchmark::State& state) {
   energy_gradient_hessian(state, Quadrature::gauss_legendre);
 }
-void BM_NewtonCold(benchmark::State& state) { cold(state, Minimizer::newton); }
+void BM_NewtonCold(benchmark::State& state) { cold(state, Minimizer::newton, Quadrature::simpson); }
+void BM_NewtonColdGauss(benchmark::State& state) {
+  cold(state, Minimizer::newton, Quadrature::gauss_legendre);
+}
+void BM_ConjugateGradientCold(benchmark::State& state) {
+  cold(state, Minimizer::conjugate_gradient, Quadrature::simpson);
+}
 void BM_NewtonWarm(benchmark::State& state) {
   warm(state, Minimizer::newton, Quadrature::simpson, false);
 }
 void BM_NewtonWarmPredictor(benchmark::State& state) {
   warm(state, Minimizer::newton, Quadrature::simpson, true);
-}
-void BM_NewtonColdGauss(benchmark::State& state) {
-  cold(state, Minimizer::newton, Quadrature::gauss_legendre);
 }
 void BM_NewtonWarmGauss(benchmark::State& state) {
   warm(state, Minimizer::newton, Quadrature::gauss_legendre, false);
@@ -97,8 +127,23 @@ void BM_NewtonWarmGauss(benchmark::State& state) {
 void BM_NewtonWarmPredictorGauss(benchmark::State& state) {
   warm(state, Minimizer::newton, Quadrature::gauss_legendre, true);
 }
-void BM_ConjugateGradientCold(benchmark::State& state) {
-  cold(state, Minimizer::conjugate_gradient);
+// The planner's configuration (EquilibriumShapeSolver): the predictor warm start with the
+// Cholesky stability test instead of the eigendecomposition.
+void BM_NewtonWarmPlanner(benchmark::State& state) {
+  SolveOptions options = options_for(Minimizer::newton, Quadrature::gauss_legendre);
+  options.compute_min_eigenvalue = false;
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))), options);
+  const Grasp grasp = kGrasps[state.range(1)];
+  const Equilibrium start = solver.solve(grasp);
+  const double scale = static_cast<double>(state.range(2));
+  const Grasp next{grasp.x1 + 0.001 * scale, grasp.x3, grasp.theta + 0.01 * scale};
+  Equilibrium e;
+  for (auto _ : state) {
+    e = solver.solve(next, start.control_points, grasp);
+    benchmark::DoNotOptimize(e.energy.total());
+  }
+  report(state, e);
+  state.SetLabel("ours, the planner's: Newton, Gauss, predictor warm, Cholesky test");
 }
 void BM_ConjugateGradientWarm(benchmark::State& state) {
   warm(state, Minimizer::conjugate_gradient, Quadrature::simpson, false);
@@ -111,7 +156,7 @@ void paper_and_reference_counts(benchmark::internal::Benchmark* b) {
 }
 
 void paper_counts(benchmark::internal::Benchmark* b) {
-  for (const int grasp : {0, 1}) b->Args({8, grasp, 1});
+  for (const int grasp : {0, 1}) b->Args({8, grasp});
   b->Unit(benchmark::kMicrosecond);
 }
 
@@ -123,20 +168,81 @@ void warm_steps(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMicrosecond);
 }
 
+void paper_warm_steps(benchmark::internal::Benchmark* b) {
+  for (const int grasp : {0, 1}) b->Args({8, grasp, 1});
+  b->Unit(benchmark::kMicrosecond);
+}
+
 BENCHMARK(BM_EnergyGradientHessian)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_EnergyGradientHessianGauss)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_NewtonCold)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_NewtonColdGauss)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_NewtonWarm)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmPredictor)->Apply(warm_steps);
-BENCHMARK(BM_EnergyGradientHessianGauss)->Apply(paper_and_reference_counts);
-BENCHMARK(BM_NewtonColdGauss)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_NewtonWarmGauss)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmPredictorGauss)->Apply(warm_steps);
+BENCHMARK(BM_NewtonWarmPlanner)->Apply(warm_steps);
 // CG needs thousands of iterations beyond 8 control points (tens of ms to seconds per solve),
 // so only the paper's count is timed.
 BENCHMARK(BM_ConjugateGradientCold)->Apply(paper_counts);
-BENCHMARK(BM_ConjugateGradientWarm)->Apply(paper_counts);
+BENCHMARK(BM_ConjugateGradientWarm)->Apply(paper_warm_steps);
+
+// The console table plus, at the end, the ratio rows of the header comment.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  // Colours only on a terminal; key=value counters as the default reporter prints them.
+  RatioReporter() : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      const std::string name = run.run_name.str();
+      if (run.aggregate_name == "median" || (run.aggregate_name.empty() && !cpu_.count(name)))
+        cpu_[name] = run.GetAdjustedCPUTime();
+    }
+  }
+
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    std::printf("ratio,numerator,denominator,cpu_ratio\n");
+    for (const char* grasp : {"0", "1"}) {
+      const std::string cg = std::string("BM_ConjugateGradientCold/8/") + grasp;
+      ratio(cg, std::string("BM_NewtonCold/8/") + grasp);
+      ratio(cg, std::string("BM_NewtonColdGauss/8/") + grasp);
+      const std::string cg_warm = std::string("BM_ConjugateGradientWarm/8/") + grasp + "/1";
+      ratio(cg_warm, std::string("BM_NewtonWarmPredictorGauss/8/") + grasp + "/1");
+      ratio(cg_warm, std::string("BM_NewtonWarmPlanner/8/") + grasp + "/1");
+    }
+    for (const char* count : {"8", "16"})
+      for (const char* grasp : {"0", "1"})
+        for (const char* scale : {"1", "4"}) {
+          const std::string args = std::string("/") + count + "/" + grasp + "/" + scale;
+          ratio("BM_NewtonWarm" + args, "BM_NewtonWarmPredictor" + args);
+          ratio("BM_NewtonWarmGauss" + args, "BM_NewtonWarmPredictorGauss" + args);
+          ratio("BM_NewtonWarm" + args, "BM_NewtonWarmPredictorGauss" + args);
+          ratio("BM_NewtonWarm" + args, "BM_NewtonWarmPlanner" + args);
+        }
+  }
+
+ private:
+  void ratio(const std::string& numerator, const std::string& denominator) const {
+    const auto a = cpu_.find(numerator), b = cpu_.find(denominator);
+    if (a == cpu_.end() || b == cpu_.end() || b->second <= 0.0) return;  // filtered out
+    std::printf("ratio,%s,%s,%.2f\n", numerator.c_str(), denominator.c_str(),
+                a->second / b->second);
+  }
+
+  std::map<std::string, double> cpu_;
+};
 
 }  // namespace
 }  // namespace fprm
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  fprm::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

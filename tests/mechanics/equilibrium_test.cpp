@@ -153,8 +153,8 @@ TEST(EquilibriumAccuracy, ReminimizingAConvergedResultMovesNothing) {
 
 // Simpson converges as h^4, but the integrand of a 16-point optimum is a high-degree rational
 // function of u and the optimum partly adapts to the nodes (its strain vanishes near them), so
-// 64 intervals resolve the energy only to ~2e-5 (measured); the default rule (12 (n+1) = 192
-// intervals) agrees with a 1024-interval evaluation to 1e-6.
+// 64 intervals resolve the energy only to ~2e-5 (measured); the default rule (Gauss–Legendre,
+// 128 nodes) agrees with a 1024-interval Simpson evaluation to 1e-7 (measured: <= 7.2e-8).
 TEST(EquilibriumAccuracy, AccurateQuadraturesAgreeOnConvergedShapes) {
   const Plate plate = belt(16);
   const EquilibriumSolver solver(plate);
@@ -168,7 +168,7 @@ TEST(EquilibriumAccuracy, AccurateQuadraturesAgreeOnConvergedShapes) {
     std::printf("quadrature: |U64/U256 - 1| = %.1e, |U_default/U1024 - 1| = %.1e\n",
                 std::abs(u64 / u256 - 1.0), std::abs(e.energy.total() / u1024 - 1.0));
     EXPECT_NEAR(u64, u256, 5e-5 * u256);
-    EXPECT_NEAR(e.energy.total(), u1024, 1e-6 * u1024);
+    EXPECT_NEAR(e.energy.total(), u1024, 2e-7 * u1024);
   }
 }
 
