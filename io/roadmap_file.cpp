@@ -3,7 +3,10 @@
 #include <bit>
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <utility>
+#include <vector>
 
 #include "geometry/input_error.hpp"
 #include "io/atomic_file.hpp"
@@ -138,37 +141,70 @@ void check_built_for(const std::string& file, const JsonObjectReader& reader,
   check("rigid", "rigid =");
 }
 
-RoadmapNode read_node(const nlohmann::json& value, const std::string& file, const std::string& key,
-                      int control_points) {
-  const JsonObjectReader reader(value, file, key);
-  reader.reject_unknown_keys(
-      {"grasp", "translation", "rotation", "control_points", "attempts", "failures"});
-  const Eigen::Vector3d grasp = reader.vector3("grasp");
-  RoadmapNode node;
-  node.configuration.grasp = Grasp{grasp[0], grasp[1], grasp[2]};
-  node.configuration.pose = Pose{reader.vector3("translation"), reader.vector3("rotation")};
-  node.configuration.shape = control_points_from_json(
-      reader.member("control_points"), control_points, file, reader.key_path("control_points"));
-  node.attempts = count(reader, "attempts");
-  node.failures = count(reader, "failures");
-  if (node.failures > node.attempts) reader.fail("failures", "must not exceed attempts");
-  return node;
-}
+/// The nodes and edges of a roadmap file, taken out of the JSON document as the parser completes
+/// each one, so that the document never holds them all (a DOM of 1e5 nodes takes 0.4 GB).
+class ElementCollector {
+ public:
+  explicit ElementCollector(std::string file) : file_(std::move(file)) {}
 
-void read_edges(const nlohmann::json& edges, const std::string& file, Roadmap& roadmap) {
-  if (!edges.is_array()) throw InputError(file, "edges", text(edges), "must be an array");
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    const nlohmann::json& edge = edges[e];
-    const std::string key = "edges[" + std::to_string(e) + "]";
-    const auto endpoint_ok = [&](std::size_t i) {
-      return edge[i].is_number_unsigned() && edge[i].get<std::uint64_t>() < roadmap.node_count();
-    };
-    if (!edge.is_array() || edge.size() != 2 || !endpoint_ok(0) || !endpoint_ok(1) ||
-        edge[0] == edge[1])
-      throw InputError(file, key, text(edge),
-                       "must be [from, to]: two different node indices below " +
-                           std::to_string(roadmap.node_count()));
-    roadmap.add_edge(edge[0].get<std::size_t>(), edge[1].get<std::size_t>());
+  /// nlohmann::json::parser_callback_t: keeps everything but the elements of the top-level
+  /// "nodes" and "edges" arrays, which it converts (depth 2: inside the top object and array).
+  bool operator()(int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    using Event = nlohmann::json::parse_event_t;
+    if (depth == 1 && event == Event::key) member_ = parsed.get<std::string>();
+    if (depth != 2) return true;
+    if (member_ == "nodes" && event == Event::object_end) {
+      nodes.push_back(read_node(parsed, "nodes[" + std::to_string(nodes.size()) + "]"));
+      return false;
+    }
+    if (member_ == "edges" && event == Event::array_end) {
+      const std::string key = "edges[" + std::to_string(edges.size()) + "]";
+      if (parsed.size() != 2 || !parsed[0].is_number_unsigned() || !parsed[1].is_number_unsigned())
+        throw InputError(file_, key, text(parsed), "must be [from, to]: two node indices");
+      edges.emplace_back(parsed[0].get<std::uint64_t>(), parsed[1].get<std::uint64_t>());
+      return false;
+    }
+    return true;
+  }
+
+  std::vector<RoadmapNode> nodes;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> edges;
+
+ private:
+  /// The node as written; its control points may be as many as it has (checked against the
+  /// plate once the whole file is read, as members may come in any order).
+  RoadmapNode read_node(const nlohmann::json& value, const std::string& key) const {
+    const JsonObjectReader reader(value, file_, key);
+    reader.reject_unknown_keys(
+        {"grasp", "translation", "rotation", "control_points", "attempts", "failures"});
+    const Eigen::Vector3d grasp = reader.vector3("grasp");
+    RoadmapNode node;
+    node.configuration.grasp = Grasp{grasp[0], grasp[1], grasp[2]};
+    node.configuration.pose = Pose{reader.vector3("translation"), reader.vector3("rotation")};
+    const nlohmann::json& points = reader.member("control_points");
+    node.configuration.shape =
+        control_points_from_json(points, points.is_array() ? int(points.size()) : 1, file_,
+                                 reader.key_path("control_points"));
+    node.attempts = count(reader, "attempts");
+    node.failures = count(reader, "failures");
+    if (node.failures > node.attempts) reader.fail("failures", "must not exceed attempts");
+    return node;
+  }
+
+  std::string file_;
+  std::string member_;  ///< the top-level member being parsed
+};
+
+nlohmann::json parse_roadmap_document(const std::string& file, ElementCollector& collector) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file, "", "", "cannot open the file for reading");
+  const std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  try {
+    return nlohmann::json::parse(content, std::ref(collector));
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InputError(file, "", "", "not valid JSON (at byte " + std::to_string(error.byte) + ")");
+  } catch (const nlohmann::json::out_of_range&) {
+    throw InputError(file, "", "", "holds a number too large for a double");
   }
 }
 
@@ -205,7 +241,8 @@ void write_roadmap_file(const std::string& file, const RoadmapContext& context,
 }
 
 RoadmapFile read_roadmap_file(const std::string& file, const RoadmapContext& expected) {
-  const nlohmann::json document = read_json_file(file);
+  ElementCollector elements(file);
+  const nlohmann::json document = parse_roadmap_document(file, elements);
   const JsonObjectReader reader(document, file, "");
   reader.reject_unknown_keys(
       {"format", "version", "plate", "built_for", "streams", "nodes", "edges"});
@@ -221,12 +258,31 @@ RoadmapFile read_roadmap_file(const std::string& file, const RoadmapContext& exp
   out.streams.grasp_samples = count(streams, "grasp_samples");
   out.streams.walks = count(streams, "walks");
 
-  const nlohmann::json& nodes = reader.member("nodes");
-  if (!nodes.is_array()) reader.fail("nodes", "must be an array of nodes");
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    out.roadmap.add_node(
-        read_node(nodes[i], file, "nodes[" + std::to_string(i) + "]", plate.control_points));
-  read_edges(reader.member("edges"), file, out.roadmap);
+  // What is left of "nodes" and "edges" once the collector took their elements: empty arrays.
+  // Anything else left in them was not a node object or an edge array.
+  const auto emptied = [&](const std::string& key) {
+    return reader.member(key).is_array() && reader.member(key).empty();
+  };
+  if (!emptied("nodes")) reader.fail("nodes", "must be an array of node objects");
+  if (!emptied("edges")) reader.fail("edges", "must be an array of [from, to] pairs");
+  for (std::size_t i = 0; i < elements.nodes.size(); ++i) {
+    const Eigen::Index points = elements.nodes[i].configuration.shape.cols();
+    if (points != plate.control_points)
+      throw InputError(file, "nodes[" + std::to_string(i) + "].control_points",
+                       std::to_string(points) + " points",
+                       "must have the plate's " + std::to_string(plate.control_points));
+    out.roadmap.add_node(std::move(elements.nodes[i]));
+  }
+  const std::uint64_t node_count = out.roadmap.node_count();
+  for (std::size_t e = 0; e < elements.edges.size(); ++e) {
+    const auto [from, to] = elements.edges[e];
+    if (from >= node_count || to >= node_count || from == to)
+      throw InputError(
+          file, "edges[" + std::to_string(e) + "]",
+          "[" + std::to_string(from) + "," + std::to_string(to) + "]",
+          "must be [from, to]: two different node indices below " + std::to_string(node_count));
+    out.roadmap.add_edge(std::size_t(from), std::size_t(to));
+  }
   return out;
 }
 

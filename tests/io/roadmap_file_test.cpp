@@ -51,7 +51,7 @@ bool same_bits(const Configuration& a, const Configuration& b) {
 
 /// The bundled open scene (tests/data/open_scene) ready for planning, as `fprm plan` builds it,
 /// with the goal moved behind the cube (0.25 m sideways): the straight motion hits the cube, so
-/// the first plan needs a basic step (601 nodes, 1742 equilibria, about 3 s).
+/// the first plan needs a basic step (a few seconds).
 struct OpenScene {
   Scene scene = read_scene(std::string(FPRM_TEST_DATA_DIR) + "/open_scene/scene.json");
   PlannerSettings settings =
@@ -221,6 +221,13 @@ TEST_F(RoadmapFileTest, TruncatedGarbageAndInconsistentFilesAreInputErrors) {
   EXPECT_EQ(edited("fprm-roadmap", "fprm-path").field(), "format");
   EXPECT_EQ(edited("\"version\":1", "\"version\":2").field(), "version");
   EXPECT_EQ(edited("\"walks\":34", "\"walks\":-34").field(), "streams.walks");
+  EXPECT_EQ(edited("\"edges\":[\n[0,1]", "\"edges\":[\n7").field(), "edges");
+  EXPECT_EQ(edited("\"edges\":[\n[0,1]", "\"edges\":[\n[0,\"1\"]").field(), "edges[0]");
+  EXPECT_EQ(edited("\"nodes\":[\n", "\"nodes\":[\n[],").field(), "nodes");
+  EXPECT_EQ(edited("\"nodes\":[\n{\"attempts\"", "\"nodes\":[\n{\"attempt\"").field(),
+            "nodes[0].attempt");
+  // One control point short: named as the node's, not mistaken for another plate.
+  EXPECT_EQ(edited("[0.0,0.0,0.0],", "").field(), "nodes[0].control_points");
   EXPECT_THROW(read_roadmap_file(temp_path("missing.json"), context), InputError);
 }
 
