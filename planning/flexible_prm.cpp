@@ -3,7 +3,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <iterator>
@@ -40,14 +39,19 @@ class PhaseTimer {
   std::chrono::steady_clock::time_point begin_;
 };
 
-// Hash of what the grasp phase of a local plan depends on at one end: the grasp and the shape
-// (bit patterns; nodes sampled from one grasp share both exactly).
-std::uint64_t mechanical_key(const Configuration& c) {
-  std::uint64_t h = splitmix64(std::bit_cast<std::uint64_t>(c.grasp.x1));
-  for (const double x : {c.grasp.x3, c.grasp.theta})
-    h = splitmix64(h ^ std::bit_cast<std::uint64_t>(x));
+// Hash of what the grasp phase of a local plan depends on at one end: the grasp and the shape,
+// rounded to cells of `quantum` metres (theta: quantum / L radians). Nodes sampled from one
+// grasp share a cell exactly; nodes along a slide of a flat or circular plate, whose grasp and
+// shape agree to rounding, share one too.
+std::uint64_t mechanical_key(const Configuration& c, double quantum, double length) {
+  const auto cell = [&](double x, double q) {
+    return static_cast<std::uint64_t>(std::llround(x / q));
+  };
+  std::uint64_t h = splitmix64(cell(c.grasp.x1, quantum));
+  h = splitmix64(h ^ cell(c.grasp.x3, quantum));
+  h = splitmix64(h ^ cell(c.grasp.theta, quantum / length));
   for (Eigen::Index i = 0; i < c.shape.size(); ++i)
-    h = splitmix64(h ^ std::bit_cast<std::uint64_t>(c.shape.data()[i]));
+    h = splitmix64(h ^ cell(c.shape.data()[i], quantum));
   return h;
 }
 
@@ -198,7 +202,7 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   }
   {
     PhaseTimer timer(counters_.connection_seconds);
-    connect(fresh, condition);
+    connect_fresh(fresh, condition);
   }
   if (solved() || condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
   // Step 3 and the query retry.
@@ -264,43 +268,92 @@ LocalPath FlexiblePrm::local_path(std::size_t from, std::size_t to) const {
 std::vector<std::size_t> FlexiblePrm::connection_candidates(std::size_t v) const {
   // Among the nearest K * kConnectionSearchFactor, the nodes of other components only: first the
   // nearest node of each other component (cheap merging), then the others by distance, K at most.
-  const std::vector<std::size_t> near =
-      roadmap_.nearest(roadmap_.node(v).configuration,
-                       options_.neighbors * planner_tuning::kConnectionSearchFactor, v);
+  // The search widens (doubling, up to kConnectionSearchLimit times K) while it finds fewer than
+  // K: a node inside a dense chain of its own component may have hundreds of those nearest.
+  // A candidate closer than kCandidateSpacing resolutions to one already chosen is left out: the
+  // chains of slides and walks put nodes a few resolutions apart, and K consecutive nodes of one
+  // chain would fail (or succeed) alike.
+  const double spacing = planner_tuning::kCandidateSpacing * options_.resolution;
+  const std::size_t K = options_.neighbors;
   std::vector<std::size_t> firsts, others;
-  for (const std::size_t u : near) {
-    if (roadmap_.same_component(u, v)) continue;
-    const bool seen = std::any_of(firsts.begin(), firsts.end(),
-                                  [&](std::size_t f) { return roadmap_.same_component(u, f); });
-    (seen ? others : firsts).push_back(u);
+  for (std::size_t wanted = K * planner_tuning::kConnectionSearchFactor;; wanted *= 2) {
+    firsts.clear();
+    others.clear();
+    const std::vector<std::size_t> near =
+        roadmap_.nearest(roadmap_.node(v).configuration, wanted, v);
+    for (const std::size_t u : near) {
+      if (roadmap_.same_component(u, v)) continue;
+      const bool seen = std::any_of(firsts.begin(), firsts.end(),
+                                    [&](std::size_t f) { return roadmap_.same_component(u, f); });
+      if (seen) {
+        const Configuration& c = roadmap_.node(u).configuration;
+        const auto crowded = [&](std::size_t w) {
+          return roadmap_.metric().distance(c, roadmap_.node(w).configuration) < spacing;
+        };
+        if (std::any_of(firsts.begin(), firsts.end(), crowded) ||
+            std::any_of(others.begin(), others.end(), crowded))
+          continue;
+      }
+      (seen ? others : firsts).push_back(u);
+    }
+    if (firsts.size() + others.size() >= K || near.size() < wanted ||
+        wanted >= K * planner_tuning::kConnectionSearchLimit)
+      break;
   }
   firsts.insert(firsts.end(), others.begin(), others.end());
-  if (firsts.size() > options_.neighbors) firsts.resize(options_.neighbors);
+  if (firsts.size() > K) firsts.resize(K);
   return firsts;
 }
 
+void FlexiblePrm::connect_fresh(const std::vector<std::size_t>& fresh,
+                                const TerminationCondition& condition) {
+  // Fresh samples come in groups sharing a grasp and shape (N poses each). First the local plans
+  // inside groups: rigid motions only, no equilibrium to solve. Then the others, which follow a
+  // grasp path (on the bundled scenes ~100 solves each), from at most K of each component's
+  // fresh nodes' attempts: one success merges the whole group, so trying every node of a group
+  // (the paper's step 2) spent the box scene's entire budget in its first basic step.
+  connect(fresh, condition, ConnectionScope::same_shape);
+  connect(fresh, condition, ConnectionScope::per_component_budget);
+}
+
 void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
-                          const TerminationCondition& condition) {
+                          const TerminationCondition& condition, ConnectionScope scope) {
   // Each node tries its candidates in waves of a fixed size evaluated in parallel and merged in
   // order; before each wave, candidates already in the node's component are dropped (they would
   // only add a cycle). Fixed waves keep the result independent of threads; the time budget is
   // checked between waves, as one node's waves can take seconds of grasp phases.
   const std::size_t wave_size = planner_tuning::kConnectionWave;
+  // Attempts spent per component (by a representative node), for per_component_budget.
+  std::vector<std::pair<std::size_t, std::size_t>> spent;
   for (const std::size_t v : nodes) {
     if (condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
+    std::size_t* attempts = nullptr;
+    if (scope == ConnectionScope::per_component_budget) {
+      auto it = std::find_if(spent.begin(), spent.end(), [&](const auto& entry) {
+        return roadmap_.same_component(entry.first, v);
+      });
+      if (it == spent.end()) it = spent.insert(spent.end(), {v, 0});
+      if (it->second >= options_.neighbors) continue;
+      attempts = &it->second;
+    }
     const std::vector<std::size_t> candidates = connection_candidates(v);
-    const std::uint64_t from_key = mechanical_key(roadmap_.node(v).configuration);
+    const auto key_of = [&](std::size_t node) {
+      return mechanical_key(roadmap_.node(node).configuration, options_.shape_match_tolerance,
+                            plate_.length);
+    };
+    const std::uint64_t from_key = key_of(v);
     std::size_t next = 0;
     while (next < candidates.size() && !condition.out_of_time()) {
       std::vector<std::size_t> wave;
       std::vector<std::uint64_t> keys;
       for (; next < candidates.size() && wave.size() < wave_size; ++next) {
         const std::size_t u = candidates[next];
+        if (scope == ConnectionScope::same_shape && key_of(u) != from_key) continue;
         if (roadmap_.same_component(u, v) || !roadmap_.mark_tried(u, v)) continue;
-        // A grasp phase that failed mechanically between these two (grasp, shape) pairs fails
-        // at every pose: skip it (the memo only removes edges, never adds one).
-        const std::uint64_t key =
-            splitmix64(from_key ^ splitmix64(mechanical_key(roadmap_.node(u).configuration)));
+        // A grasp phase that failed mechanically between these two (grasp, shape) cells fails
+        // at every pose, and almost surely between the cells' other members: skip it (the
+        // memo only removes edges, never adds one).
+        const std::uint64_t key = splitmix64(from_key ^ splitmix64(key_of(u)));
         if (mechanical_failures_.contains(key)) {
           roadmap_.record_attempt(v, u, false);
           ++counters_.local_plans_skipped;
@@ -309,6 +362,7 @@ void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
         wave.push_back(u);
         keys.push_back(key);
       }
+      if (attempts) *attempts += wave.size();
       std::vector<LocalPlanOutcome> outcome(wave.size());
       tbb::parallel_for(std::size_t{0}, wave.size(),
                         [&](std::size_t i) { outcome[i] = local_path(v, wave[i]).outcome; });
@@ -473,13 +527,12 @@ void FlexiblePrm::slide_query_components(const TerminationCondition& condition) 
     }
   }
   if (origins.empty()) return;
-  const double step = planner_tuning::kSlideStepFraction * options_.resolution;
   std::vector<std::vector<Configuration>> chains(2 * origins.size());
   {
     PhaseTimer timer(counters_.enhancement_seconds);
     tbb::parallel_for(std::size_t{0}, chains.size(), [&](std::size_t j) {
       chains[j] =
-          slide(roadmap_.node(origins[j / 2]).configuration, j % 2 == 0 ? step : -step, condition);
+          slide(roadmap_.node(origins[j / 2]).configuration, j % 2 == 0 ? 1.0 : -1.0, condition);
     });
   }
   std::vector<std::size_t> ends;
@@ -495,28 +548,35 @@ void FlexiblePrm::slide_query_components(const TerminationCondition& condition) 
     }
     ++counters_.slides;
     counters_.move_nodes += chains[j].size();
-    if (previous != origin) ends.push_back(previous);
+    // A chain's end is not always its best-connected node (a plate slid out of a channel may
+    // keep turning until it faces away from everything), so evenly spaced nodes are connected.
+    const std::size_t first = previous - chains[j].size() + 1, count = chains[j].size();
+    for (std::size_t k = 1; k <= planner_tuning::kSlideConnections && count > 0; ++k)
+      ends.push_back(first + (count * k) / planner_tuning::kSlideConnections - 1);
   }
   PhaseTimer timer(counters_.connection_seconds);
   connect(ends, condition);
 }
 
-std::vector<Configuration> FlexiblePrm::slide(const Configuration& origin, double step,
+std::vector<Configuration> FlexiblePrm::slide(const Configuration& origin, double direction,
                                               const TerminationCondition& condition) const {
-  // Steps of `step` metres along the plate until blocked or kSlideLengthFraction L slid. Each
-  // step is a local plan toward its slide target; one that reaches it is what local_path()
-  // replays between the chain's nodes (as for walk legs).
-  const auto steps = static_cast<std::size_t>(
-      std::ceil(planner_tuning::kSlideLengthFraction * plate_.length / std::abs(step)));
+  // Steps along the plate (direction +1: toward Pn, -1: toward P0) until blocked or
+  // kSlideLengthFraction L slid, each short enough for the local planner's rigid phase
+  // (slide_step_length). Each step is a local plan toward its slide target; one that reaches it
+  // is what local_path() replays between the chain's nodes (as for walk legs).
+  const double swing = planner_tuning::kSlideSwingFraction * options_.resolution;
+  const double length = planner_tuning::kSlideLengthFraction * plate_.length;
   std::vector<Configuration> chain;
   Configuration current = origin;
-  for (std::size_t k = 0; k < steps && !condition.out_of_time(); ++k) {
-    const SlideTarget target = slide_target(plate_, current, step);
+  for (double slid = 0.0; slid < length && !condition.out_of_time();) {
+    const double step = slide_step_length(plate_, current, swing);
+    const SlideTarget target = slide_target(plate_, current, direction * step);
     LocalPath path = local_planner_.extend(current, target.grasp, target.pose);
     move_solves_.fetch_add(path.solves, std::memory_order_relaxed);
     if (!path.success()) break;
     current = std::move(path.configurations.back());
     chain.push_back(current);
+    slid += step;
   }
   return chain;
 }

@@ -132,11 +132,16 @@ class FlexiblePrm {
   std::vector<Configuration> random_walk(const Configuration& origin, std::mt19937_64& engine,
                                          const TerminationCondition& condition) const;
   void slide_query_components(const TerminationCondition& condition);
-  std::vector<Configuration> slide(const Configuration& origin, double step,
+  std::vector<Configuration> slide(const Configuration& origin, double direction,
                                    const TerminationCondition& condition) const;
   std::vector<Configuration> one_handed_walk(const Configuration& origin, std::mt19937_64& engine,
                                              const TerminationCondition& condition) const;
-  void connect(const std::vector<std::size_t>& nodes, const TerminationCondition& condition);
+  /// Which local plans connect() tries: all of each node's candidates, only those sharing its
+  /// grasp and shape (rigid motions), or all but at most K per component of the given nodes.
+  enum class ConnectionScope { all, same_shape, per_component_budget };
+  void connect_fresh(const std::vector<std::size_t>& fresh, const TerminationCondition& condition);
+  void connect(const std::vector<std::size_t>& nodes, const TerminationCondition& condition,
+               ConnectionScope scope = ConnectionScope::all);
   std::vector<std::size_t> connection_candidates(std::size_t v) const;
   LocalPath local_path(std::size_t from, std::size_t to) const;
   void build_path();

@@ -32,6 +32,10 @@ inline constexpr double kGraspStepMaxGrowth = 2.0;
 /// Nearest-neighbour candidates fetched in the R^15 embedding per neighbour wanted before
 /// reranking by the true metric (the embedding distorts distances by at most pi/2).
 inline constexpr std::size_t kNeighborOversampling = 2;
+/// Connection candidates of one other component are at least this many resolutions apart
+/// (FlexiblePrm::connection_candidates): a slide's or walk's chain has nodes 1-4 resolutions
+/// apart, and on meshes/slot all K candidates of a node were consecutive nodes of one chain.
+inline constexpr double kCandidateSpacing = 10.0;
 /// Local plans evaluated in parallel per node before its candidates are re-filtered by
 /// component: two per core on the 2-core target machine. Fixed (not the thread count) so that
 /// results do not depend on the number of threads.
@@ -40,6 +44,8 @@ inline constexpr std::size_t kConnectionWave = 4;
 /// K * kConnectionSearchFactor nearest: random-walk chains put a node's own component all around
 /// it, so its plain K nearest are mostly its own (measured on meshes/slot).
 inline constexpr std::size_t kConnectionSearchFactor = 4;
+/// ... widened up to this many times K when fewer than K are found (slide chains are dense).
+inline constexpr std::size_t kConnectionSearchLimit = 128;
 /// Random walks run in parallel batches of this many, with the time budget checked in between
 /// (fixed, not the thread count, so that results do not depend on the number of threads).
 inline constexpr std::size_t kWalkBatch = 8;
@@ -53,13 +59,18 @@ inline constexpr double kWalkStepFraction = 0.2;
 /// bundled scenes lie at the goal, whose component the walks then grow (a quarter of the
 /// walks, chosen on meshes/slot; see FlexiblePrm).
 inline constexpr std::size_t kQueryWalkPeriod = 4;
-/// Follow-the-leader slides (planning/slide_motion.hpp): steps of this many resolutions (each a
-/// local plan checked at the resolution), so the slid shape leaves its track by about 1 mm per
-/// step on a strongly loaded belt (tests/planning/plate_moves_test.cpp), up to
-/// kSlideLengthFraction L in each direction: far enough to pull a plate fully out of a channel
-/// it lies in.
-inline constexpr double kSlideStepFraction = 4.0;
+/// Follow-the-leader slides (planning/plate_moves.hpp): steps that swing the plate by about
+/// kSlideSwingFraction resolutions in the local planner's rigid phase (slide_step_length: 2
+/// resolutions for a flat plate, 0.8 for the pipes' quarter circle); measured on the box scene,
+/// a bent plate pulled out of its slot in steps of 2 resolutions collides in the rigid phase
+/// where steps of 1 pass. Up to kSlideLengthFraction L in each direction: far enough to pull a
+/// plate fully out of a channel it lies in.
+inline constexpr double kSlideSwingFraction = 4.0;
 inline constexpr double kSlideLengthFraction = 1.2;
+/// Nodes of each slide's chain connected to their neighbours, evenly spaced, the end included.
+/// The end alone made success on meshes/slot and meshes/pipes hinge on where the last step of a
+/// slide happened to leave the plate.
+inline constexpr std::size_t kSlideConnections = 4;
 /// One-handed walks (planning/plate_moves.hpp): legs of kOneHandedLegSteps steps of
 /// kOneHandedStepFraction resolutions in the metric (d1, d3, L turn), kOneHandedLegs legs: up to
 /// 180 resolutions (1.8 L at the default resolution: enough to turn an edge by 90 degrees and

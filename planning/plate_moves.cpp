@@ -115,6 +115,11 @@ SlideTarget slide_target(const Plate& plate, const Configuration& configuration,
   return regrasped(configuration.pose, new_first, new_second, plate.length);
 }
 
+double slide_step_length(const Plate& plate, const Configuration& configuration, double swing) {
+  const double curvature = signed_curvature(BezierCurve(configuration.shape), 0.0);
+  return swing / (1.0 + std::abs(curvature) * plate.length);
+}
+
 SlideTarget one_handed_target(const Configuration& configuration, GraspedEdge edge, double d1,
                               double d3, double turn) {
   PlanarFrame first{Eigen::Vector2d::Zero(), 0.0};

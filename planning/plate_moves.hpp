@@ -31,6 +31,13 @@ struct SlideTarget {
 /// stays admissible despite rounding. Precondition: |distance| is less than L.
 SlideTarget slide_target(const Plate& plate, const Configuration& configuration, double distance);
 
+/// How far to slide in one step so that the local planner's rigid phase (the unchanged shape
+/// carried to the slid pose, before the grasp moves) shifts no plate point by much more than
+/// `swing` metres: the plate frame advances by the step and turns by the first edge's curvature
+/// times it, which swings a point at distance L by L times the turn, so the step is
+/// swing / (1 + |curvature at P0| L).
+double slide_step_length(const Plate& plate, const Configuration& configuration, double swing);
+
 /// The grasped edges: P0 (the plate frame's origin) and Pn.
 enum class GraspedEdge { first, second };
 

@@ -117,6 +117,16 @@ TEST(SlideTarget, SlidPlateFollowsItsTrack) {
   }
 }
 
+// The step is the swing for a flat plate and swing / (1 + L / R) on an arc of radius R.
+TEST(SlideStepLength, ShrinksWithTheFirstEdgesCurvature) {
+  const Plate plate = belt();
+  const Configuration flat = solved(plate, Grasp{0.5, 0.0, 0.0}, Pose{});
+  EXPECT_NEAR(slide_step_length(plate, flat, 0.01), 0.01, 1e-9);
+  const double radius = plate.length / (std::numbers::pi / 2.0);
+  const Configuration arc = solved(plate, Grasp{radius, radius, std::numbers::pi / 2.0}, Pose{});
+  EXPECT_NEAR(slide_step_length(plate, arc, 0.01), 0.01 / (1.0 + plate.length / radius), 1e-5);
+}
+
 // World position of the second grasped edge, (x1, 0, x3) in the plate frame.
 Eigen::Vector3d second_edge_in_world(const Grasp& grasp, const Pose& pose) {
   return isometry(pose) * Eigen::Vector3d(grasp.x1, 0.0, grasp.x3);
