@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <iterator>
@@ -150,6 +151,7 @@ void FlexiblePrm::clear() {
   local_plan_successes_ = 0;
   plan_solves_ = walk_solves_ = walk_legs_ = move_solves_ = 0;
   slid_.clear();
+  bridged_nodes_ = 0;
   solves_at_clear_ = solver_.solves();
   checks_at_clear_ = validator_.checks();
 }
@@ -210,6 +212,7 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   if (solved()) return;
   PhaseTimer timer(counters_.connection_seconds);
   connect({query_->start, query_->goal}, condition);
+  if (!solved() && !options_.rigid) bridge_query_components(condition);
 }
 
 std::vector<std::size_t> FlexiblePrm::sample_nodes() {
@@ -265,44 +268,88 @@ LocalPath FlexiblePrm::local_path(std::size_t from, std::size_t to) const {
   return path;
 }
 
-std::vector<std::size_t> FlexiblePrm::connection_candidates(std::size_t v) const {
-  // Among the nearest K * kConnectionSearchFactor, the nodes of other components only: first the
-  // nearest node of each other component (cheap merging), then the others by distance, K at most.
-  // The search widens (doubling, up to kConnectionSearchLimit times K) while it finds fewer than
-  // K: a node inside a dense chain of its own component may have hundreds of those nearest.
-  // A candidate closer than kCandidateSpacing resolutions to one already chosen is left out: the
-  // chains of slides and walks put nodes a few resolutions apart, and K consecutive nodes of one
-  // chain would fail (or succeed) alike.
+std::vector<std::size_t> FlexiblePrm::nearest_matching(
+    std::size_t v, std::size_t k, const std::function<bool(std::size_t)>& accept) const {
+  // The nearest K * kConnectionSearchFactor nodes, widened (doubling, up to
+  // kConnectionSearchLimit times K) while fewer than k are accepted: a node inside a dense chain
+  // of its own component may have hundreds of those nearest. A node closer than
+  // kCandidateSpacing resolutions to one of its component already chosen is left out: the chains
+  // of slides and walks put nodes a few resolutions apart, and consecutive nodes of one chain
+  // would fail (or succeed) alike.
   const double spacing = planner_tuning::kCandidateSpacing * options_.resolution;
   const std::size_t K = options_.neighbors;
-  std::vector<std::size_t> firsts, others;
+  std::vector<std::size_t> chosen;
   for (std::size_t wanted = K * planner_tuning::kConnectionSearchFactor;; wanted *= 2) {
-    firsts.clear();
-    others.clear();
+    chosen.clear();
     const std::vector<std::size_t> near =
         roadmap_.nearest(roadmap_.node(v).configuration, wanted, v);
     for (const std::size_t u : near) {
-      if (roadmap_.same_component(u, v)) continue;
-      const bool seen = std::any_of(firsts.begin(), firsts.end(),
-                                    [&](std::size_t f) { return roadmap_.same_component(u, f); });
-      if (seen) {
-        const Configuration& c = roadmap_.node(u).configuration;
-        const auto crowded = [&](std::size_t w) {
-          return roadmap_.metric().distance(c, roadmap_.node(w).configuration) < spacing;
-        };
-        if (std::any_of(firsts.begin(), firsts.end(), crowded) ||
-            std::any_of(others.begin(), others.end(), crowded))
-          continue;
-      }
-      (seen ? others : firsts).push_back(u);
+      if (chosen.size() == k) break;
+      if (!accept(u)) continue;
+      const Configuration& c = roadmap_.node(u).configuration;
+      const bool crowded = std::any_of(chosen.begin(), chosen.end(), [&](std::size_t w) {
+        return roadmap_.same_component(u, w) &&
+               roadmap_.metric().distance(c, roadmap_.node(w).configuration) < spacing;
+      });
+      if (!crowded) chosen.push_back(u);
     }
-    if (firsts.size() + others.size() >= K || near.size() < wanted ||
+    if (chosen.size() >= k || near.size() < wanted ||
         wanted >= K * planner_tuning::kConnectionSearchLimit)
-      break;
+      return chosen;
+  }
+}
+
+std::vector<std::size_t> FlexiblePrm::connection_candidates(std::size_t v) const {
+  // K nodes of other components, the nearest node of each other component first (cheap
+  // merging), then the others by distance.
+  const std::vector<std::size_t> near = nearest_matching(
+      v, options_.neighbors, [&](std::size_t u) { return !roadmap_.same_component(u, v); });
+  std::vector<std::size_t> firsts, others;
+  for (const std::size_t u : near) {
+    const bool seen = std::any_of(firsts.begin(), firsts.end(),
+                                  [&](std::size_t f) { return roadmap_.same_component(u, f); });
+    (seen ? others : firsts).push_back(u);
   }
   firsts.insert(firsts.end(), others.begin(), others.end());
-  if (firsts.size() > K) firsts.resize(K);
   return firsts;
+}
+
+void FlexiblePrm::bridge_query_components(const TerminationCondition& condition) {
+  // The query's two components grow toward each other (slides, one-handed walks), but their
+  // nodes' K candidates are mostly the many small components of free-space samples. So nodes
+  // each component gained since the last bridge, evenly spaced, try the nearest nodes of the
+  // other query component directly, as RRT-Connect joins its two trees.
+  std::array<std::vector<std::size_t>, 2> gained;  // goal's, start's
+  for (std::size_t i = bridged_nodes_; i < roadmap_.node_count(); ++i) {
+    if (roadmap_.same_component(i, query_->goal)) gained[0].push_back(i);
+    if (roadmap_.same_component(i, query_->start)) gained[1].push_back(i);
+  }
+  bridged_nodes_ = roadmap_.node_count();
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t side = 0; side < 2; ++side) {
+    const std::size_t other = side == 0 ? query_->start : query_->goal;
+    const std::size_t count = std::min(gained[side].size(), planner_tuning::kBridgeNodes);
+    for (std::size_t k = 1; k <= count; ++k) {
+      const std::size_t v = gained[side][gained[side].size() * k / count - 1];
+      for (const std::size_t u :
+           nearest_matching(v, planner_tuning::kBridgeCandidates,
+                            [&](std::size_t w) { return roadmap_.same_component(w, other); }))
+        if (roadmap_.mark_tried(u, v)) pairs.emplace_back(v, u);
+    }
+  }
+  const std::size_t wave_size = planner_tuning::kConnectionWave;
+  for (std::size_t begin = 0; begin < pairs.size() && !solved() && !condition.out_of_time();
+       begin += wave_size) {
+    const std::size_t end = std::min(pairs.size(), begin + wave_size);
+    std::vector<char> success(end - begin, 0);
+    tbb::parallel_for(begin, end, [&](std::size_t i) {
+      success[i - begin] = local_path(pairs[i].first, pairs[i].second).success();
+    });
+    for (std::size_t i = begin; i < end; ++i) {
+      roadmap_.record_attempt(pairs[i].first, pairs[i].second, success[i - begin]);
+      if (success[i - begin]) roadmap_.add_edge(pairs[i].first, pairs[i].second);
+    }
+  }
 }
 
 void FlexiblePrm::connect_fresh(const std::vector<std::size_t>& fresh,
@@ -420,27 +467,34 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
     if (solved() || condition.reached(roadmap_.node_count(), counters_.basic_steps)) break;
     const std::size_t end = std::min(count, begin + planner_tuning::kWalkBatch);
     std::vector<std::vector<Configuration>> chains(end - begin);
+    // A one-handed walk's end is slid from at once, both ways: re-gripping an edge and then
+    // pulling the plate along itself is how a part leaves a slot it lies bent in.
+    std::vector<std::array<std::vector<Configuration>, 2>> slides(end - begin);
     {
       PhaseTimer timer(counters_.enhancement_seconds);
       tbb::parallel_for(begin, end, [&](std::size_t j) {
         std::mt19937_64 engine = random_stream(options_.seed, kWalk, first + j);
         const Configuration& origin = roadmap_.node(origins[j]).configuration;
-        chains[j - begin] = one_handed(j) ? one_handed_walk(origin, engine, condition)
-                                          : random_walk(origin, engine, condition);
+        std::vector<Configuration>& chain = chains[j - begin];
+        chain = one_handed(j) ? one_handed_walk(origin, engine, condition)
+                              : random_walk(origin, engine, condition);
+        if (!one_handed(j) || chain.empty()) return;
+        for (std::size_t way = 0; way < 2; ++way)
+          slides[j - begin][way] = slide(chain.back(), way == 0 ? 1.0 : -1.0, condition);
       });
     }
     counters_.walks += end - begin;
     for (std::size_t j = begin; j < end; ++j) counters_.one_handed_walks += one_handed(j);
     std::vector<std::size_t> ends;
     for (std::size_t j = begin; j < end; ++j) {
-      std::size_t previous = origins[j];
-      for (Configuration& c : chains[j - begin]) {
-        const std::size_t next = roadmap_.add_node(std::move(c));
-        roadmap_.add_edge(previous, next);
-        previous = next;
-      }
+      const std::size_t last = add_chain(origins[j], chains[j - begin]);
       counters_.walk_nodes += chains[j - begin].size();
-      if (previous != origins[j]) ends.push_back(previous);
+      if (last != origins[j]) ends.push_back(last);
+      for (std::vector<Configuration>& slid : slides[j - begin]) {
+        if (slid.empty()) continue;
+        slid_.insert(last);
+        add_slide_chain(last, slid, ends);
+      }
     }
     {
       PhaseTimer timer(counters_.connection_seconds);
@@ -537,25 +591,34 @@ void FlexiblePrm::slide_query_components(const TerminationCondition& condition) 
   }
   std::vector<std::size_t> ends;
   for (std::size_t j = 0; j < chains.size(); ++j) {
-    const std::size_t origin = origins[j / 2];
-    slid_.insert(origin);
-    std::size_t previous = origin;
-    for (Configuration& c : chains[j]) {
-      const std::size_t next = roadmap_.add_node(std::move(c));
-      roadmap_.add_edge(previous, next);
-      slid_.insert(next);
-      previous = next;
-    }
-    ++counters_.slides;
-    counters_.move_nodes += chains[j].size();
-    // A chain's end is not always its best-connected node (a plate slid out of a channel may
-    // keep turning until it faces away from everything), so evenly spaced nodes are connected.
-    const std::size_t first = previous - chains[j].size() + 1, count = chains[j].size();
-    for (std::size_t k = 1; k <= planner_tuning::kSlideConnections && count > 0; ++k)
-      ends.push_back(first + (count * k) / planner_tuning::kSlideConnections - 1);
+    slid_.insert(origins[j / 2]);
+    add_slide_chain(origins[j / 2], chains[j], ends);
   }
   PhaseTimer timer(counters_.connection_seconds);
   connect(ends, condition);
+}
+
+std::size_t FlexiblePrm::add_chain(std::size_t origin, std::vector<Configuration>& chain) {
+  std::size_t previous = origin;
+  for (Configuration& c : chain) {
+    const std::size_t next = roadmap_.add_node(std::move(c));
+    roadmap_.add_edge(previous, next);
+    previous = next;
+  }
+  return previous;
+}
+
+void FlexiblePrm::add_slide_chain(std::size_t origin, std::vector<Configuration>& chain,
+                                  std::vector<std::size_t>& to_connect) {
+  const std::size_t count = chain.size();
+  const std::size_t last = add_chain(origin, chain);
+  for (std::size_t node = last + 1 - count; node <= last && count > 0; ++node) slid_.insert(node);
+  ++counters_.slides;
+  counters_.move_nodes += count;
+  // A chain's end is not always its best-connected node (a plate slid out of a channel may keep
+  // turning until it faces away from everything), so evenly spaced nodes are connected.
+  for (std::size_t k = 1; k <= planner_tuning::kSlideConnections && count > 0; ++k)
+    to_connect.push_back(last + 1 - count + (count * k) / planner_tuning::kSlideConnections - 1);
 }
 
 std::vector<Configuration> FlexiblePrm::slide(const Configuration& origin, double direction,

@@ -132,6 +132,11 @@ class FlexiblePrm {
   std::vector<Configuration> random_walk(const Configuration& origin, std::mt19937_64& engine,
                                          const TerminationCondition& condition) const;
   void slide_query_components(const TerminationCondition& condition);
+  /// Adds `chain` (consumed) as nodes joined by edges from `origin`; returns the last node.
+  std::size_t add_chain(std::size_t origin, std::vector<Configuration>& chain);
+  /// add_chain() for a slide: marks its nodes slid, counts it, and appends the nodes to connect.
+  void add_slide_chain(std::size_t origin, std::vector<Configuration>& chain,
+                       std::vector<std::size_t>& to_connect);
   std::vector<Configuration> slide(const Configuration& origin, double direction,
                                    const TerminationCondition& condition) const;
   std::vector<Configuration> one_handed_walk(const Configuration& origin, std::mt19937_64& engine,
@@ -142,7 +147,10 @@ class FlexiblePrm {
   void connect_fresh(const std::vector<std::size_t>& fresh, const TerminationCondition& condition);
   void connect(const std::vector<std::size_t>& nodes, const TerminationCondition& condition,
                ConnectionScope scope = ConnectionScope::all);
+  std::vector<std::size_t> nearest_matching(std::size_t v, std::size_t k,
+                                            const std::function<bool(std::size_t)>& accept) const;
   std::vector<std::size_t> connection_candidates(std::size_t v) const;
+  void bridge_query_components(const TerminationCondition& condition);
   LocalPath local_path(std::size_t from, std::size_t to) const;
   void build_path();
   bool solved() const;
@@ -163,6 +171,7 @@ class FlexiblePrm {
   std::unordered_set<std::uint64_t> mechanical_failures_;
   /// Nodes slid from, or reached by a slide (sliding again along the same track repeats it).
   std::unordered_set<std::size_t> slid_;
+  std::size_t bridged_nodes_ = 0;  ///< nodes already offered to bridge_query_components()
   mutable std::atomic<std::uint64_t> local_plans_{0}, local_plan_successes_{0};
   mutable std::atomic<std::uint64_t> plan_solves_{0}, walk_solves_{0}, walk_legs_{0},
       move_solves_{0};

@@ -36,6 +36,11 @@ inline constexpr std::size_t kNeighborOversampling = 2;
 /// (FlexiblePrm::connection_candidates): a slide's or walk's chain has nodes 1-4 resolutions
 /// apart, and on meshes/slot all K candidates of a node were consecutive nodes of one chain.
 inline constexpr double kCandidateSpacing = 10.0;
+/// Each basic step, up to kBridgeNodes nodes each query component gained try their
+/// kBridgeCandidates nearest nodes of the other (FlexiblePrm::bridge_query_components): 64 local
+/// plans, about what one fresh node's connection costs.
+inline constexpr std::size_t kBridgeNodes = 8;
+inline constexpr std::size_t kBridgeCandidates = 4;
 /// Local plans evaluated in parallel per node before its candidates are re-filtered by
 /// component: two per core on the 2-core target machine. Fixed (not the thread count) so that
 /// results do not depend on the number of threads.
@@ -65,20 +70,20 @@ inline constexpr std::size_t kQueryWalkPeriod = 4;
 /// a bent plate pulled out of its slot in steps of 2 resolutions collides in the rigid phase
 /// where steps of 1 pass. Up to kSlideLengthFraction L in each direction: far enough to pull a
 /// plate fully out of a channel it lies in.
-inline constexpr double kSlideSwingFraction = 4.0;
+inline constexpr double kSlideSwingFraction = 2.0;
 inline constexpr double kSlideLengthFraction = 1.2;
 /// Nodes of each slide's chain connected to their neighbours, evenly spaced, the end included.
 /// The end alone made success on meshes/slot and meshes/pipes hinge on where the last step of a
 /// slide happened to leave the plate.
 inline constexpr std::size_t kSlideConnections = 4;
 /// One-handed walks (planning/plate_moves.hpp): legs of kOneHandedLegSteps steps of
-/// kOneHandedStepFraction resolutions in the metric (d1, d3, L turn), kOneHandedLegs legs: up to
-/// 180 resolutions (1.8 L at the default resolution: enough to turn an edge by 90 degrees and
-/// move it across the plate's length), in steps small enough (a turn of 3 resolutions / L, 1.7
+/// kOneHandedStepFraction resolutions in the metric (d1, d3, L turn), kOneHandedLegs legs, each up
+/// to 150 resolutions (1.5 L at the default resolution: one leg can turn an edge by 90 degrees),
+/// in steps small enough (a turn of 3 resolutions / L, 1.7
 /// degrees) that each step's rigid-then-grasp local plan stays near the coordinated motion.
 inline constexpr double kOneHandedStepFraction = 3.0;
-inline constexpr std::size_t kOneHandedLegSteps = 15;
-inline constexpr std::size_t kOneHandedLegs = 4;
+inline constexpr std::size_t kOneHandedLegSteps = 50;
+inline constexpr std::size_t kOneHandedLegs = 3;
 /// Default grasp bounds, x1 in [-L/2, L], |x3| <= L (fractions of L), |theta| <= pi: every
 /// grasp an inextensible plate can reach (chord <= L) whose second edge is not more than L/2
 /// behind the first, at any tangent angle — U-turns (x1 = 0, x3 = 2L/pi, theta = pi) included.

@@ -171,8 +171,12 @@ Assembly box_assembly() {
   const PlateDescription plate{0.6, 0.08, 0.0003, "aluminum"};
   const double wall = 0.01;
   const Vector3d inner_lo(0.0, -0.08, 0.0), inner_hi(0.46, 0.08, 0.27);
-  // The slot in the -x wall: 0.12 m wide for the 0.08 m plate, 0.08 m tall.
-  const RectYZ slot{{-0.06, 0.095}, {0.06, 0.175}};
+  // The slot in the -x wall: 0.12 m wide for the 0.08 m plate, 0.08 m tall, level with the goal
+  // U's first edge. (Session 1 put it at mid-height, z in [0.095, 0.175]: no path out of the goal
+  // was known, and turning the first edge toward that slot dragged the U onto the floor. From
+  // this one the first edge turns toward the slot and the plate slides out along itself:
+  // tests/io/bundled_scenes_test.cpp BundledSceneWitness.BoxGoal...)
+  const RectYZ slot{{-0.06, 0.17}, {0.06, 0.25}};
   std::vector<Piece> pieces{{"box", hollow_box(inner_lo - Vector3d::Constant(wall),
                                                inner_hi + Vector3d::Constant(wall), wall, slot)}};
   // Goal: a U (half circle, R = L/pi = 0.191 m) hanging from the top, its chord along x: the

@@ -14,6 +14,11 @@
 #include "io/scene_file.hpp"
 #include "mechanics/elastic_limits.hpp"
 #include "mechanics/equilibrium.hpp"
+#include "planning/collision_validator.hpp"
+#include "planning/equilibrium_shape_solver.hpp"
+#include "planning/local_planner.hpp"
+#include "planning/planner_options.hpp"
+#include "planning/plate_moves.hpp"
 
 namespace fprm {
 namespace {
@@ -196,6 +201,53 @@ TEST(BundledSceneWitness, SlotGoalSlidesOutThroughTheOpening) {
     free_poses += !goal.world.in_collision(goal.goal_mesh, pose);
   }
   EXPECT_EQ(free_poses, poses);
+}
+
+// The box goal U (chord along x under the lid) leaves the box as a fitter would take it out:
+// the first edge turns 90 degrees toward the slot level with it while moving 9 cm toward the
+// wall and 3 cm down in its own frame, the second edge held; then the plate slides out along
+// itself, first edge leading, until no point is inside the box. Every step is a local plan of
+// fprm's planner (collision, elastic limits and resolution checked), in the steps its
+// one-handed walks and slides take.
+TEST(BundledSceneWitness, BoxGoalTurnsItsFirstEdgeToTheSlotAndSlidesOut) {
+  const Scene scene = read_scene(std::string(FPRM_MESHES_DIR) + "/box/scene.json");
+  const CollisionWorld world(ObstacleAssembly::load(scene.obstacles));
+  const CollisionValidator validator(scene.plate, world,
+                                     ValidityRules{scene.workspace, scene.clearance, {}});
+  const EquilibriumShapeSolver solver(scene.plate);
+  PlannerOptions options;
+  options.workspace = scene.workspace;
+  options.resolution = scene.planner.at("resolution").get<double>();
+  const LocalPlanner planner(scene.plate, solver, validator,
+                             local_planner_options(resolved(options, scene.plate)));
+  Configuration current{scene.goal.grasp, scene.goal.pose,
+                        solver.solve(scene.goal.grasp, *scene.goal.control_points).shape};
+  ASSERT_TRUE(validator.is_valid(current));
+  const auto step_to = [&](const SlideTarget& target) {
+    LocalPath path = planner.extend(current, target.grasp, target.pose);
+    if (path.success()) current = path.configurations.back();
+    return path.success();
+  };
+  constexpr int kTurnSteps = 60;
+  for (int k = 0; k < kTurnSteps; ++k)
+    ASSERT_TRUE(step_to(one_handed_target(current, GraspedEdge::first, -0.03 / kTurnSteps,
+                                          -0.09 / kTurnSteps, 0.5 * std::numbers::pi / kTurnSteps)))
+        << "turn step " << k;
+  const double swing = planner_tuning::kSlideSwingFraction * options.resolution;
+  const auto inside_box = [&] {
+    const Eigen::Matrix2Xd midline = BezierCurve(current.shape).sample(50);
+    const Eigen::Isometry3d pose = isometry(current.pose);
+    for (Eigen::Index j = 0; j < midline.cols(); ++j)
+      if ((pose * Eigen::Vector3d(midline(0, j), 0.0, midline(1, j))).x() > 0.0) return true;
+    return false;
+  };
+  double slid = 0.0;
+  while (inside_box() && slid < 1.2 * scene.plate.length) {
+    const double step = slide_step_length(scene.plate, current, swing);
+    ASSERT_TRUE(step_to(slide_target(scene.plate, current, -step))) << "slid " << slid << " m";
+    slid += step;
+  }
+  EXPECT_FALSE(inside_box());
 }
 
 }  // namespace
