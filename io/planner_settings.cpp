@@ -31,7 +31,7 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
   reader.reject_unknown_keys({"seed", "max_time", "resolution", "poses_per_grasp",
                               "enhancement_nodes", "neighbors", "grasps_per_step",
                               "max_reflections", "max_walk_steps", "max_nodes", "grasp_bounds",
-                              "rigid"});
+                              "rigid", "slide_origins"});
   PlannerSettings settings;
   PlannerOptions& options = settings.options;
   if (const auto seed = reader.optional_integer("seed")) {
@@ -53,6 +53,7 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
   options.grasps_per_step = count(reader, "grasps_per_step", options.grasps_per_step, 1);
   options.max_reflections = count(reader, "max_reflections", options.max_reflections, 0);
   options.max_walk_steps = count(reader, "max_walk_steps", options.max_walk_steps, 1);
+  options.slide_origins = count(reader, "slide_origins", options.slide_origins, 0);
   settings.max_nodes = count(reader, "max_nodes", 0, 0);
   if (reader.has("grasp_bounds"))
     options.grasp_bounds = read_grasp_bounds(reader.object("grasp_bounds"));
