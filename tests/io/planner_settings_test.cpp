@@ -3,29 +3,21 @@
 #include <gtest/gtest.h>
 
 #include "geometry/input_error.hpp"
+#include "tests/support/test_plates.hpp"
 
 namespace fprm {
 namespace {
 
-Plate belt() {
-  Plate plate;
-  plate.length = 0.5;
-  plate.width = 0.06;
-  plate.thickness = 5e-4;
-  plate.material = *material_preset("spring_steel");
-  plate.control_points = 16;
-  return plate;
-}
-
 const Eigen::AlignedBox3d kWorkspace(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1));
 
 TEST(PlannerSettings, DefaultsAndCountsAreRead) {
-  const PlannerSettings defaults =
-      parse_planner_settings(nlohmann::json::object(), "s.json", belt(), kWorkspace);
+  const PlannerSettings defaults = parse_planner_settings(nlohmann::json::object(), "s.json",
+                                                          test::spring_steel_belt(), kWorkspace);
   EXPECT_EQ(defaults.options.slide_origins, 4u);
   EXPECT_EQ(defaults.options.enhancement_nodes, 100u);
-  const PlannerSettings paper = parse_planner_settings(
-      {{"slide_origins", 0}, {"enhancement_nodes", 50}}, "s.json", belt(), kWorkspace);
+  const PlannerSettings paper =
+      parse_planner_settings({{"slide_origins", 0}, {"enhancement_nodes", 50}}, "s.json",
+                             test::spring_steel_belt(), kWorkspace);
   EXPECT_EQ(paper.options.slide_origins, 0u);
   EXPECT_EQ(paper.options.enhancement_nodes, 50u);
 }
@@ -35,7 +27,7 @@ TEST(PlannerSettings, BadCountsAndUnknownKeysNameTheField) {
        {nlohmann::json{{"slide_origins", -1}}, nlohmann::json{{"slide_origins", 1.5}},
         nlohmann::json{{"slides", 2}}}) {
     try {
-      parse_planner_settings(bad, "s.json", belt(), kWorkspace);
+      parse_planner_settings(bad, "s.json", test::spring_steel_belt(), kWorkspace);
       ADD_FAILURE() << bad.dump();
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("s.json"), std::string::npos) << e.what();

@@ -9,21 +9,12 @@
 #include "geometry/bezier_curve.hpp"
 #include "planning/equilibrium_shape_solver.hpp"
 #include "tests/support/eigen_compare.hpp"
+#include "tests/support/test_plates.hpp"
 
 namespace fprm {
 namespace {
 
 using test::near;
-
-Plate belt() {
-  Plate plate;
-  plate.length = 0.5;
-  plate.width = 0.06;
-  plate.thickness = 5e-4;
-  plate.material = *material_preset("spring_steel");
-  plate.control_points = 16;
-  return plate;
-}
 
 Configuration solved(const Plate& plate, const Grasp& grasp, const Pose& pose) {
   const EquilibriumShapeSolver solver(plate);
@@ -35,7 +26,7 @@ Configuration solved(const Plate& plate, const Grasp& grasp, const Pose& pose) {
 }
 
 TEST(SlideTarget, StraightPlateTranslatesAlongItself) {
-  const Plate plate = belt();
+  const Plate plate = test::spring_steel_belt();
   Pose pose;
   pose.translation << 0.1, -0.2, 0.3;
   pose.rotation << 0.0, 0.0, 0.7;  // plate x1 axis along (cos 0.7, sin 0.7, 0)
@@ -56,7 +47,7 @@ TEST(SlideTarget, StraightPlateTranslatesAlongItself) {
 // A quarter circle (end moment only: the equilibrium is the exact arc) slides by rotating about
 // its centre with the grasp unchanged.
 TEST(SlideTarget, ArcRotatesAboutItsCentre) {
-  const Plate plate = belt();
+  const Plate plate = test::spring_steel_belt();
   const double radius = plate.length / (std::numbers::pi / 2.0);
   const Configuration arc = solved(plate, Grasp{radius, radius, std::numbers::pi / 2.0}, Pose{});
   const Eigen::Vector3d centre(0.0, 0.0, radius);
@@ -102,7 +93,7 @@ double distance_from_track(const Configuration& before, const Configuration& aft
 // of a millimetre: the trailing part follows where the plate was, as a part pushed into a
 // channel must. Measured 0.28 mm (0.11 mm for 5 mm: the deviation is second order).
 TEST(SlideTarget, SlidPlateFollowsItsTrack) {
-  const Plate plate = belt();
+  const Plate plate = test::spring_steel_belt();
   Pose pose;
   pose.rotation << 0.3, -0.2, 0.1;
   const Configuration bent = solved(plate, Grasp{0.4, 0.05, 0.5}, pose);
@@ -119,7 +110,7 @@ TEST(SlideTarget, SlidPlateFollowsItsTrack) {
 
 // The step is the swing for a flat plate and swing / (1 + L / R) on an arc of radius R.
 TEST(SlideStepLength, ShrinksWithTheFirstEdgesCurvature) {
-  const Plate plate = belt();
+  const Plate plate = test::spring_steel_belt();
   const Configuration flat = solved(plate, Grasp{0.5, 0.0, 0.0}, Pose{});
   EXPECT_NEAR(slide_step_length(plate, flat, 0.01), 0.01, 1e-9);
   const double radius = plate.length / (std::numbers::pi / 2.0);
