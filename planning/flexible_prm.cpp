@@ -11,7 +11,6 @@
 #include <sstream>
 
 #include "geometry/input_error.hpp"
-#include "planning/plate_moves.hpp"
 #include "planning/random_streams.hpp"
 
 namespace fprm {
@@ -314,16 +313,22 @@ std::vector<std::size_t> FlexiblePrm::connection_candidates(std::size_t v) const
   return firsts;
 }
 
+std::array<std::vector<std::size_t>, 2> FlexiblePrm::query_component_nodes(
+    std::size_t first) const {
+  std::array<std::vector<std::size_t>, 2> sides;
+  for (std::size_t i = first; i < roadmap_.node_count(); ++i) {
+    if (roadmap_.same_component(i, query_->goal)) sides[0].push_back(i);
+    if (roadmap_.same_component(i, query_->start)) sides[1].push_back(i);
+  }
+  return sides;
+}
+
 void FlexiblePrm::bridge_query_components(const TerminationCondition& condition) {
   // The query's two components grow toward each other (slides, one-handed walks), but their
   // nodes' K candidates are mostly the many small components of free-space samples. So nodes
   // each component gained since the last bridge, evenly spaced, try the nearest nodes of the
   // other query component directly, as RRT-Connect joins its two trees.
-  std::array<std::vector<std::size_t>, 2> gained;  // goal's, start's
-  for (std::size_t i = bridged_nodes_; i < roadmap_.node_count(); ++i) {
-    if (roadmap_.same_component(i, query_->goal)) gained[0].push_back(i);
-    if (roadmap_.same_component(i, query_->start)) gained[1].push_back(i);
-  }
+  const std::array<std::vector<std::size_t>, 2> gained = query_component_nodes(bridged_nodes_);
   bridged_nodes_ = roadmap_.node_count();
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (std::size_t side = 0; side < 2; ++side) {
@@ -395,12 +400,13 @@ void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
       std::vector<std::uint64_t> keys;
       for (; next < candidates.size() && wave.size() < wave_size; ++next) {
         const std::size_t u = candidates[next];
-        if (scope == ConnectionScope::same_shape && key_of(u) != from_key) continue;
+        const std::uint64_t to_key = key_of(u);
+        if (scope == ConnectionScope::same_shape && to_key != from_key) continue;
         if (roadmap_.same_component(u, v) || !roadmap_.mark_tried(u, v)) continue;
         // A grasp phase that failed mechanically between these two (grasp, shape) cells fails
         // at every pose, and almost surely between the cells' other members: skip it (the
         // memo only removes edges, never adds one).
-        const std::uint64_t key = splitmix64(from_key ^ splitmix64(key_of(u)));
+        const std::uint64_t key = splitmix64(from_key ^ splitmix64(to_key));
         if (mechanical_failures_.contains(key)) {
           roadmap_.record_attempt(v, u, false);
           ++counters_.local_plans_skipped;
@@ -439,11 +445,7 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
   // next such one from the start's, alternately; the others from difficult nodes. The query's
   // walks are one-handed (except for the rigid baseline): fitting a part into an assembly ends
   // with moves of one held edge, which a 9-D random direction almost never follows.
-  std::vector<std::size_t> goal_side, start_side;
-  for (std::size_t i = 0; i < roadmap_.node_count(); ++i) {
-    if (roadmap_.same_component(i, query_->goal)) goal_side.push_back(i);
-    if (roadmap_.same_component(i, query_->start)) start_side.push_back(i);
-  }
+  const auto [goal_side, start_side] = query_component_nodes(0);
   std::vector<std::size_t> origins(count);
   for (std::size_t j = 0; j < count; ++j) {
     const std::size_t period = planner_tuning::kQueryWalkPeriod;
@@ -559,11 +561,7 @@ std::vector<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
 
 void FlexiblePrm::slide_query_components(const TerminationCondition& condition) {
   if (options_.rigid || options_.slide_origins == 0) return;
-  std::vector<std::size_t> goal_side, start_side;
-  for (std::size_t i = 0; i < roadmap_.node_count(); ++i) {
-    if (roadmap_.same_component(i, query_->goal)) goal_side.push_back(i);
-    if (roadmap_.same_component(i, query_->start)) start_side.push_back(i);
-  }
+  const auto [goal_side, start_side] = query_component_nodes(0);
   std::mt19937_64 selection = random_stream(options_.seed, kSlideSelection, counters_.basic_steps);
   // Origins: nodes of the goal's and the start's components never slid from, uniformly, half on
   // each side; each slides both ways along the plate. Chains join their origin's component,
@@ -621,6 +619,16 @@ void FlexiblePrm::add_slide_chain(std::size_t origin, std::vector<Configuration>
     to_connect.push_back(last + 1 - count + (count * k) / planner_tuning::kSlideConnections - 1);
 }
 
+bool FlexiblePrm::step_toward(const SlideTarget& target, Configuration& current,
+                              std::vector<Configuration>& chain) const {
+  LocalPath path = local_planner_.extend(current, target.grasp, target.pose);
+  move_solves_.fetch_add(path.solves, std::memory_order_relaxed);
+  if (!path.success()) return false;
+  current = std::move(path.configurations.back());
+  chain.push_back(current);
+  return true;
+}
+
 std::vector<Configuration> FlexiblePrm::slide(const Configuration& origin, double direction,
                                               const TerminationCondition& condition) const {
   // Steps along the plate (direction +1: toward Pn, -1: toward P0) until blocked or
@@ -633,12 +641,7 @@ std::vector<Configuration> FlexiblePrm::slide(const Configuration& origin, doubl
   Configuration current = origin;
   for (double slid = 0.0; slid < length && !condition.out_of_time();) {
     const double step = slide_step_length(plate_, current, swing);
-    const SlideTarget target = slide_target(plate_, current, direction * step);
-    LocalPath path = local_planner_.extend(current, target.grasp, target.pose);
-    move_solves_.fetch_add(path.solves, std::memory_order_relaxed);
-    if (!path.success()) break;
-    current = std::move(path.configurations.back());
-    chain.push_back(current);
+    if (!step_toward(slide_target(plate_, current, direction * step), current, chain)) break;
     slid += step;
   }
   return chain;
@@ -660,13 +663,10 @@ std::vector<Configuration> FlexiblePrm::one_handed_walk(
     const Eigen::VectorXd direction = step * uniform_direction(engine, 3);
     for (std::size_t k = 0; k < planner_tuning::kOneHandedLegSteps; ++k) {
       if (condition.out_of_time()) return chain;
-      const SlideTarget target =
-          one_handed_target(current, edge, direction[0], direction[1], direction[2] / L);
-      LocalPath path = local_planner_.extend(current, target.grasp, target.pose);
-      move_solves_.fetch_add(path.solves, std::memory_order_relaxed);
-      if (!path.success()) break;
-      current = std::move(path.configurations.back());
-      chain.push_back(current);
+      if (!step_toward(
+              one_handed_target(current, edge, direction[0], direction[1], direction[2] / L),
+              current, chain))
+        break;
     }
   }
   return chain;

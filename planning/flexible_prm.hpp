@@ -3,6 +3,7 @@
 /// plate, with quasi-static local paths, enhancement by random walks in difficult regions, and
 /// queries answered by shortest paths.
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -14,6 +15,7 @@
 
 #include "planning/local_planner.hpp"
 #include "planning/planner_options.hpp"
+#include "planning/plate_moves.hpp"
 #include "planning/roadmap.hpp"
 #include "planning/termination_condition.hpp"
 
@@ -137,6 +139,10 @@ class FlexiblePrm {
   /// add_chain() for a slide: marks its nodes slid, counts it, and appends the nodes to connect.
   void add_slide_chain(std::size_t origin, std::vector<Configuration>& chain,
                        std::vector<std::size_t>& to_connect);
+  /// One step of a slide or one-handed walk: a local plan toward `target` from `current`; on
+  /// success `current` becomes the reached configuration and joins `chain`.
+  bool step_toward(const SlideTarget& target, Configuration& current,
+                   std::vector<Configuration>& chain) const;
   std::vector<Configuration> slide(const Configuration& origin, double direction,
                                    const TerminationCondition& condition) const;
   std::vector<Configuration> one_handed_walk(const Configuration& origin, std::mt19937_64& engine,
@@ -150,6 +156,8 @@ class FlexiblePrm {
   std::vector<std::size_t> nearest_matching(std::size_t v, std::size_t k,
                                             const std::function<bool(std::size_t)>& accept) const;
   std::vector<std::size_t> connection_candidates(std::size_t v) const;
+  /// Nodes from index `first` on in the goal's component and in the start's, in that order.
+  std::array<std::vector<std::size_t>, 2> query_component_nodes(std::size_t first) const;
   void bridge_query_components(const TerminationCondition& condition);
   LocalPath local_path(std::size_t from, std::size_t to) const;
   void build_path();

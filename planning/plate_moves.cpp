@@ -1,6 +1,7 @@
 #include "planning/plate_moves.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -45,32 +46,39 @@ PlanarFrame continue_on_circle(const PlanarFrame& from, double curvature, double
   return to;
 }
 
-// The frame on the midline at arc length `s` from P0, its angle unwrapped toward `angle_hint`.
-PlanarFrame frame_at_arc_length(const BezierCurve& curve, double s, double angle_hint) {
-  const int samples = kSamplesPerControlPoint * (curve.degree() + 1);
-  const Eigen::Matrix2Xd points = curve.sample(samples);
-  double walked = 0.0;
-  double u = 1.0;
-  for (int j = 1; j < samples; ++j) {
-    const double chord = (points.col(j) - points.col(j - 1)).norm();
-    if (walked + chord >= s) {
-      u = (j - 1 + (s - walked) / chord) / double(samples - 1);
-      break;
-    }
-    walked += chord;
+// Cumulative chord lengths of the midline sampled at uniform parameters: the midline's length,
+// and where along it a given arc length lies.
+class ArcLengthTable {
+ public:
+  explicit ArcLengthTable(const BezierCurve& curve)
+      : points_(curve.sample(kSamplesPerControlPoint * (curve.degree() + 1))),
+        walked_(points_.cols(), 0.0) {
+    for (Eigen::Index j = 1; j < points_.cols(); ++j)
+      walked_[j] = walked_[j - 1] + (points_.col(j) - points_.col(j - 1)).norm();
   }
+
+  double length() const { return walked_.back(); }
+
+  // The parameter u at arc length s from P0 (1 beyond the end), linear between samples.
+  double parameter(double s) const {
+    const auto after = std::lower_bound(walked_.begin() + 1, walked_.end(), s);
+    if (after == walked_.end()) return 1.0;
+    const auto j = static_cast<double>(after - walked_.begin());
+    const double chord = *after - *(after - 1);
+    return (j - 1.0 + (s - *(after - 1)) / chord) / double(points_.cols() - 1);
+  }
+
+ private:
+  Eigen::Matrix2Xd points_;
+  std::vector<double> walked_;
+};
+
+// The frame on the midline at parameter u, its angle unwrapped toward `angle_hint`.
+PlanarFrame frame_at(const BezierCurve& curve, double u, double angle_hint) {
   const Eigen::Vector2d tangent = curve.evaluate(u, 1);
   const double angle = std::atan2(tangent.y(), tangent.x());
   const double turns = std::round((angle_hint - angle) / (2.0 * std::numbers::pi));
   return {curve.evaluate(u), angle + 2.0 * std::numbers::pi * turns};
-}
-
-double arc_length(const BezierCurve& curve) {
-  const Eigen::Matrix2Xd points = curve.sample(kSamplesPerControlPoint * (curve.degree() + 1));
-  double length = 0.0;
-  for (Eigen::Index j = 1; j < points.cols(); ++j)
-    length += (points.col(j) - points.col(j - 1)).norm();
-  return length;
 }
 
 // The grasp and pose that put the plate's first edge at `first` and its second at `second`,
@@ -101,16 +109,16 @@ PlanarFrame second_edge(const Grasp& grasp) { return {{grasp.x1, grasp.x3}, gras
 
 SlideTarget slide_target(const Plate& plate, const Configuration& configuration, double distance) {
   const BezierCurve curve(configuration.shape);
-  const double length = arc_length(curve);
+  const ArcLengthTable table(curve);
   const PlanarFrame first{Eigen::Vector2d::Zero(), 0.0};
   const PlanarFrame second = second_edge(configuration.grasp);
   PlanarFrame new_first, new_second;
   if (distance >= 0.0) {
-    new_first = frame_at_arc_length(curve, distance, first.angle);
+    new_first = frame_at(curve, table.parameter(distance), first.angle);
     new_second = continue_on_circle(second, signed_curvature(curve, 1.0), distance);
   } else {
     new_first = continue_on_circle(first, signed_curvature(curve, 0.0), distance);
-    new_second = frame_at_arc_length(curve, length + distance, second.angle);
+    new_second = frame_at(curve, table.parameter(table.length() + distance), second.angle);
   }
   return regrasped(configuration.pose, new_first, new_second, plate.length);
 }
