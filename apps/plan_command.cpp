@@ -129,6 +129,7 @@ nlohmann::json stats_json(const PlannerStats& stats, PlannerStatus status, doubl
           {"local_plans_skipped", stats.local_plans_skipped},
           {"slides", stats.slides},
           {"one_handed_walks", stats.one_handed_walks},
+          {"edge_turns", stats.edge_turns},
           {"move_nodes", stats.move_nodes},
           {"equilibria_in_moves", stats.move_equilibria},
           {"phase_seconds",

@@ -150,6 +150,7 @@ void FlexiblePrm::clear() {
   local_plan_successes_ = 0;
   plan_solves_ = walk_solves_ = walk_legs_ = move_solves_ = 0;
   slid_.clear();
+  turned_.clear();
   bridged_nodes_ = 0;
   solves_at_clear_ = solver_.solves();
   checks_at_clear_ = validator_.checks();
@@ -195,6 +196,8 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   // Slides first: they are cheap and grow the query's components through the narrow channels
   // and slots that uniform sampling hardly ever hits.
   slide_query_components(condition);
+  if (solved()) return;
+  turn_query_edges(condition);
   if (solved()) return;
   std::vector<std::size_t> fresh;
   {
@@ -468,35 +471,30 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
   for (std::size_t begin = 0; begin < count; begin += planner_tuning::kWalkBatch) {
     if (solved() || condition.reached(roadmap_.node_count(), counters_.basic_steps)) break;
     const std::size_t end = std::min(count, begin + planner_tuning::kWalkBatch);
-    std::vector<std::vector<Configuration>> chains(end - begin);
-    // A one-handed walk's end is slid from at once, both ways: re-gripping an edge and then
-    // pulling the plate along itself is how a part leaves a slot it lies bent in.
-    std::vector<std::array<std::vector<Configuration>, 2>> slides(end - begin);
+    std::vector<MoveChain> walks(end - begin);
     {
       PhaseTimer timer(counters_.enhancement_seconds);
       tbb::parallel_for(begin, end, [&](std::size_t j) {
         std::mt19937_64 engine = random_stream(options_.seed, kWalk, first + j);
         const Configuration& origin = roadmap_.node(origins[j]).configuration;
-        std::vector<Configuration>& chain = chains[j - begin];
-        chain = one_handed(j) ? one_handed_walk(origin, engine, condition)
-                              : random_walk(origin, engine, condition);
-        if (!one_handed(j) || chain.empty()) return;
-        for (std::size_t way = 0; way < 2; ++way)
-          slides[j - begin][way] = slide(chain.back(), way == 0 ? 1.0 : -1.0, condition);
+        MoveChain& walk = walks[j - begin];
+        if (!one_handed(j)) {
+          walk.configurations = random_walk(origin, engine, condition);
+          return;
+        }
+        // A one-handed walk's end is slid from at once, both ways: re-gripping an edge and
+        // then pulling the plate along itself is how a part leaves a slot it lies bent in.
+        walk.configurations = one_handed_walk(origin, engine, condition);
+        slide_along(walk, 1, condition);
       });
     }
     counters_.walks += end - begin;
     for (std::size_t j = begin; j < end; ++j) counters_.one_handed_walks += one_handed(j);
     std::vector<std::size_t> ends;
     for (std::size_t j = begin; j < end; ++j) {
-      const std::size_t last = add_chain(origins[j], chains[j - begin]);
-      counters_.walk_nodes += chains[j - begin].size();
+      counters_.walk_nodes += walks[j - begin].configurations.size();
+      const std::size_t last = add_move_chain(origins[j], walks[j - begin], ends);
       if (last != origins[j]) ends.push_back(last);
-      for (std::vector<Configuration>& slid : slides[j - begin]) {
-        if (slid.empty()) continue;
-        slid_.insert(last);
-        add_slide_chain(last, slid, ends);
-      }
     }
     {
       PhaseTimer timer(counters_.connection_seconds);
@@ -596,6 +594,73 @@ void FlexiblePrm::slide_query_components(const TerminationCondition& condition) 
   connect(ends, condition);
 }
 
+void FlexiblePrm::turn_query_edges(const TerminationCondition& condition) {
+  if (options_.rigid || options_.slide_origins == 0) return;
+  // Once per query node: each of its edges turns in place both ways by up to kEdgeTurn, and the
+  // plate slides both ways from every kEdgeTurn / kEdgeTurnSlidePoints of turn. A part bent
+  // into an assembly usually leaves it edge first once that edge faces the opening (a U in a box
+  // turns an edge to its slot, then slides out along itself), and a turn in place is a direction
+  // the random one-handed walks almost never draw.
+  std::vector<std::size_t> origins;
+  for (const std::size_t node : {query_->goal, query_->start})
+    if (turned_.insert(node).second) origins.push_back(node);
+  if (origins.empty()) return;
+  const double step_turn =
+      planner_tuning::kOneHandedStepFraction * options_.resolution / plate_.length;
+  const auto steps = static_cast<std::size_t>(std::ceil(planner_tuning::kEdgeTurn / step_turn));
+  constexpr std::size_t kTurnsPerNode = 4;  // two edges, two ways
+  std::vector<MoveChain> turns(kTurnsPerNode * origins.size());
+  {
+    PhaseTimer timer(counters_.enhancement_seconds);
+    tbb::parallel_for(std::size_t{0}, turns.size(), [&](std::size_t j) {
+      const GraspedEdge edge = (j / 2) % 2 == 0 ? GraspedEdge::first : GraspedEdge::second;
+      const double way = j % 2 == 0 ? 1.0 : -1.0;
+      one_handed_leg(roadmap_.node(origins[j / kTurnsPerNode]).configuration, edge,
+                     Eigen::Vector3d(0.0, 0.0, way * planner_tuning::kEdgeTurn / double(steps)),
+                     steps, turns[j].configurations, condition);
+      slide_along(turns[j], planner_tuning::kEdgeTurnSlidePoints, condition);
+    });
+  }
+  counters_.edge_turns += turns.size();
+  std::vector<std::size_t> ends;
+  for (std::size_t j = 0; j < turns.size(); ++j) {
+    counters_.move_nodes += turns[j].configurations.size();
+    const std::size_t origin = origins[j / kTurnsPerNode];
+    const std::size_t last = add_move_chain(origin, turns[j], ends);
+    if (last != origin) ends.push_back(last);
+  }
+  PhaseTimer timer(counters_.connection_seconds);
+  connect(ends, condition);
+}
+
+void FlexiblePrm::slide_along(MoveChain& move, std::size_t points,
+                              const TerminationCondition& condition) const {
+  const std::size_t count = move.configurations.size();
+  for (std::size_t k = 1; k <= points; ++k) {
+    const std::size_t at = count * k / points;
+    if (at == 0 || (k > 1 && at == count * (k - 1) / points)) continue;
+    for (int way = 0; way < 2; ++way) move.slides.push_back({at - 1, {}});
+  }
+  tbb::parallel_for(std::size_t{0}, move.slides.size(), [&](std::size_t k) {
+    MoveChain::Slide& branch = move.slides[k];
+    branch.configurations =
+        slide(move.configurations[branch.at], k % 2 == 0 ? 1.0 : -1.0, condition);
+  });
+}
+
+std::size_t FlexiblePrm::add_move_chain(std::size_t origin, MoveChain& move,
+                                        std::vector<std::size_t>& to_connect) {
+  const std::size_t count = move.configurations.size();
+  const std::size_t last = add_chain(origin, move.configurations);
+  for (MoveChain::Slide& branch : move.slides) {
+    if (branch.configurations.empty()) continue;
+    const std::size_t from = last + 1 - count + branch.at;
+    slid_.insert(from);
+    add_slide_chain(from, branch.configurations, to_connect);
+  }
+  return last;
+}
+
 std::size_t FlexiblePrm::add_chain(std::size_t origin, std::vector<Configuration>& chain) {
   std::size_t previous = origin;
   for (Configuration& c : chain) {
@@ -656,20 +721,24 @@ std::vector<Configuration> FlexiblePrm::one_handed_walk(
   const double L = plate_.length;
   const double step = planner_tuning::kOneHandedStepFraction * options_.resolution;
   std::vector<Configuration> chain;
-  Configuration current = origin;
   for (std::size_t leg = 0; leg < planner_tuning::kOneHandedLegs; ++leg) {
     const GraspedEdge edge =
         std::bernoulli_distribution(0.5)(engine) ? GraspedEdge::first : GraspedEdge::second;
     const Eigen::VectorXd direction = step * uniform_direction(engine, 3);
-    for (std::size_t k = 0; k < planner_tuning::kOneHandedLegSteps; ++k) {
-      if (condition.out_of_time()) return chain;
-      if (!step_toward(
-              one_handed_target(current, edge, direction[0], direction[1], direction[2] / L),
-              current, chain))
-        break;
-    }
+    one_handed_leg(origin, edge, Eigen::Vector3d(direction[0], direction[1], direction[2] / L),
+                   planner_tuning::kOneHandedLegSteps, chain, condition);
   }
   return chain;
+}
+
+void FlexiblePrm::one_handed_leg(const Configuration& origin, GraspedEdge edge,
+                                 const Eigen::Vector3d& step, std::size_t steps,
+                                 std::vector<Configuration>& chain,
+                                 const TerminationCondition& condition) const {
+  Configuration current = chain.empty() ? origin : chain.back();
+  for (std::size_t k = 0; k < steps && !condition.out_of_time(); ++k)
+    if (!step_toward(one_handed_target(current, edge, step[0], step[1], step[2]), current, chain))
+      return;
 }
 
 void FlexiblePrm::build_path() {

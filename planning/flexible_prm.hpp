@@ -45,6 +45,7 @@ struct PlannerStats {
   std::uint64_t walk_equilibria = 0;      ///< of `equilibria`, solved along random-walk legs
   std::uint64_t slides = 0;               ///< follow-the-leader slides (see FlexiblePrm)
   std::uint64_t one_handed_walks = 0;     ///< walks of one grasped edge (see FlexiblePrm)
+  std::uint64_t edge_turns = 0;           ///< turns in place of a query node's edge
   std::uint64_t move_nodes = 0;           ///< steps of both added to the roadmap as chains
   std::uint64_t move_equilibria = 0;      ///< of `equilibria`, solved along both
   double sampling_seconds = 0.0, connection_seconds = 0.0, enhancement_seconds = 0.0,
@@ -126,6 +127,16 @@ class FlexiblePrm {
     std::size_t start = 0, goal = 0;
     bool goal_infeasible = false;  ///< rigid baseline only
   };
+  /// A move from a roadmap node (a random or one-handed walk, an edge turn) and the slides
+  /// branching off it: `slides[k]` starts at `configurations[slides[k].at]`.
+  struct MoveChain {
+    struct Slide {
+      std::size_t at = 0;
+      std::vector<Configuration> configurations;
+    };
+    std::vector<Configuration> configurations;
+    std::vector<Slide> slides;
+  };
 
   Configuration checked_endpoint(const Configuration& given, const char* field) const;
   void basic_step(const TerminationCondition& condition);
@@ -134,6 +145,7 @@ class FlexiblePrm {
   std::vector<Configuration> random_walk(const Configuration& origin, std::mt19937_64& engine,
                                          const TerminationCondition& condition) const;
   void slide_query_components(const TerminationCondition& condition);
+  void turn_query_edges(const TerminationCondition& condition);
   /// Adds `chain` (consumed) as nodes joined by edges from `origin`; returns the last node.
   std::size_t add_chain(std::size_t origin, std::vector<Configuration>& chain);
   /// add_chain() for a slide: marks its nodes slid, counts it, and appends the nodes to connect.
@@ -147,6 +159,17 @@ class FlexiblePrm {
                                    const TerminationCondition& condition) const;
   std::vector<Configuration> one_handed_walk(const Configuration& origin, std::mt19937_64& engine,
                                              const TerminationCondition& condition) const;
+  /// Up to `steps` one-handed steps of `edge`, each by (d1, d3, turn) (see one_handed_target),
+  /// from the last configuration of `chain` (or `origin` if it is empty) until one is blocked.
+  void one_handed_leg(const Configuration& origin, GraspedEdge edge, const Eigen::Vector3d& step,
+                      std::size_t steps, std::vector<Configuration>& chain,
+                      const TerminationCondition& condition) const;
+  /// Slides both ways from `points` evenly spaced configurations of `move`, its last included.
+  void slide_along(MoveChain& move, std::size_t points,
+                   const TerminationCondition& condition) const;
+  /// add_chain() for a move and its slides (add_slide_chain()); returns the move's last node.
+  std::size_t add_move_chain(std::size_t origin, MoveChain& move,
+                             std::vector<std::size_t>& to_connect);
   /// Which local plans connect() tries: all of each node's candidates, only those sharing its
   /// grasp and shape (rigid motions), or all but at most K per component of the given nodes.
   enum class ConnectionScope { all, same_shape, per_component_budget };
@@ -179,6 +202,8 @@ class FlexiblePrm {
   std::unordered_set<std::uint64_t> mechanical_failures_;
   /// Nodes slid from, or reached by a slide (sliding again along the same track repeats it).
   std::unordered_set<std::size_t> slid_;
+  /// Query nodes whose edges turn_query_edges() has turned.
+  std::unordered_set<std::size_t> turned_;
   std::size_t bridged_nodes_ = 0;  ///< nodes already offered to bridge_query_components()
   mutable std::atomic<std::uint64_t> local_plans_{0}, local_plan_successes_{0};
   mutable std::atomic<std::uint64_t> plan_solves_{0}, walk_solves_{0}, walk_legs_{0},

@@ -84,6 +84,13 @@ inline constexpr std::size_t kSlideConnections = 4;
 inline constexpr double kOneHandedStepFraction = 3.0;
 inline constexpr std::size_t kOneHandedLegSteps = 50;
 inline constexpr std::size_t kOneHandedLegs = 3;
+/// Edge turns from the query's start and goal (FlexiblePrm::turn_query_edges): each edge turns in
+/// place by up to 135 degrees each way, in one-handed steps, and the plate slides both ways after
+/// every 45 degrees of it. Measured on meshes/box: of turns by 45, 90 and 135 degrees (either
+/// edge, either way) with and without a 5 cm shift, only the first edge's 90-degree turn in place
+/// and two shifted 45-degree turns let the goal's U slide out of the box.
+inline constexpr double kEdgeTurn = 0.75 * 3.141592653589793;
+inline constexpr std::size_t kEdgeTurnSlidePoints = 3;
 /// Default grasp bounds, x1 in [-L/2, L], |x3| <= L (fractions of L), |theta| <= pi: every
 /// grasp an inextensible plate can reach (chord <= L) whose second edge is not more than L/2
 /// behind the first, at any tangent angle — U-turns (x1 = 0, x3 = 2L/pi, theta = pi) included.
@@ -120,7 +127,8 @@ struct PlannerOptions {
   std::size_t max_reflections = 10;     ///< per random walk (paper and its reference [9])
   std::size_t max_walk_steps = 100;     ///< per straight leg of a random walk
   /// Nodes of the query's components slid from per basic step, both ways along the plate (half
-  /// from the goal's component, half from the start's); 0 turns slides off (the paper's f-PRM).
+  /// from the goal's component, half from the start's); 0 turns slides and edge turns off (the
+  /// paper's f-PRM).
   std::size_t slide_origins = 4;
   double resolution = 0.0;             ///< m; 0: L/100
   double shape_match_tolerance = 0.0;  ///< m; 0: 1e-3 L
