@@ -125,14 +125,28 @@ void FlexiblePrm::set_query(const Configuration& start, const Configuration& goa
     b.max =
         Grasp{std::max(b.max.x1, q.x1), std::max(b.max.x3, q.x3), std::max(b.max.theta, q.theta)};
   }
-  query.start = roadmap_.add_node(s);
+  query.start = query_node(s, std::nullopt);
   if (query.goal_infeasible) {
     query_ = query;
     return;
   }
-  query.goal = roadmap_.add_node(std::move(g));
+  query.goal = query_node(std::move(g), query.start);
   query_ = query;
   connect({query.start, query.goal}, TerminationCondition());
+}
+
+std::size_t FlexiblePrm::query_node(Configuration c, std::optional<std::size_t> exclude) {
+  if (roadmap_.node_count() > 0) {
+    const std::vector<std::size_t> nearest = roadmap_.nearest(c, 1, exclude);
+    if (!nearest.empty()) {
+      const Configuration& n = roadmap_.node(nearest.front()).configuration;
+      if (n.grasp.x1 == c.grasp.x1 && n.grasp.x3 == c.grasp.x3 && n.grasp.theta == c.grasp.theta &&
+          n.pose.translation == c.pose.translation && n.pose.rotation == c.pose.rotation &&
+          n.shape == c.shape)
+        return nearest.front();
+    }
+  }
+  return roadmap_.add_node(std::move(c));
 }
 
 void FlexiblePrm::clear_query() {

@@ -82,7 +82,8 @@ class FlexiblePrm {
   /// Sets start and goal. Each is re-solved warm-started from its shape (or cold if the shape has
   /// no columns) and the result is what the path starts or ends with. Throws InputError (field
   /// "start" or "goal") if that equilibrium is not admissible or the configuration is not valid,
-  /// saying why. The two become roadmap nodes and stay in the roadmap after clear_query().
+  /// saying why. The two become roadmap nodes (an existing node holding exactly the same
+  /// configuration is reused) and stay in the roadmap after clear_query().
   /// Rigid baseline: the goal is the goal's pose with the start's grasp and shape; if that is not
   /// valid, solve() returns goal_infeasible.
   void set_query(const Configuration& start, const Configuration& goal);
@@ -139,6 +140,9 @@ class FlexiblePrm {
   };
 
   Configuration checked_endpoint(const Configuration& given, const char* field) const;
+  /// The node (other than `exclude`) holding exactly `c`, bit for bit, else a new node: the same
+  /// query asked again of a saved roadmap reuses its start and goal instead of piling up copies.
+  std::size_t query_node(Configuration c, std::optional<std::size_t> exclude);
   void basic_step(const TerminationCondition& condition);
   std::vector<std::size_t> sample_nodes();
   void enhance(const TerminationCondition& condition);

@@ -107,6 +107,8 @@ TEST(PlanCommand, ASavedRoadmapSolvesTheSceneAgainWithFewerEquilibria) {
   EXPECT_EQ(stats[1]["roadmap"]["loaded_nodes"], stats[0]["nodes"]);
   EXPECT_GT(stats[0]["basic_steps"].get<int>(), 0);
   EXPECT_EQ(stats[1]["basic_steps"].get<int>(), 0);
+  // The same query again: its start and goal are the saved nodes, not new copies.
+  EXPECT_EQ(stats[1]["nodes"], stats[0]["nodes"]);
   EXPECT_LT(stats[1]["equilibria"].get<double>(), 0.6 * stats[0]["equilibria"].get<double>());
   EXPECT_EQ(nlohmann::json::parse(test::slurp(roadmap))["format"], "fprm-roadmap");
   const auto validate = test::run_fprm("validate " + scene + " " + out);
