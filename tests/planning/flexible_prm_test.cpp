@@ -156,7 +156,8 @@ TEST_F(FlexiblePrmTest, RoadmapServesANewQueryAfterClearQuery) {
   goal.pose.translation.y() = 0.03;
   planner.set_query(test::slot_start(), goal);
   ASSERT_EQ(planner.solve(TerminationCondition().with_max_steps(40)), PlannerStatus::solved);
-  EXPECT_GE(planner.stats().nodes, nodes + 2);
+  // The start, unchanged, is the old start node; the moved goal is a new one.
+  EXPECT_GE(planner.stats().nodes, nodes + 1);
   planner.clear();
   EXPECT_EQ(planner.stats().nodes, 0u);
   EXPECT_EQ(planner.stats().local_plans, 0u);
