@@ -159,7 +159,15 @@ class FlexiblePrm {
   /// success `current` becomes the reached configuration and joins `chain`.
   bool step_toward(const SlideTarget& target, Configuration& current,
                    std::vector<Configuration>& chain) const;
-  std::vector<Configuration> slide(const Configuration& origin, double direction,
+  /// One of the kSlideKinds slides tried from a configuration: slide_kind(0 ... kSlideKinds - 1),
+  /// the first kStraightSlideKinds with a straight lead.
+  struct SlideKind {
+    double direction;  ///< +1: toward Pn, -1: toward P0
+    SlideLead lead;
+  };
+  static constexpr std::size_t kSlideKinds = 4, kStraightSlideKinds = 2;
+  static SlideKind slide_kind(std::size_t k);
+  std::vector<Configuration> slide(const Configuration& origin, SlideKind kind,
                                    const TerminationCondition& condition) const;
   std::vector<Configuration> one_handed_walk(const Configuration& origin, std::mt19937_64& engine,
                                              const TerminationCondition& condition) const;
@@ -168,8 +176,9 @@ class FlexiblePrm {
   void one_handed_leg(const Configuration& origin, GraspedEdge edge, const Eigen::Vector3d& step,
                       std::size_t steps, std::vector<Configuration>& chain,
                       const TerminationCondition& condition) const;
-  /// Slides both ways from `points` evenly spaced configurations of `move`, its last included.
-  void slide_along(MoveChain& move, std::size_t points,
+  /// Slides of kinds 0 ... kinds - 1 (slide_kind()) from `points` evenly spaced configurations
+  /// of `move`, its last included.
+  void slide_along(MoveChain& move, std::size_t points, std::size_t kinds,
                    const TerminationCondition& condition) const;
   /// add_chain() for a move and its slides (add_slide_chain()); returns the move's last node.
   std::size_t add_move_chain(std::size_t origin, MoveChain& move,

@@ -107,17 +107,21 @@ PlanarFrame second_edge(const Grasp& grasp) { return {{grasp.x1, grasp.x3}, gras
 
 }  // namespace
 
-SlideTarget slide_target(const Plate& plate, const Configuration& configuration, double distance) {
+SlideTarget slide_target(const Plate& plate, const Configuration& configuration, double distance,
+                         SlideLead lead) {
   const BezierCurve curve(configuration.shape);
+  const auto lead_curvature = [&](double u) {
+    return lead == SlideLead::on_circle ? signed_curvature(curve, u) : 0.0;
+  };
   const ArcLengthTable table(curve);
   const PlanarFrame first{Eigen::Vector2d::Zero(), 0.0};
   const PlanarFrame second = second_edge(configuration.grasp);
   PlanarFrame new_first, new_second;
   if (distance >= 0.0) {
     new_first = frame_at(curve, table.parameter(distance), first.angle);
-    new_second = continue_on_circle(second, signed_curvature(curve, 1.0), distance);
+    new_second = continue_on_circle(second, lead_curvature(1.0), distance);
   } else {
-    new_first = continue_on_circle(first, signed_curvature(curve, 0.0), distance);
+    new_first = continue_on_circle(first, lead_curvature(0.0), distance);
     new_second = frame_at(curve, table.parameter(table.length() + distance), second.angle);
   }
   return regrasped(configuration.pose, new_first, new_second, plate.length);

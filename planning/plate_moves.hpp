@@ -19,17 +19,23 @@ struct SlideTarget {
   Pose pose;
 };
 
+/// How a slide's leading edge continues beyond the plate's own track: on the circle of the
+/// midline's curvature at that edge (a part moving along a curved channel), or straight along
+/// its tangent (a part pulled out of a bend into the open, or pushed into a straight passage).
+enum class SlideLead { on_circle, straight };
+
 /// The grasp and pose that put the plate's midline on its own track moved by `distance` metres
 /// of arc length: positive toward the second grasped edge (Pn leads), negative toward the first
-/// (P0 leads). The leading edge continues beyond the track on the circle of the midline's
-/// curvature there, and the trailing edge lands on the track with its tangent. For a plate bent
-/// into a circular arc this is the rigid rotation about the arc's centre by distance / radius with
-/// the grasp unchanged; for a straight plate, the translation along it. Along a general
+/// (P0 leads). The leading edge continues beyond the track as `lead` says, and the trailing edge
+/// lands on the track with its tangent. For a plate bent into a circular arc, on_circle is the
+/// rigid rotation about the arc's centre by distance / radius with the grasp unchanged; for a
+/// straight plate, either lead is the translation along it. Along a general
 /// equilibrium the slid shape leaves the track by O(distance^2) (the curvature of an elastica
 /// varies along it), so slides are taken in steps of a few resolutions.
 /// The grasp's chord is capped at the plate's length L, so that a straight plate (chord exactly L)
 /// stays admissible despite rounding. Precondition: |distance| is less than L.
-SlideTarget slide_target(const Plate& plate, const Configuration& configuration, double distance);
+SlideTarget slide_target(const Plate& plate, const Configuration& configuration, double distance,
+                         SlideLead lead = SlideLead::on_circle);
 
 /// How far to slide in one step so that the local planner's rigid phase (the unchanged shape
 /// carried to the slid pose, before the grasp moves) shifts no plate point by much more than

@@ -67,6 +67,30 @@ TEST(SlideTarget, ArcRotatesAboutItsCentre) {
   }
 }
 
+// With a straight lead the trailing edge still moves along the arc, but the leading edge moves
+// straight along its tangent: slid by d toward Pn, Pn of a quarter circle (at (R, R), pointing
+// along +x3) goes to (R, R + d) and keeps its direction, so the grasp opens.
+TEST(SlideTarget, StraightLeadPullsTheLeadingEdgeAlongItsTangent) {
+  const Plate plate = test::spring_steel_belt();
+  const double radius = plate.length / (std::numbers::pi / 2.0);
+  const Configuration arc = solved(plate, Grasp{radius, radius, std::numbers::pi / 2.0}, Pose{});
+  const Eigen::Vector3d centre(0.0, 0.0, radius);
+  for (const double d : {0.05, 0.2}) {
+    const SlideTarget t = slide_target(plate, arc, d, SlideLead::straight);
+    const Eigen::Matrix3d first_rotation =
+        Eigen::AngleAxisd(-d / radius, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    EXPECT_TRUE(near(t.pose.translation, centre + first_rotation * (-centre), 2e-4)) << d;
+    const Eigen::Isometry3d pose = isometry(t.pose);
+    const Eigen::Vector3d second = pose * Eigen::Vector3d(t.grasp.x1, 0.0, t.grasp.x3);
+    EXPECT_TRUE(near(second, Eigen::Vector3d(radius, 0.0, radius + d), 2e-4)) << d;
+    const Eigen::Vector3d second_tangent =
+        pose.linear() * Eigen::Vector3d(std::cos(t.grasp.theta), 0.0, std::sin(t.grasp.theta));
+    EXPECT_TRUE(near(second_tangent, Eigen::Vector3d::UnitZ(), 2e-3)) << d;
+    // The circle lead would have kept the grasp; the straight one opens it.
+    EXPECT_LT(t.grasp.theta, std::numbers::pi / 2.0 - 0.5 * d / radius) << d;
+  }
+}
+
 // Largest distance (m) from the slid midline, outside its leading `distance`, to the old track.
 double distance_from_track(const Configuration& before, const Configuration& after, double distance,
                            double length) {
