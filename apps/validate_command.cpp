@@ -23,14 +23,6 @@ struct ValidateFlags {
   bool json = false;
 };
 
-// The validator re-minimizes with twice the writer's default quadrature, so that a path is only
-// accepted if its equilibria do not depend on the quadrature (FORMATS.md asks writers for that).
-SolveOptions independent_quadrature(const Plate& plate) {
-  SolveOptions options;
-  options.simpson_intervals = 2 * default_simpson_intervals(plate.control_points);
-  return options;
-}
-
 void require_same_plate(const Plate& scene, const Plate& path, const std::string& file) {
   const bool same = scene.length == path.length && scene.width == path.width &&
                     scene.thickness == path.thickness &&
@@ -47,7 +39,9 @@ int run_validate(const ValidateFlags& flags) {
   const PlannerSettings settings =
       parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace);
   const SceneSetup setup(scene);
-  const EquilibriumSolver solver(path.plate, independent_quadrature(path.plate));
+  // Twice the planner's Gauss points on other nodes: a path is only accepted if its equilibria
+  // do not depend on the quadrature (FORMATS.md asks writers for that).
+  const EquilibriumSolver solver(path.plate, validation_solve_options(path.plate));
   const PathRules rules{settings.options.resolution};
   const PathReport report =
       validate_path(path.waypoints, setup.start, setup.goal, solver, setup.validator, rules);

@@ -23,9 +23,10 @@ const Plate& validated(const Plate& plate) {
 
 ElasticEnergy energy_for(const Plate& plate, const SolveOptions& options) {
   if (options.quadrature == Quadrature::gauss_legendre && options.simpson_intervals <= 0) {
-    const int spans =
-        options.gauss_spans > 0 ? options.gauss_spans : default_gauss_spans(plate.control_points);
-    return ElasticEnergy(plate, gauss_legendre_rule(spans, tuning::kGaussPoints));
+    const int spans = std::max(options.gauss_spans, 1);
+    const int points = options.gauss_points > 0 ? options.gauss_points
+                                                : default_gauss_points(plate.control_points);
+    return ElasticEnergy(plate, gauss_legendre_rule(spans, points));
   }
   return ElasticEnergy(plate, options.simpson_intervals > 0
                                   ? options.simpson_intervals
@@ -36,7 +37,9 @@ ElasticEnergy energy_for(const Plate& plate, const SolveOptions& options) {
 
 int default_simpson_intervals(int control_points) { return std::max(64, 12 * control_points); }
 
-int default_gauss_spans(int control_points) { return 2 * control_points; }
+int default_gauss_points(int control_points) {
+  return tuning::kGaussPointsPerControlPoint * control_points;
+}
 
 EquilibriumSolver::EquilibriumSolver(const Plate& plate, SolveOptions options)
     : plate_(validated(plate)), options_(options), energy_(energy_for(plate, options)) {
@@ -46,6 +49,7 @@ EquilibriumSolver::EquilibriumSolver(const Plate& plate, SolveOptions options)
     SolveOptions coarse_options = options;
     coarse_options.simpson_intervals = 0;  // the coarse model's own default rule
     coarse_options.gauss_spans = 0;
+    coarse_options.gauss_points = 0;
     coarse_ = std::make_shared<const EquilibriumSolver>(coarse, coarse_options);
   }
 }

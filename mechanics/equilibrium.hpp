@@ -17,9 +17,9 @@ namespace fprm {
 /// Polak–Ribière+ nonlinear CG with a Wolfe line search, kept to compare against.
 enum class Minimizer { newton, conjugate_gradient };
 
-/// Quadrature of the energy integrals (eqs. 4–5). `gauss_legendre` (default): 4 Gauss points on
-/// each of gauss_spans equal spans of u, 2/3 of Simpson's nodes for the same minimum (see
-/// default_gauss_spans). `simpson`: composite Simpson, the paper's rule (section 2.5).
+/// Quadrature of the energy integrals (eqs. 4–5). `gauss_legendre` (default): one Gauss–Legendre
+/// rule over the whole of u with default_gauss_points(n+1) nodes, converged (see there) with 1/4
+/// of Simpson's nodes. `simpson`: composite Simpson, the paper's rule (section 2.5).
 enum class Quadrature { simpson, gauss_legendre };
 
 /// Solver options; every default is documented here.
@@ -29,9 +29,12 @@ struct SolveOptions {
   /// Even number of Simpson intervals; 0 (default) picks default_simpson_intervals(n+1). A
   /// positive value selects Simpson whatever `quadrature` says.
   int simpson_intervals = 0;
-  /// Gauss–Legendre spans (quadrature = gauss_legendre); 0 (default) picks
-  /// default_gauss_spans(n+1).
+  /// Gauss–Legendre (quadrature = gauss_legendre): the rule on each of gauss_spans equal spans
+  /// of u has gauss_points points. 0 (default) picks 1 span and default_gauss_points(n+1)
+  /// points; a composite rule (gauss_spans > 1) is only for comparisons: uniform spans put too
+  /// few nodes near the ends (see default_gauss_points).
   int gauss_spans = 0;
+  int gauss_points = 0;
   /// Iteration cap; 0 (default) is 200 for Newton and 200000 for CG.
   int max_iterations = 0;
   /// Stop when max_k |dU/dq_k| <= gradient_tolerance * B / L^2 (B = bending stiffness of the
@@ -56,11 +59,21 @@ struct SolveOptions {
 /// by < 1e-6 L and its energy by < 1e-7 relative against Simpson with 1024 intervals.
 int default_simpson_intervals(int control_points);
 
-/// Number of 4-point Gauss–Legendre spans used when SolveOptions::gauss_spans is 0: 2 (n+1),
-/// i.e. 8 (n+1) nodes, 2/3 of the default Simpson rule's. Measured on the belt (arcs, S-shape,
-/// end-shortening, U-turn) against Simpson with 1024 intervals: minimum moved by 6.5e-7 L at 8
-/// points and 3.8e-5 L at 16 (the default Simpson rule: ~1e-6 L), energy within 7e-8 relative.
-int default_gauss_spans(int control_points);
+/// Number of Gauss–Legendre points of the default rule (one span over u in [0, 1]) when
+/// SolveOptions::gauss_points is 0: 3 (n+1). Why it is converged: at an equilibrium of a thin
+/// plate |t| stays within ~1e-4 of L, so the integrands are polynomials in u up to factors
+/// 1 + O(eps): chi^2 |t|^6 = (t × t')^2 has degree 4n - 6 and eps^2 ~ (|t|^2/L^2 - 1)^2 / 4
+/// degree 4n - 4, their first corrections degree ~6n; n+1 Gauss points are exact to degree
+/// 2n+1, so 3 (n+1) points integrate all of that exactly. Measured (minimum of this rule
+/// against 8-point Gauss on 16 (n+1) spans, largest control-point move, over 80–200 admissible
+/// equilibria per case up to the curvature limit; aluminium h = 0.3 and 0.1 mm, spring steel
+/// 0.5 mm; 8–18 control points): at most 3e-8 L (24 points: 3e-6 L, the ill-conditioned
+/// Bernstein basis' floor, also for 4 (n+1) points). The composite rule of 4 points on 2 (n+1)
+/// spans used before (8 (n+1) nodes) moved it by up to 4.4e-3 L at 16 points and 0.1 L at 18
+/// on tight bends: uniform spans under-resolve the ends, where a polynomial of degree n varies
+/// on a scale ~1/n^2 in u (the error sat in the last span), and the soft near-null Bernstein
+/// directions amplify the stretching integral's error (the midline itself moved ~1/100 of it).
+int default_gauss_points(int control_points);
 
 /// One equilibrium.
 struct Equilibrium {

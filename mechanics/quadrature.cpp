@@ -22,10 +22,10 @@ QuadratureRule simpson_rule(int intervals) {
 }
 
 QuadratureRule gauss_legendre_rule(int spans, int points) {
-  if (spans < 1 || points < 1 || points > 16)
-    throw std::invalid_argument("Gauss-Legendre needs spans >= 1 and 1..16 points, got " +
-                                std::to_string(spans) + " spans, " + std::to_string(points) +
-                                " points");
+  if (spans < 1 || points < 1 || points > kMaxGaussPoints)
+    throw std::invalid_argument(
+        "Gauss-Legendre needs spans >= 1 and 1.." + std::to_string(kMaxGaussPoints) +
+        " points, got " + std::to_string(spans) + " spans, " + std::to_string(points) + " points");
   // Roots x_i of the Legendre polynomial P_points on [-1, 1] by Newton's method from the
   // classical guess cos(pi (i + 3/4) / (points + 1/2)), weights 2 / ((1 - x^2) P'(x)^2).
   std::vector<double> x(points), w(points);

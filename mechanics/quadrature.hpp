@@ -15,9 +15,16 @@ struct QuadratureRule {
 /// std::invalid_argument): intervals + 1 nodes, error O(intervals^-4).
 QuadratureRule simpson_rule(int intervals);
 
-/// Composite Gauss–Legendre: [0, 1] cut into `spans` equal spans (>= 1), `points` (1 .. 16)
-/// Gauss points on each, spans * points nodes, none at the ends; exact for polynomials of
-/// degree 2 points - 1 on each span. Throws std::invalid_argument outside those ranges.
+/// Largest number of Gauss points per span gauss_legendre_rule accepts: the Newton iteration on
+/// the three-term recurrence keeps nodes and weights to ~1e-15 far beyond it; 512 is 3x the
+/// validator's rule at the paper's largest count (6 (n+1) = 300 at 50 control points).
+inline constexpr int kMaxGaussPoints = 512;
+
+/// Composite Gauss–Legendre: [0, 1] cut into `spans` equal spans (>= 1), `points`
+/// (1 .. kMaxGaussPoints) Gauss points on each, spans * points nodes, none at the ends; exact for
+/// polynomials of degree 2 points - 1 on each span. Throws std::invalid_argument outside those
+/// ranges. One span (the solver's default) clusters the nodes towards the ends like Chebyshev
+/// points, where a polynomial's features are finest.
 QuadratureRule gauss_legendre_rule(int spans, int points);
 
 }  // namespace fprm

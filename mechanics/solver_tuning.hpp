@@ -61,10 +61,12 @@ inline constexpr double kEigenvalueFloor = 1e-14;
 // shortens it when needed.
 inline constexpr double kEscapeStepLength = 0.05;
 
-// Gauss points per span of the Gauss–Legendre quadrature: 4 (exact to degree 7 per span).
-// Measured at 16 control points against Simpson with 1024 intervals: 3 points on 48 spans (144
-// nodes) moved the minimum by 9e-5 L, 4 points on 32 spans (128 nodes) by 4e-5 L.
-inline constexpr int kGaussPoints = 4;
+// Gauss–Legendre points of the default rule (one span) per control point: 3, i.e. exact for the
+// integrands' polynomial part of degree ~6n (reasoning and measurements at
+// default_gauss_points). Measured worst minimum moves on tight admissible bends against a
+// converged rule, 16 control points (box aluminium / belt steel / 0.1 mm foil): 2 (n+1) points
+// 1.1e-5 / 3.4e-5 / 1.2e-4 L, 2.5 (n+1) 4e-7 / 9e-8 / 1.1e-5 L, 3 (n+1) < 3e-8 L on all three.
+inline constexpr int kGaussPointsPerControlPoint = 3;
 
 // Cold solves of more control points start from the equilibrium of this many (the paper's
 // count), degree-elevated: measured 3-6x faster for 16 and 24 points than from the Hermite curve.

@@ -27,6 +27,13 @@ bool same_place(const Configuration& a, const Configuration& b, double length) {
 
 }  // namespace
 
+SolveOptions validation_solve_options(const Plate& plate) {
+  SolveOptions options;
+  options.quadrature = Quadrature::gauss_legendre;
+  options.gauss_points = 2 * default_gauss_points(plate.control_points);
+  return options;
+}
+
 PathReport validate_path(const std::vector<Configuration>& waypoints, const Configuration& start,
                          const Configuration& goal, const EquilibriumSolver& solver,
                          const ConfigurationValidator& validator, const PathRules& rules) {

@@ -4,13 +4,15 @@
 //   ours:    Newton, Gauss–Legendre (the default), predictor warm start (BM_*Predictor*: the
 //            previous shape moved along the equilibrium's grasp sensitivity); BM_NewtonWarmPlanner
 //            adds the planner's Cholesky stability test (no eigendecomposition).
+//   before:  *Composite rows: the Gauss–Legendre rule fprm used before (4 points on each of
+//            2 (n+1) equal spans, 8 (n+1) nodes) instead of the default one span of 3 (n+1).
 // Every row's label names its configuration. Spring-steel belt L = 0.5 m, W = 0.06 m,
 // h = 0.5 mm. Run with
 //   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // and compare medians; "iterations_per_solve" is the solver's own count (chord steps
 // included). After the table, rows starting with "ratio," divide CPU-time medians (plain single
-// runs without repetitions) of the same problem: CG over Newton (cold, 8 points) and plain over
-// predictor warm starts.
+// runs without repetitions) of the same problem: CG over Newton (cold, 8 points), plain over
+// predictor warm starts, and the composite rule used before over the default one.
 
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -39,19 +41,27 @@ SolveOptions options_for(Minimizer method, Quadrature quadrature) {
   return options;
 }
 
-std::string label(Minimizer method, Quadrature quadrature, const char* start) {
-  std::string text = method == Minimizer::newton ? "Newton" : "CG";
-  text += quadrature == Quadrature::simpson ? ", Simpson" : ", Gauss";
-  if (start) text += std::string(", ") + start;
-  const bool paper = method == Minimizer::conjugate_gradient && quadrature == Quadrature::simpson;
-  const bool ours = method == Minimizer::newton && quadrature == Quadrature::gauss_legendre &&
-                    (!start || std::string(start) != "plain warm");
-  return (paper ? "paper: " : ours ? "ours: " : "") + text;
+// The composite Gauss–Legendre rule of the *Composite rows, for `control_points`.
+SolveOptions composite(SolveOptions options, int control_points) {
+  options.gauss_spans = 2 * control_points;
+  options.gauss_points = 4;
+  return options;
 }
 
-void energy_gradient_hessian(benchmark::State& state, Quadrature quadrature) {
-  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))),
-                                 options_for(Minimizer::newton, quadrature));
+std::string label(const SolveOptions& options, const char* start) {
+  const bool newton = options.method == Minimizer::newton;
+  const bool simpson = options.quadrature == Quadrature::simpson;
+  std::string text = newton ? "Newton" : "CG";
+  text += simpson ? ", Simpson" : options.gauss_spans > 1 ? ", Gauss composite" : ", Gauss";
+  if (start) text += std::string(", ") + start;
+  const bool paper = !newton && simpson;
+  const bool before = options.gauss_spans > 1;
+  const bool ours = newton && !simpson && !before && (!start || std::string(start) != "plain warm");
+  return (paper ? "paper: " : ours ? "ours: " : before ? "before: " : "") + text;
+}
+
+void energy_gradient_hessian(benchmark::State& state, const SolveOptions& options) {
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))), options);
   const Equilibrium e = solver.solve(kGrasps[state.range(1)]);
   Eigen::VectorXd gradient;
   Eigen::MatrixXd hessian;
@@ -60,7 +70,7 @@ void energy_gradient_hessian(benchmark::State& state, Quadrature quadrature) {
     benchmark::ClobberMemory();
   }
   state.counters["quadrature_nodes"] = solver.energy().quadrature_nodes();
-  state.SetLabel(quadrature == Quadrature::simpson ? "Simpson" : "Gauss");
+  state.SetLabel(label(options, nullptr));
 }
 
 void report(benchmark::State& state, const Equilibrium& e) {
@@ -69,9 +79,8 @@ void report(benchmark::State& state, const Equilibrium& e) {
   state.counters["energy_J"] = e.energy.total();
 }
 
-void cold(benchmark::State& state, Minimizer method, Quadrature quadrature) {
-  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))),
-                                 options_for(method, quadrature));
+void cold(benchmark::State& state, const SolveOptions& options) {
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))), options);
   const Grasp grasp = kGrasps[state.range(1)];
   Equilibrium e;
   for (auto _ : state) {
@@ -79,41 +88,68 @@ void cold(benchmark::State& state, Minimizer method, Quadrature quadrature) {
     benchmark::DoNotOptimize(e.energy.total());
   }
   report(state, e);
-  state.SetLabel(label(method, quadrature, "cold"));
+  state.counters["quadrature_nodes"] = solver.energy().quadrature_nodes();
+  state.SetLabel(label(options, "cold"));
 }
 
 // Warm start from the equilibrium of the previous grasp, plain or with the continuation
 // predictor, after the local planner's step of 1 mm along x1 and 0.01 rad times range 2 (4: a
 // 4 mm, 0.04 rad step, which moves the belt's points by up to ~6 mm).
-void warm(benchmark::State& state, Minimizer method, Quadrature quadrature, bool predictor) {
-  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))),
-                                 options_for(method, quadrature));
+void warm(benchmark::State& state, const SolveOptions& options, bool predictor, const char* start) {
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))), options);
   const Grasp grasp = kGrasps[state.range(1)];
-  const Equilibrium start = solver.solve(grasp);
+  const Equilibrium from = solver.solve(grasp);
   const double scale = static_cast<double>(state.range(2));
   const Grasp next{grasp.x1 + 0.001 * scale, grasp.x3, grasp.theta + 0.01 * scale};
   Equilibrium e;
   for (auto _ : state) {
-    e = predictor ? solver.solve(next, start.control_points, grasp)
-                  : solver.solve(next, start.control_points);
+    e = predictor ? solver.solve(next, from.control_points, grasp)
+                  : solver.solve(next, from.control_points);
     benchmark::DoNotOptimize(e.energy.total());
   }
   report(state, e);
-  state.SetLabel(label(method, quadrature, predictor ? "predictor warm" : "plain warm"));
+  state.counters["quadrature_nodes"] = solver.energy().quadrature_nodes();
+  state.SetLabel(label(options, start));
 }
 
+void warm(benchmark::State& state, Minimizer method, Quadrature quadrature, bool predictor) {
+  warm(state, options_for(method, quadrature), predictor,
+       predictor ? "predictor warm" : "plain warm");
+}
+
+// The planner's configuration (EquilibriumShapeSolver): the predictor warm start with the
+// Cholesky stability test instead of the eigendecomposition.
+SolveOptions planner_options() {
+  SolveOptions options = options_for(Minimizer::newton, Quadrature::gauss_legendre);
+  options.compute_min_eigenvalue = false;
+  return options;
+}
+
+int count_of(const benchmark::State& state) { return static_cast<int>(state.range(0)); }
+
 void BM_EnergyGradientHessian(benchmark::State& state) {
-  energy_gradient_hessian(state, Quadrature::simpson);
+  energy_gradient_hessian(state, options_for(Minimizer::newton, Quadrature::simpson));
 }
 void BM_EnergyGradientHessianGauss(benchmark::State& state) {
-  energy_gradient_hessian(state, Quadrature::gauss_legendre);
+  energy_gradient_hessian(state, options_for(Minimizer::newton, Quadrature::gauss_legendre));
 }
-void BM_NewtonCold(benchmark::State& state) { cold(state, Minimizer::newton, Quadrature::simpson); }
+void BM_EnergyGradientHessianGaussComposite(benchmark::State& state) {
+  energy_gradient_hessian(
+      state,
+      composite(options_for(Minimizer::newton, Quadrature::gauss_legendre), count_of(state)));
+}
+void BM_NewtonCold(benchmark::State& state) {
+  cold(state, options_for(Minimizer::newton, Quadrature::simpson));
+}
 void BM_NewtonColdGauss(benchmark::State& state) {
-  cold(state, Minimizer::newton, Quadrature::gauss_legendre);
+  cold(state, options_for(Minimizer::newton, Quadrature::gauss_legendre));
+}
+void BM_NewtonColdGaussComposite(benchmark::State& state) {
+  cold(state,
+       composite(options_for(Minimizer::newton, Quadrature::gauss_legendre), count_of(state)));
 }
 void BM_ConjugateGradientCold(benchmark::State& state) {
-  cold(state, Minimizer::conjugate_gradient, Quadrature::simpson);
+  cold(state, options_for(Minimizer::conjugate_gradient, Quadrature::simpson));
 }
 void BM_NewtonWarm(benchmark::State& state) {
   warm(state, Minimizer::newton, Quadrature::simpson, false);
@@ -127,23 +163,12 @@ void BM_NewtonWarmGauss(benchmark::State& state) {
 void BM_NewtonWarmPredictorGauss(benchmark::State& state) {
   warm(state, Minimizer::newton, Quadrature::gauss_legendre, true);
 }
-// The planner's configuration (EquilibriumShapeSolver): the predictor warm start with the
-// Cholesky stability test instead of the eigendecomposition.
 void BM_NewtonWarmPlanner(benchmark::State& state) {
-  SolveOptions options = options_for(Minimizer::newton, Quadrature::gauss_legendre);
-  options.compute_min_eigenvalue = false;
-  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))), options);
-  const Grasp grasp = kGrasps[state.range(1)];
-  const Equilibrium start = solver.solve(grasp);
-  const double scale = static_cast<double>(state.range(2));
-  const Grasp next{grasp.x1 + 0.001 * scale, grasp.x3, grasp.theta + 0.01 * scale};
-  Equilibrium e;
-  for (auto _ : state) {
-    e = solver.solve(next, start.control_points, grasp);
-    benchmark::DoNotOptimize(e.energy.total());
-  }
-  report(state, e);
-  state.SetLabel("ours, the planner's: Newton, Gauss, predictor warm, Cholesky test");
+  warm(state, planner_options(), true, "predictor warm, Cholesky test (the planner's)");
+}
+void BM_NewtonWarmPlannerComposite(benchmark::State& state) {
+  warm(state, composite(planner_options(), count_of(state)), true,
+       "predictor warm, Cholesky test (the planner's)");
 }
 void BM_ConjugateGradientWarm(benchmark::State& state) {
   warm(state, Minimizer::conjugate_gradient, Quadrature::simpson, false);
@@ -175,13 +200,16 @@ void paper_warm_steps(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_EnergyGradientHessian)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_EnergyGradientHessianGauss)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_EnergyGradientHessianGaussComposite)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_NewtonCold)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_NewtonColdGauss)->Apply(paper_and_reference_counts);
+BENCHMARK(BM_NewtonColdGaussComposite)->Apply(paper_and_reference_counts);
 BENCHMARK(BM_NewtonWarm)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmPredictor)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmGauss)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmPredictorGauss)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmPlanner)->Apply(warm_steps);
+BENCHMARK(BM_NewtonWarmPlannerComposite)->Apply(warm_steps);
 // CG needs thousands of iterations beyond 8 control points (tens of ms to seconds per solve),
 // so only the paper's count is timed.
 BENCHMARK(BM_ConjugateGradientCold)->Apply(paper_counts);
@@ -209,6 +237,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const std::string cg = std::string("BM_ConjugateGradientCold/8/") + grasp;
       ratio(cg, std::string("BM_NewtonCold/8/") + grasp);
       ratio(cg, std::string("BM_NewtonColdGauss/8/") + grasp);
+      for (const char* count : {"/8/", "/16/"})
+        ratio(std::string("BM_NewtonColdGaussComposite") + count + grasp,
+              std::string("BM_NewtonColdGauss") + count + grasp);
       const std::string cg_warm = std::string("BM_ConjugateGradientWarm/8/") + grasp + "/1";
       ratio(cg_warm, std::string("BM_NewtonWarmPredictorGauss/8/") + grasp + "/1");
       ratio(cg_warm, std::string("BM_NewtonWarmPlanner/8/") + grasp + "/1");
@@ -221,6 +252,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
           ratio("BM_NewtonWarmGauss" + args, "BM_NewtonWarmPredictorGauss" + args);
           ratio("BM_NewtonWarm" + args, "BM_NewtonWarmPredictorGauss" + args);
           ratio("BM_NewtonWarm" + args, "BM_NewtonWarmPlanner" + args);
+          ratio("BM_NewtonWarmPlannerComposite" + args, "BM_NewtonWarmPlanner" + args);
         }
   }
 

@@ -3,6 +3,7 @@ fprm_add_test_suite(fprm_mechanics_tests
     continuation_test.cpp
     control_point_choice_test.cpp
     convergence_test.cpp
+    default_quadrature_test.cpp
     elastic_energy_test.cpp
     elastic_limits_test.cpp
     equilibrium_test.cpp

@@ -154,7 +154,7 @@ TEST(EquilibriumAccuracy, ReminimizingAConvergedResultMovesNothing) {
 // Simpson converges as h^4, but the integrand of a 16-point optimum is a high-degree rational
 // function of u and the optimum partly adapts to the nodes (its strain vanishes near them), so
 // 64 intervals resolve the energy only to ~2e-5 (measured); the default rule (Gauss–Legendre,
-// 128 nodes) agrees with a 1024-interval Simpson evaluation to 1e-7 (measured: <= 7.2e-8).
+// 48 nodes) agrees with a 1024-interval Simpson evaluation to 1e-7 (measured: <= 1.6e-10).
 TEST(EquilibriumAccuracy, AccurateQuadraturesAgreeOnConvergedShapes) {
   const Plate plate = belt(16);
   const EquilibriumSolver solver(plate);
@@ -172,21 +172,22 @@ TEST(EquilibriumAccuracy, AccurateQuadraturesAgreeOnConvergedShapes) {
   }
 }
 
-// The Gauss–Legendre option against Simpson with 1024 intervals (the accurate quadrature of
-// FORMATS.md): measured 6.5e-7 L and 6e-5 relative energy at 8 points (the locked plate's energy
-// is sensitive to the nodes), 3.8e-5 L and 7e-8 at 16. Tolerances are ~3x those.
+// The Gauss–Legendre default (one rule of 3 (n+1) points) against Simpson with 1024 intervals
+// (the accurate quadrature of FORMATS.md): measured 4.7e-9 L and 8.3e-8 relative energy at 8
+// points, 2.4e-7 L and 1.6e-10 at 16 (mostly Simpson's own error there). Tolerances are ~4x
+// those. The composite rule used before was off by 6.5e-7 L / 6e-5 and 3.8e-5 L / 7e-8.
 TEST(EquilibriumAccuracy, GaussLegendreFindsTheAccurateQuadraturesMinimum) {
   struct Case {
     int count;
     double shape_tolerance, energy_tolerance;
   };
-  for (const Case c : {Case{8, 2e-6, 2e-4}, Case{16, 1.2e-4, 3e-7}}) {
+  for (const Case c : {Case{8, 2e-8, 3e-7}, Case{16, 1e-6, 1e-9}}) {
     const Plate plate = belt(c.count);
     SolveOptions gauss, simpson;
     gauss.quadrature = Quadrature::gauss_legendre;
     simpson.simpson_intervals = 1024;
     const EquilibriumSolver gauss_solver(plate, gauss), reference(plate, simpson);
-    EXPECT_EQ(gauss_solver.energy().quadrature_nodes(), 8 * c.count);
+    EXPECT_EQ(gauss_solver.energy().quadrature_nodes(), 3 * c.count);
     EXPECT_EQ(gauss_solver.energy().simpson_intervals(), 0);
     for (const Grasp& grasp : {Grasp{0.4, 0.05, 0.5}, Grasp{0.45, 0.0, 0.0}, arc_grasp(0.5, 3.0)}) {
       const Equilibrium g = gauss_solver.solve(grasp), r = reference.solve(grasp);

@@ -16,7 +16,7 @@ double integrate(const QuadratureRule& rule, auto f) {
 }
 
 TEST(Quadrature, GaussLegendreIsExactToDegreeTwoPointsMinusOnePerSpan) {
-  for (const int points : {1, 2, 3, 4, 7, 16}) {
+  for (const int points : {1, 2, 3, 4, 7, 16, 48, 150}) {
     const QuadratureRule rule = gauss_legendre_rule(1, points);
     ASSERT_EQ(rule.nodes.size(), static_cast<std::size_t>(points));
     for (int degree = 0; degree <= 2 * points - 1; ++degree)
@@ -60,7 +60,7 @@ TEST(Quadrature, RejectsBadArguments) {
   EXPECT_THROW(simpson_rule(0), std::invalid_argument);
   EXPECT_THROW(gauss_legendre_rule(0, 4), std::invalid_argument);
   EXPECT_THROW(gauss_legendre_rule(2, 0), std::invalid_argument);
-  EXPECT_THROW(gauss_legendre_rule(2, 17), std::invalid_argument);
+  EXPECT_THROW(gauss_legendre_rule(2, kMaxGaussPoints + 1), std::invalid_argument);
 }
 
 }  // namespace
