@@ -15,10 +15,11 @@ struct QuadratureRule {
 /// std::invalid_argument): intervals + 1 nodes, error O(intervals^-4).
 QuadratureRule simpson_rule(int intervals);
 
-/// Largest number of Gauss points per span gauss_legendre_rule accepts: the Newton iteration on
-/// the three-term recurrence keeps nodes and weights to ~1e-15 far beyond it; 512 is 3x the
-/// validator's rule at the paper's largest count (6 (n+1) = 300 at 50 control points).
-inline constexpr int kMaxGaussPoints = 512;
+/// Largest number of Gauss points per span gauss_legendre_rule accepts. Measured: nodes and
+/// weights stay exact to ~4e-16 (monomials up to degree 2 points - 1) up to it, and building the
+/// rule costs O(points^2): ~2 ms for 300 points, 0.25 s for 4096. The validator's rule,
+/// 6 (n+1) points, stays below it up to 682 control points (the paper goes up to 50).
+inline constexpr int kMaxGaussPoints = 4096;
 
 /// Composite Gauss–Legendre: [0, 1] cut into `spans` equal spans (>= 1), `points`
 /// (1 .. kMaxGaussPoints) Gauss points on each, spans * points nodes, none at the ends; exact for

@@ -16,7 +16,7 @@ double integrate(const QuadratureRule& rule, auto f) {
 }
 
 TEST(Quadrature, GaussLegendreIsExactToDegreeTwoPointsMinusOnePerSpan) {
-  for (const int points : {1, 2, 3, 4, 7, 16, 48, 150}) {
+  for (const int points : {1, 2, 3, 4, 7, 16, 48, 150, 1000}) {
     const QuadratureRule rule = gauss_legendre_rule(1, points);
     ASSERT_EQ(rule.nodes.size(), static_cast<std::size_t>(points));
     for (int degree = 0; degree <= 2 * points - 1; ++degree)
