@@ -11,7 +11,8 @@
 //   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // and compare medians; "iterations_per_solve" is the solver's own count (chord steps
 // included). After the table, rows starting with "ratio," divide CPU-time medians (plain single
-// runs without repetitions) of the same problem: CG over Newton (cold, 8 points), plain over
+// runs without repetitions) of the same problem: CG over Newton (cold, 8 points; the paper's CG
+// with Simpson, and CG on the Gauss rule Newton uses), plain over
 // predictor warm starts, and the composite rule used before over the default one.
 
 #include <benchmark/benchmark.h>
@@ -151,6 +152,10 @@ void BM_NewtonColdGaussComposite(benchmark::State& state) {
 void BM_ConjugateGradientCold(benchmark::State& state) {
   cold(state, options_for(Minimizer::conjugate_gradient, Quadrature::simpson));
 }
+// CG on Newton's default rule: the comparison rule for rule.
+void BM_ConjugateGradientColdGauss(benchmark::State& state) {
+  cold(state, options_for(Minimizer::conjugate_gradient, Quadrature::gauss_legendre));
+}
 void BM_NewtonWarm(benchmark::State& state) {
   warm(state, Minimizer::newton, Quadrature::simpson, false);
 }
@@ -213,6 +218,7 @@ BENCHMARK(BM_NewtonWarmPlannerComposite)->Apply(warm_steps);
 // CG needs thousands of iterations beyond 8 control points (tens of ms to seconds per solve),
 // so only the paper's count is timed.
 BENCHMARK(BM_ConjugateGradientCold)->Apply(paper_counts);
+BENCHMARK(BM_ConjugateGradientColdGauss)->Apply(paper_counts);
 BENCHMARK(BM_ConjugateGradientWarm)->Apply(paper_warm_steps);
 
 // The console table plus, at the end, the ratio rows of the header comment.
@@ -237,6 +243,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const std::string cg = std::string("BM_ConjugateGradientCold/8/") + grasp;
       ratio(cg, std::string("BM_NewtonCold/8/") + grasp);
       ratio(cg, std::string("BM_NewtonColdGauss/8/") + grasp);
+      ratio(std::string("BM_ConjugateGradientColdGauss/8/") + grasp,
+            std::string("BM_NewtonColdGauss/8/") + grasp);
       for (const char* count : {"/8/", "/16/"})
         ratio(std::string("BM_NewtonColdGaussComposite") + count + grasp,
               std::string("BM_NewtonColdGauss") + count + grasp);
