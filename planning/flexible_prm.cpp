@@ -504,15 +504,15 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
     }
     counters_.walks += end - begin;
     for (std::size_t j = begin; j < end; ++j) counters_.one_handed_walks += one_handed(j);
-    std::vector<std::size_t> ends;
+    ToConnect ends;
     for (std::size_t j = begin; j < end; ++j) {
       counters_.walk_nodes += walks[j - begin].configurations.size();
       const std::size_t last = add_move_chain(origins[j], walks[j - begin], ends);
-      if (last != origins[j]) ends.push_back(last);
+      if (last != origins[j]) ends.first.push_back(last);
     }
     {
       PhaseTimer timer(counters_.connection_seconds);
-      connect(ends, condition);
+      connect_in_order(ends, condition);
     }
     report_progress();
   }
@@ -599,13 +599,13 @@ void FlexiblePrm::slide_query_components(const TerminationCondition& condition) 
                         slide_kind(j % kSlideKinds), condition);
     });
   }
-  std::vector<std::size_t> ends;
+  ToConnect ends;
   for (std::size_t j = 0; j < chains.size(); ++j) {
     slid_.insert(origins[j / kSlideKinds]);
-    add_slide_chain(origins[j / kSlideKinds], chains[j], ends);
+    add_slide_chain(origins[j / kSlideKinds], chains[j], slide_kind(j % kSlideKinds).lead, ends);
   }
   PhaseTimer timer(counters_.connection_seconds);
-  connect(ends, condition);
+  connect_in_order(ends, condition);
 }
 
 void FlexiblePrm::turn_query_edges(const TerminationCondition& condition) {
@@ -632,20 +632,19 @@ void FlexiblePrm::turn_query_edges(const TerminationCondition& condition) {
       one_handed_leg(roadmap_.node(origins[j / kTurnsPerNode]).configuration, edge,
                      Eigen::Vector3d(0.0, 0.0, way * planner_tuning::kEdgeTurn / double(steps)),
                      steps, turns[j].configurations, condition);
-      // Pulled straight out: an edge turned to face an opening leaves along its tangent.
-      slide_along(turns[j], planner_tuning::kEdgeTurnSlidePoints, kStraightSlideKinds, condition);
+      slide_along(turns[j], planner_tuning::kEdgeTurnSlidePoints, kSlideKinds, condition);
     });
   }
   counters_.edge_turns += turns.size();
-  std::vector<std::size_t> ends;
+  ToConnect ends;
   for (std::size_t j = 0; j < turns.size(); ++j) {
     counters_.move_nodes += turns[j].configurations.size();
     const std::size_t origin = origins[j / kTurnsPerNode];
     const std::size_t last = add_move_chain(origin, turns[j], ends);
-    if (last != origin) ends.push_back(last);
+    if (last != origin) ends.first.push_back(last);
   }
   PhaseTimer timer(counters_.connection_seconds);
-  connect(ends, condition);
+  connect_in_order(ends, condition);
 }
 
 void FlexiblePrm::slide_along(MoveChain& move, std::size_t points, std::size_t kinds,
@@ -654,23 +653,24 @@ void FlexiblePrm::slide_along(MoveChain& move, std::size_t points, std::size_t k
   for (std::size_t k = 1; k <= points; ++k) {
     const std::size_t at = count * k / points;
     if (at == 0 || (k > 1 && at == count * (k - 1) / points)) continue;
-    for (std::size_t kind = 0; kind < kinds; ++kind) move.slides.push_back({at - 1, {}});
+    for (std::size_t kind = 0; kind < kinds; ++kind)
+      move.slides.push_back({at - 1, slide_kind(kind), {}});
   }
   tbb::parallel_for(std::size_t{0}, move.slides.size(), [&](std::size_t k) {
     MoveChain::Slide& branch = move.slides[k];
-    branch.configurations = slide(move.configurations[branch.at], slide_kind(k % kinds), condition);
+    branch.configurations = slide(move.configurations[branch.at], branch.kind, condition);
   });
 }
 
 std::size_t FlexiblePrm::add_move_chain(std::size_t origin, MoveChain& move,
-                                        std::vector<std::size_t>& to_connect) {
+                                        ToConnect& to_connect) {
   const std::size_t count = move.configurations.size();
   const std::size_t last = add_chain(origin, move.configurations);
   for (MoveChain::Slide& branch : move.slides) {
     if (branch.configurations.empty()) continue;
     const std::size_t from = last + 1 - count + branch.at;
     slid_.insert(from);
-    add_slide_chain(from, branch.configurations, to_connect);
+    add_slide_chain(from, branch.configurations, branch.kind.lead, to_connect);
   }
   return last;
 }
@@ -685,8 +685,13 @@ std::size_t FlexiblePrm::add_chain(std::size_t origin, std::vector<Configuration
   return previous;
 }
 
+void FlexiblePrm::connect_in_order(const ToConnect& nodes, const TerminationCondition& condition) {
+  connect(nodes.first, condition);
+  if (!solved()) connect(nodes.later, condition);
+}
+
 void FlexiblePrm::add_slide_chain(std::size_t origin, std::vector<Configuration>& chain,
-                                  std::vector<std::size_t>& to_connect) {
+                                  SlideLead lead, ToConnect& to_connect) {
   const std::size_t count = chain.size();
   const std::size_t last = add_chain(origin, chain);
   for (std::size_t node = last + 1 - count; node <= last && count > 0; ++node) slid_.insert(node);
@@ -695,7 +700,8 @@ void FlexiblePrm::add_slide_chain(std::size_t origin, std::vector<Configuration>
   // A chain's end is not always its best-connected node (a plate slid out of a channel may keep
   // turning until it faces away from everything), so evenly spaced nodes are connected.
   for (std::size_t k = 1; k <= planner_tuning::kSlideConnections && count > 0; ++k)
-    to_connect.push_back(last + 1 - count + (count * k) / planner_tuning::kSlideConnections - 1);
+    (lead == SlideLead::straight ? to_connect.first : to_connect.later)
+        .push_back(last + 1 - count + (count * k) / planner_tuning::kSlideConnections - 1);
 }
 
 bool FlexiblePrm::step_toward(const SlideTarget& target, Configuration& current,

@@ -128,16 +128,32 @@ class FlexiblePrm {
     std::size_t start = 0, goal = 0;
     bool goal_infeasible = false;  ///< rigid baseline only
   };
+  /// One of the kSlideKinds slides tried from a configuration: slide_kind(0 ... kSlideKinds - 1),
+  /// the first kStraightSlideKinds with a straight lead.
+  struct SlideKind {
+    double direction;  ///< +1: toward Pn, -1: toward P0
+    SlideLead lead;
+  };
+  static constexpr std::size_t kSlideKinds = 4, kStraightSlideKinds = 2;
+  static SlideKind slide_kind(std::size_t k);
   /// A move from a roadmap node (a random or one-handed walk, an edge turn) and the slides
   /// branching off it: `slides[k]` starts at `configurations[slides[k].at]`.
   struct MoveChain {
     struct Slide {
       std::size_t at = 0;
+      SlideKind kind{};
       std::vector<Configuration> configurations;
     };
     std::vector<Configuration> configurations;
     std::vector<Slide> slides;
   };
+  /// New nodes to connect: `first` (move ends, straight slides), then, if the query is still
+  /// unsolved, `later` (circle slides). The first connection between start and goal fixes the
+  /// path's route, and straight slides measured shorter paths (see slide_kind()).
+  struct ToConnect {
+    std::vector<std::size_t> first, later;
+  };
+  void connect_in_order(const ToConnect& nodes, const TerminationCondition& condition);
 
   Configuration checked_endpoint(const Configuration& given, const char* field) const;
   /// The node (other than `exclude`) holding exactly `c`, bit for bit, else a new node: the same
@@ -153,20 +169,12 @@ class FlexiblePrm {
   /// Adds `chain` (consumed) as nodes joined by edges from `origin`; returns the last node.
   std::size_t add_chain(std::size_t origin, std::vector<Configuration>& chain);
   /// add_chain() for a slide: marks its nodes slid, counts it, and appends the nodes to connect.
-  void add_slide_chain(std::size_t origin, std::vector<Configuration>& chain,
-                       std::vector<std::size_t>& to_connect);
+  void add_slide_chain(std::size_t origin, std::vector<Configuration>& chain, SlideLead lead,
+                       ToConnect& to_connect);
   /// One step of a slide or one-handed walk: a local plan toward `target` from `current`; on
   /// success `current` becomes the reached configuration and joins `chain`.
   bool step_toward(const SlideTarget& target, Configuration& current,
                    std::vector<Configuration>& chain) const;
-  /// One of the kSlideKinds slides tried from a configuration: slide_kind(0 ... kSlideKinds - 1),
-  /// the first kStraightSlideKinds with a straight lead.
-  struct SlideKind {
-    double direction;  ///< +1: toward Pn, -1: toward P0
-    SlideLead lead;
-  };
-  static constexpr std::size_t kSlideKinds = 4, kStraightSlideKinds = 2;
-  static SlideKind slide_kind(std::size_t k);
   std::vector<Configuration> slide(const Configuration& origin, SlideKind kind,
                                    const TerminationCondition& condition) const;
   std::vector<Configuration> one_handed_walk(const Configuration& origin, std::mt19937_64& engine,
@@ -181,8 +189,7 @@ class FlexiblePrm {
   void slide_along(MoveChain& move, std::size_t points, std::size_t kinds,
                    const TerminationCondition& condition) const;
   /// add_chain() for a move and its slides (add_slide_chain()); returns the move's last node.
-  std::size_t add_move_chain(std::size_t origin, MoveChain& move,
-                             std::vector<std::size_t>& to_connect);
+  std::size_t add_move_chain(std::size_t origin, MoveChain& move, ToConnect& to_connect);
   /// Which local plans connect() tries: all of each node's candidates, only those sharing its
   /// grasp and shape (rigid motions), or all but at most K per component of the given nodes.
   enum class ConnectionScope { all, same_shape, per_component_budget };
