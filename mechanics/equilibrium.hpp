@@ -29,11 +29,12 @@ struct SolveOptions {
   /// Even number of Simpson intervals; 0 (default) picks default_simpson_intervals(n+1). A
   /// positive value selects Simpson whatever `quadrature` says.
   int simpson_intervals = 0;
-  /// Gauss–Legendre (quadrature = gauss_legendre): the rule on each of gauss_spans equal spans
-  /// of u has gauss_points points. 0 (default) picks 1 span and default_gauss_points(n+1)
-  /// points; a composite rule (gauss_spans > 1) is only for comparisons: uniform spans put too
-  /// few nodes near the ends (see default_gauss_points).
+  /// Gauss–Legendre (quadrature = gauss_legendre): number of equal spans of u; 0 (default) or 1
+  /// is one span. A composite rule (gauss_spans > 1) is only for comparisons: uniform spans put
+  /// too few nodes near the ends (see default_gauss_points).
   int gauss_spans = 0;
+  /// Gauss–Legendre points on each span, 1 .. kMaxGaussPoints; 0 (default) picks
+  /// default_gauss_points(n+1).
   int gauss_points = 0;
   /// Iteration cap; 0 (default) is 200 for Newton and 200000 for CG.
   int max_iterations = 0;
