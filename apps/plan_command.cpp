@@ -86,8 +86,10 @@ struct SavedRoadmap {
   std::size_t loaded_nodes = 0, loaded_edges = 0;
 
   /// Restores the planner from `file` if it exists (refusing one built for another context).
-  SavedRoadmap(std::string roadmap_file, const Scene& scene, FlexiblePrm& planner)
-      : file(std::move(roadmap_file)), context(roadmap_context(scene, planner.options())) {
+  SavedRoadmap(std::string roadmap_file, const Scene& scene, FlexiblePrm& planner,
+               const SolveOptions& solve_options)
+      : file(std::move(roadmap_file)),
+        context(roadmap_context(scene, planner.options(), solve_options)) {
     if (!std::filesystem::exists(file)) return;
     RoadmapFile saved = read_roadmap_file(file, context);
     loaded_nodes = saved.roadmap.node_count();
@@ -192,10 +194,11 @@ int run_plan(const PlanFlags& flags) {
   const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, threads);
 
   const SceneSetup setup(scene);
-  const EquilibriumShapeSolver solver(scene.plate);
+  const SolveOptions solve_options;  // the solver's documented defaults
+  const EquilibriumShapeSolver solver(scene.plate, solve_options);
   FlexiblePrm planner(scene.plate, solver, setup.validator, settings.options);
   std::optional<SavedRoadmap> roadmap;
-  if (!flags.roadmap.empty()) roadmap.emplace(flags.roadmap, scene, planner);
+  if (!flags.roadmap.empty()) roadmap.emplace(flags.roadmap, scene, planner, solve_options);
   planner.set_query(setup.start, setup.goal);
   TerminationCondition budget = TerminationCondition::after_seconds(settings.max_time);
   if (settings.max_nodes > 0) budget.with_max_nodes(settings.max_nodes);

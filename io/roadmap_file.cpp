@@ -78,7 +78,8 @@ nlohmann::json built_for_json(const RoadmapContext& context) {
           {"workspace",
            {{"min", vector_json(context.workspace.min())},
             {"max", vector_json(context.workspace.max())}}},
-          {"rigid", context.rigid}};
+          {"rigid", context.rigid},
+          {"quadrature", context.quadrature}};
 }
 
 nlohmann::json node_json(const RoadmapNode& node) {
@@ -127,8 +128,8 @@ void check_plate(const std::string& file, const Plate& found, const Plate& wante
 
 void check_built_for(const std::string& file, const JsonObjectReader& reader,
                      const RoadmapContext& wanted) {
-  reader.reject_unknown_keys(
-      {"obstacles", "resolution", "shape_match_tolerance", "clearance", "workspace", "rigid"});
+  reader.reject_unknown_keys({"obstacles", "resolution", "shape_match_tolerance", "clearance",
+                              "workspace", "rigid", "quadrature"});
   const nlohmann::json expected = built_for_json(wanted);
   const auto check = [&](const std::string& key, const std::string& what) {
     require_equal(file, reader.key_path(key), reader.member(key), expected[key], what);
@@ -139,6 +140,7 @@ void check_built_for(const std::string& file, const JsonObjectReader& reader,
   check("clearance", "a clearance (m) of");
   check("workspace", "the workspace");
   check("rigid", "rigid =");
+  check("quadrature", "equilibria solved with the energy quadrature");
 }
 
 /// The nodes and edges of a roadmap file, taken out of the JSON document as the parser completes
@@ -210,14 +212,16 @@ nlohmann::json parse_roadmap_document(const std::string& file, ElementCollector&
 
 }  // namespace
 
-RoadmapContext roadmap_context(const Scene& scene, const PlannerOptions& resolved_options) {
+RoadmapContext roadmap_context(const Scene& scene, const PlannerOptions& resolved_options,
+                               const SolveOptions& solve_options) {
   return RoadmapContext{scene.plate,
                         obstacles_fingerprint(scene.obstacles),
                         resolved_options.resolution,
                         resolved_options.shape_match_tolerance,
                         scene.clearance,
                         scene.workspace,
-                        resolved_options.rigid};
+                        resolved_options.rigid,
+                        quadrature_description(solve_options, scene.plate.control_points)};
 }
 
 void write_roadmap_file(const std::string& file, const RoadmapContext& context,

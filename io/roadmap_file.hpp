@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/scene_file.hpp"
+#include "mechanics/equilibrium.hpp"
 #include "planning/flexible_prm.hpp"
 #include "planning/roadmap.hpp"
 
@@ -26,12 +27,17 @@ struct RoadmapContext {
   double clearance = 0.0;              ///< m (the scene's clearance)
   Eigen::AlignedBox3d workspace;       ///< m (the scene's workspace)
   bool rigid = false;                  ///< rigid baseline (PlannerOptions::rigid)
+  /// The equilibrium solver's energy quadrature (quadrature_description()): the shapes of the
+  /// nodes and along the edges are minima of that rule's energy.
+  std::string quadrature;
 };
 
 /// The context of a roadmap planned in `scene` with `resolved_options` (resolved() or
-/// FlexiblePrm::options()). Reads every obstacle mesh file to hash it; throws InputError naming
-/// a file that cannot be read.
-RoadmapContext roadmap_context(const Scene& scene, const PlannerOptions& resolved_options);
+/// FlexiblePrm::options()) and equilibria solved with `solve_options` (EquilibriumShapeSolver's).
+/// Reads every obstacle mesh file to hash it; throws InputError naming a file that cannot be
+/// read.
+RoadmapContext roadmap_context(const Scene& scene, const PlannerOptions& resolved_options,
+                               const SolveOptions& solve_options);
 
 /// A roadmap as read back: the nodes (configurations, attempts, failures) and edges in their
 /// saved order, and where the planner's random streams stood.

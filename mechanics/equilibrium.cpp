@@ -21,16 +21,30 @@ const Plate& validated(const Plate& plate) {
   return plate;
 }
 
-ElasticEnergy energy_for(const Plate& plate, const SolveOptions& options) {
-  if (options.quadrature == Quadrature::gauss_legendre && options.simpson_intervals <= 0) {
-    const int spans = std::max(options.gauss_spans, 1);
-    const int points = options.gauss_points > 0 ? options.gauss_points
-                                                : default_gauss_points(plate.control_points);
-    return ElasticEnergy(plate, gauss_legendre_rule(spans, points));
+// The rule `options` select: Gauss–Legendre `spans` x `points`, or Simpson with `intervals`.
+struct SelectedQuadrature {
+  bool gauss = true;
+  int spans = 1, points = 0, intervals = 0;
+};
+
+SelectedQuadrature selected_quadrature(const SolveOptions& options, int control_points) {
+  SelectedQuadrature rule;
+  rule.gauss = options.quadrature == Quadrature::gauss_legendre && options.simpson_intervals <= 0;
+  if (rule.gauss) {
+    rule.spans = std::max(options.gauss_spans, 1);
+    rule.points =
+        options.gauss_points > 0 ? options.gauss_points : default_gauss_points(control_points);
+  } else {
+    rule.intervals = options.simpson_intervals > 0 ? options.simpson_intervals
+                                                   : default_simpson_intervals(control_points);
   }
-  return ElasticEnergy(plate, options.simpson_intervals > 0
-                                  ? options.simpson_intervals
-                                  : default_simpson_intervals(plate.control_points));
+  return rule;
+}
+
+ElasticEnergy energy_for(const Plate& plate, const SolveOptions& options) {
+  const SelectedQuadrature rule = selected_quadrature(options, plate.control_points);
+  return rule.gauss ? ElasticEnergy(plate, gauss_legendre_rule(rule.spans, rule.points))
+                    : ElasticEnergy(plate, rule.intervals);
 }
 
 }  // namespace
@@ -39,6 +53,13 @@ int default_simpson_intervals(int control_points) { return std::max(64, 12 * con
 
 int default_gauss_points(int control_points) {
   return tuning::kGaussPointsPerControlPoint * control_points;
+}
+
+std::string quadrature_description(const SolveOptions& options, int control_points) {
+  const SelectedQuadrature rule = selected_quadrature(options, control_points);
+  if (!rule.gauss) return "simpson " + std::to_string(rule.intervals);
+  return "gauss-legendre " + (rule.spans > 1 ? std::to_string(rule.spans) + "x" : std::string()) +
+         std::to_string(rule.points);
 }
 
 EquilibriumSolver::EquilibriumSolver(const Plate& plate, SolveOptions options)

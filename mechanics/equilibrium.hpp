@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string>
 
 #include "geometry/bezier_curve.hpp"
 #include "mechanics/elastic_energy.hpp"
@@ -75,6 +76,12 @@ int default_simpson_intervals(int control_points);
 /// on a scale ~1/n^2 in u (the error sat in the last span), and the soft near-null Bernstein
 /// directions amplify the stretching integral's error (the midline itself moved ~1/100 of it).
 int default_gauss_points(int control_points);
+
+/// The energy quadrature `options` select for a plate of `control_points` control points, as
+/// text: "gauss-legendre 48" (one rule of 48 points), "gauss-legendre 32x4" (32 spans of 4
+/// points), "simpson 192" (intervals). Shapes solved under different rules differ (see
+/// default_gauss_points), so a saved roadmap records it (io/roadmap_file.hpp).
+std::string quadrature_description(const SolveOptions& options, int control_points);
 
 /// One equilibrium.
 struct Equilibrium {

@@ -20,6 +20,7 @@ RoadmapContext belt_context() {
   context.resolution = 0.005;
   context.shape_match_tolerance = 0.0005;
   context.workspace = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Ones());
+  context.quadrature = quadrature_description(SolveOptions{}, context.plate.control_points);
   return context;
 }
 

@@ -96,7 +96,7 @@ InputError refusal(const std::string& file, const RoadmapContext& context) {
 class RoadmapFileTest : public ::testing::Test {
  protected:
   OpenScene open;
-  RoadmapContext context = roadmap_context(open.scene, open.settings.options);
+  RoadmapContext context = roadmap_context(open.scene, open.settings.options, SolveOptions{});
   std::string file = temp_path("tiny.json");
   void SetUp() override {
     write_roadmap_file(file, context, tiny_roadmap(open.scene.plate), {12, 34});
@@ -184,7 +184,7 @@ TEST_F(RoadmapFileTest, AnotherPlateSceneOrResolutionIsRefusedNamingTheField) {
   // The same mesh moved by 1 mm is another scene.
   Scene moved = open.scene;
   moved.obstacles.front().pose.translation.z() += 1e-3;
-  EXPECT_EQ(refusal(file, roadmap_context(moved, open.settings.options)).field(),
+  EXPECT_EQ(refusal(file, roadmap_context(moved, open.settings.options, SolveOptions{})).field(),
             "built_for.obstacles");
 
   other = context;
@@ -196,6 +196,13 @@ TEST_F(RoadmapFileTest, AnotherPlateSceneOrResolutionIsRefusedNamingTheField) {
   other = context;
   other.rigid = true;
   EXPECT_EQ(refusal(file, other).field(), "built_for.rigid");
+  // Shapes solved with another energy quadrature (e.g. the paper's Simpson rule, or the
+  // composite Gauss rule of earlier fprm versions) are other equilibria.
+  SolveOptions simpson;
+  simpson.quadrature = Quadrature::simpson;
+  error = refusal(file, roadmap_context(open.scene, open.settings.options, simpson));
+  EXPECT_EQ(error.field(), "built_for.quadrature");
+  EXPECT_EQ(error.value(), "\"gauss-legendre 48\"");
 }
 
 TEST_F(RoadmapFileTest, TruncatedGarbageAndInconsistentFilesAreInputErrors) {

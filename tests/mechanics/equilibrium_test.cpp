@@ -337,5 +337,20 @@ TEST(Locking, MinimumEnergiesMatchTheIndependentCheck) {
   }
 }
 
+// What a saved roadmap records (io/roadmap_file.hpp): the rule the options select, by name.
+TEST(QuadratureDescription, NamesTheRuleTheOptionsSelect) {
+  EXPECT_EQ(quadrature_description(SolveOptions{}, 16), "gauss-legendre 48");
+  EXPECT_EQ(quadrature_description(SolveOptions{}, 8), "gauss-legendre 24");
+  SolveOptions composite;
+  composite.gauss_spans = 32;
+  composite.gauss_points = 4;
+  EXPECT_EQ(quadrature_description(composite, 16), "gauss-legendre 32x4");
+  SolveOptions simpson;
+  simpson.quadrature = Quadrature::simpson;
+  EXPECT_EQ(quadrature_description(simpson, 16), "simpson 192");
+  simpson.simpson_intervals = 100;
+  EXPECT_EQ(quadrature_description(simpson, 16), "simpson 100");
+}
+
 }  // namespace
 }  // namespace fprm
