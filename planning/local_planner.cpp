@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <deque>
+#include <utility>
+#include <vector>
 
 namespace fprm {
 
@@ -23,22 +27,52 @@ std::string_view to_string(LocalPlanOutcome outcome) {
   return "unknown";
 }
 
+namespace {
+
+// Indices 0 .. n-1: the last, then the midpoints of ever finer halvings of the motion
+// (breadth first), so that checks are spread over the whole motion from the start.
+std::vector<std::size_t> coarse_to_fine(std::size_t n) {
+  std::vector<std::size_t> order;
+  if (n == 0) return order;
+  order.reserve(n);
+  order.push_back(n - 1);
+  // Open intervals (lo, hi) of indices not yet ordered; lo = -1 stands before index 0.
+  std::deque<std::pair<std::ptrdiff_t, std::ptrdiff_t>> open{{-1, std::ptrdiff_t(n) - 1}};
+  while (!open.empty()) {
+    const auto [lo, hi] = open.front();
+    open.pop_front();
+    if (hi - lo < 2) continue;
+    const std::ptrdiff_t mid = lo + (hi - lo) / 2;
+    order.push_back(std::size_t(mid));
+    open.emplace_back(lo, mid);
+    open.emplace_back(mid, hi);
+  }
+  return order;
+}
+
+}  // namespace
+
 LocalPlanner::LocalPlanner(const Plate& plate, const ShapeSolver& solver,
                            const ConfigurationValidator& validator, LocalPlannerOptions options)
     : plate_(plate), solver_(solver), validator_(validator), options_(options) {}
 
 LocalPath LocalPlanner::extend(const Configuration& from, const Grasp& grasp,
                                const Pose& pose) const {
+  return follow(from, grasp, pose, RigidCheck::valid_prefix);
+}
+
+LocalPath LocalPlanner::follow(const Configuration& from, const Grasp& grasp, const Pose& pose,
+                               RigidCheck check) const {
   LocalPath path;
   path.configurations.push_back(from);
-  path.outcome = rigid_phase(from, pose, path.configurations);
+  path.outcome = rigid_phase(from, pose, check, path.configurations);
   if (path.outcome == LocalPlanOutcome::success)
     path.outcome = grasp_phase(grasp, path.configurations, path.solves);
   return path;
 }
 
 LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to) const {
-  LocalPath path = extend(from, to.grasp, to.pose);
+  LocalPath path = follow(from, to.grasp, to.pose, RigidCheck::all_coarse_to_fine);
   if (!path.success()) return path;
   const Configuration& reached = path.configurations.back();
   const double gap = displacement_bound(plate_, reached, to);
@@ -51,6 +85,7 @@ LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to)
 }
 
 LocalPlanOutcome LocalPlanner::rigid_phase(const Configuration& from, const Pose& target,
+                                           RigidCheck check,
                                            std::vector<Configuration>& out) const {
   Configuration end = from;
   end.pose = target;
@@ -74,7 +109,16 @@ LocalPlanOutcome LocalPlanner::rigid_phase(const Configuration& from, const Pose
     if (fine) break;
     steps *= 2;
   }
-  const std::size_t valid = validator_.valid_prefix(from.shape, poses);
+  if (check == RigidCheck::all_coarse_to_fine) {
+    std::vector<Pose> ordered;
+    ordered.reserve(poses.size());
+    for (const std::size_t k : coarse_to_fine(poses.size())) ordered.push_back(poses[k]);
+    if (validator_.valid_prefix(from.shape, ordered) < ordered.size())
+      return LocalPlanOutcome::rigid_motion_invalid;
+  }
+  const std::size_t valid = check == RigidCheck::all_coarse_to_fine
+                                ? poses.size()
+                                : validator_.valid_prefix(from.shape, poses);
   for (std::size_t k = 0; k < valid; ++k) {
     out.push_back(from);
     out.back().pose = poses[k];

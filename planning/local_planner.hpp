@@ -25,8 +25,8 @@ enum class LocalPlanOutcome {
 std::string_view to_string(LocalPlanOutcome outcome);
 
 /// A local path: every configuration checked, from `from` to `to` inclusive, consecutive ones at
-/// most the resolution apart (displacement_bound). On failure, the configurations validated up
-/// to the failure.
+/// most the resolution apart (displacement_bound). On failure of extend(), the configurations
+/// validated up to the failure; of plan(), nothing to rely on.
 struct LocalPath {
   LocalPlanOutcome outcome = LocalPlanOutcome::success;
   std::vector<Configuration> configurations;
@@ -62,8 +62,14 @@ class LocalPlanner {
   const LocalPlannerOptions& options() const { return options_; }
 
  private:
-  LocalPlanOutcome rigid_phase(const Configuration& from, const Pose& target,
+  /// How the rigid phase checks its poses: in order, keeping the valid prefix (extend()), or
+  /// the last pose first and then midpoints of ever finer halvings, all or nothing (plan(): a
+  /// blocked motion is rejected after a few checks instead of after the whole free stretch).
+  enum class RigidCheck { valid_prefix, all_coarse_to_fine };
+  LocalPlanOutcome rigid_phase(const Configuration& from, const Pose& target, RigidCheck check,
                                std::vector<Configuration>& out) const;
+  LocalPath follow(const Configuration& from, const Grasp& grasp, const Pose& pose,
+                   RigidCheck check) const;
   LocalPlanOutcome grasp_phase(const Grasp& target, std::vector<Configuration>& out,
                                std::size_t& solves) const;
 

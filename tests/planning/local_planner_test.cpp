@@ -85,12 +85,23 @@ TEST_F(LocalPlannerTest, RigidMotionThroughWallFailsBeforeAnyMechanics) {
   ASSERT_TRUE(validator.is_valid(from));
   ASSERT_TRUE(validator.is_valid(to));
   const std::uint64_t solves = solver.solves();
+  std::uint64_t checks = validator.checks();
   const LocalPath path = planner.plan(from, to);
   EXPECT_EQ(path.outcome, LocalPlanOutcome::rigid_motion_invalid);
   EXPECT_EQ(solver.solves(), solves);  // no equilibrium computed
-  // What was validated stops just short of the wall: the plate's far end at x < 0.6.
-  EXPECT_LT(path.configurations.back().pose.translation.x() + from.shape(0, 7), 0.6);
-  EXPECT_GT(path.configurations.back().pose.translation.x() + from.shape(0, 7), 0.6 - 0.005);
+  const std::uint64_t plan_checks = validator.checks() - checks;
+  // extend() keeps what it validated, which stops just short of the wall: the plate's far end
+  // at x < 0.6.
+  checks = validator.checks();
+  const LocalPath prefix = planner.extend(from, to.grasp, to.pose);
+  const std::uint64_t extend_checks = validator.checks() - checks;
+  EXPECT_EQ(prefix.outcome, LocalPlanOutcome::rigid_motion_invalid);
+  EXPECT_LT(prefix.configurations.back().pose.translation.x() + from.shape(0, 7), 0.6);
+  EXPECT_GT(prefix.configurations.back().pose.translation.x() + from.shape(0, 7), 0.6 - 0.005);
+  // plan() needs the whole motion: checked coarse to fine, the wall (in the middle of the
+  // motion) is met after a few checks, extend() walks the 0.22 m of free motion first.
+  EXPECT_GE(extend_checks, 50u);
+  EXPECT_LE(plan_checks, 3u);
 }
 
 TEST_F(LocalPlannerTest, DeformationIntoObstacleFails) {
