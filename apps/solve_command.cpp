@@ -25,6 +25,7 @@ struct SolveFlags {
   std::vector<double> grasp;
   int control_points = 0;
   std::string method = "newton";
+  std::string quadrature = "gauss";
   int samples = 101;
   bool json = false;
 };
@@ -40,7 +41,8 @@ std::string model_warning(const PlateSpec& spec, bool locking) {
 }
 
 nlohmann::json to_json(const PlateSpec& spec, const Equilibrium& result, const ElasticCheck& check,
-                       const std::string& method, int samples, const std::string& warning) {
+                       const std::string& method, const std::string& quadrature, int samples,
+                       const std::string& warning) {
   const BezierCurve curve(result.control_points);
   nlohmann::json midline = nlohmann::json::array();
   for (int j = 0; j < samples; ++j) {
@@ -70,19 +72,21 @@ nlohmann::json to_json(const PlateSpec& spec, const Equilibrium& result, const E
       {"model",
        {{"control_points", spec.plate.control_points},
         {"control_points_chosen_by", spec.control_points_given ? "input" : "fprm"},
-        {"method", method}}},
+        {"method", method},
+        {"quadrature", quadrature}}},
       {"locking_suspected", !warning.empty()},
       {"warnings", warning.empty() ? nlohmann::json::array() : nlohmann::json::array({warning})}};
 }
 
 void print_summary(std::ostream& out, const PlateSpec& spec, const Equilibrium& result,
-                   const ElasticCheck& check) {
+                   const ElasticCheck& check, const std::string& quadrature) {
   const Plate& plate = spec.plate;
   out << std::setprecision(6);
   out << "grasp        x1 = " << result.grasp.x1 << " m, x3 = " << result.grasp.x3
       << " m, theta = " << result.grasp.theta << " rad\n";
   out << "model        " << plate.control_points << " control points"
-      << (spec.control_points_given ? "" : " (chosen by fprm for this plate)") << "\n";
+      << (spec.control_points_given ? "" : " (chosen by fprm for this plate)")
+      << ", energy quadrature " << quadrature << "\n";
   out << "energy       " << result.energy.total() << " J (bending " << result.energy.bending
       << " J, stretching " << result.energy.stretching << " J, "
       << 100.0 * stretching_share(result.energy) << " % stretching)\n";
@@ -115,15 +119,20 @@ int run_solve(const SolveFlags& flags) {
 
   SolveOptions options;
   options.method = flags.method == "cg" ? Minimizer::conjugate_gradient : Minimizer::newton;
+  options.quadrature =
+      flags.quadrature == "simpson" ? Quadrature::simpson : Quadrature::gauss_legendre;
   const EquilibriumSolver solver(spec.plate, options);
   const Equilibrium result = solver.solve(grasp);
   const ElasticCheck check = check_elastic_limits(spec.plate, grasp, result.control_points);
   const std::string warning = model_warning(spec, locking_suspected(spec.plate, result));
 
+  const std::string quadrature = quadrature_description(options, spec.plate.control_points);
   if (flags.json) {
-    std::cout << to_json(spec, result, check, flags.method, flags.samples, warning).dump(2) << "\n";
+    std::cout
+        << to_json(spec, result, check, flags.method, quadrature, flags.samples, warning).dump(2)
+        << "\n";
   } else {
-    print_summary(std::cout, spec, result, check);
+    print_summary(std::cout, spec, result, check, quadrature);
   }
   if (!warning.empty()) std::cerr << "fprm: warning: " << warning << "\n";
   if (!result.converged) {
@@ -155,6 +164,11 @@ void add_solve_command(CLI::App& app, Action& action) {
                    "newton (default: fprm's stable Newton) or cg (the paper's conjugate "
                    "gradient)")
       ->check(CLI::IsMember({"newton", "cg"}));
+  command
+      ->add_option("--quadrature", flags->quadrature,
+                   "gauss (default: fprm's Gauss-Legendre rule, converged on tight bends) or "
+                   "simpson (the paper's rule)")
+      ->check(CLI::IsMember({"gauss", "simpson"}));
   command->add_option("--samples", flags->samples, "Midline points in the JSON 'curve' (101)");
   command->add_flag("--json", flags->json, "Print one JSON object instead of a summary");
   command->callback([flags, &action] { action = [flags] { return run_solve(*flags); }; });

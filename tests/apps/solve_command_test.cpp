@@ -46,6 +46,24 @@ TEST(SolveCommand, TooTightABendIsSolvedButNotAdmissible) {
   EXPECT_NE(json["reason"].get<std::string>().find("curvature"), std::string::npos);
 }
 
+// The paper's whole variant (8 control points, conjugate gradient, Simpson) is one command away,
+// and the JSON says which rule solved it.
+TEST(SolveCommand, ThePaperVariantIsSelectableAndNamed) {
+  const auto paper = test::run_fprm("solve --plate " + kBelt +
+                                    " --grasp 0.4 0.05 0.5 --control-points 8 --method cg "
+                                    "--quadrature simpson --json");
+  ASSERT_EQ(paper.exit_code, 0) << paper.err;
+  const auto model = nlohmann::json::parse(paper.out)["model"];
+  EXPECT_EQ(model["method"], "cg");
+  EXPECT_EQ(model["quadrature"], "simpson 96");
+  const auto ours = test::run_fprm("solve --plate " + kBelt + " --grasp 0.4 0.05 0.5 --json");
+  ASSERT_EQ(ours.exit_code, 0) << ours.err;
+  EXPECT_EQ(nlohmann::json::parse(ours.out)["model"]["quadrature"], "gauss-legendre 48");
+  EXPECT_EQ(test::run_fprm("solve --plate " + kBelt + " --grasp 0.4 0 0 --quadrature trapezoid")
+                .exit_code,
+            2);
+}
+
 TEST(SolveCommand, ThePaperModelWarnsAboutLocking) {
   const auto run =
       test::run_fprm("solve --plate " + kBelt + " --grasp 0.4 0.05 0.5 --control-points 8 --json");
