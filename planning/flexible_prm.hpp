@@ -60,7 +60,9 @@ struct PlannerStats {
 /// failures/(attempts+1) (every planner_tuning::kQueryWalkPeriod-th walk from the goal's or the
 /// start's component instead), add each walk to the roadmap as a chain of edges from its origin
 /// and connect the chain's end (step 3); finally retry the query's start and goal against their
-/// K nearest. Repeats until start and goal share a component.
+/// K nearest. Repeats until start and goal share a component. fprm adds follow-the-leader slides
+/// of the query's components and, once per query, turns of the start's and goal's edges before
+/// step 1, one-handed walks in step 3, and a bridge step after it (docs/planner.md).
 /// A walk (after the paper's reference [9]) is up to max_reflections + 1 straight legs in a
 /// random direction of the 9-D space, each max_walk_steps steps of kWalkStepFraction resolutions
 /// long at most and followed with LocalPlanner::extend() until blocked; every leg end the local
@@ -129,12 +131,12 @@ class FlexiblePrm {
     bool goal_infeasible = false;  ///< rigid baseline only
   };
   /// One of the kSlideKinds slides tried from a configuration: slide_kind(0 ... kSlideKinds - 1),
-  /// the first kStraightSlideKinds with a straight lead.
+  /// both ways with a straight lead, then both ways on the circle.
   struct SlideKind {
     double direction;  ///< +1: toward Pn, -1: toward P0
     SlideLead lead;
   };
-  static constexpr std::size_t kSlideKinds = 4, kStraightSlideKinds = 2;
+  static constexpr std::size_t kSlideKinds = 4;
   static SlideKind slide_kind(std::size_t k);
   /// A move from a roadmap node (a random or one-handed walk, an edge turn) and the slides
   /// branching off it: `slides[k]` starts at `configurations[slides[k].at]`.
