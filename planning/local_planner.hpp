@@ -37,7 +37,8 @@ struct LocalPath {
 /// Plans from one equilibrium configuration to another:
 /// 1. rigid phase, shape and grasp of `from`: the pose moves along interpolate(Pose) in uniform
 ///    steps, refined until consecutive poses satisfy the resolution bound, all checked through the
-///    validator's one-shape fast path before any mechanics;
+///    validator's one-shape fast path before any mechanics (plan(): coarse to fine, extend(): in
+///    order);
 /// 2. grasp phase at the pose of `to`: the grasp moves along the straight segment, with adaptive
 ///    steps (each scaled by the plate's measured motion per step, planner_tuning::
 ///    kGraspStepTarget, and retried smaller when the shape moves more than the resolution); each
