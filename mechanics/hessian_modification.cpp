@@ -11,14 +11,6 @@ double eigenvalue_floor(const HessianSpectrum& spectrum) {
   return tuning::kEigenvalueFloor * spectrum.eigenvalues().cwiseAbs().maxCoeff();
 }
 
-Eigen::VectorXd modified_newton_direction(const HessianSpectrum& spectrum,
-                                          const Eigen::VectorXd& gradient) {
-  const double floor = std::max(eigenvalue_floor(spectrum), 1e-300);
-  const Eigen::MatrixXd& v = spectrum.eigenvectors();
-  const Eigen::VectorXd inverse = spectrum.eigenvalues().cwiseAbs().cwiseMax(floor).cwiseInverse();
-  return -(v * inverse.cwiseProduct(v.transpose() * gradient));
-}
-
 std::optional<Eigen::VectorXd> negative_curvature_direction(const ElasticEnergy& energy,
                                                             const HessianSpectrum& spectrum,
                                                             const Eigen::VectorXd& gradient) {

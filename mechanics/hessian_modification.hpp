@@ -1,6 +1,6 @@
 #pragma once
-// Spectral tools shared by the minimizers: the modified Newton direction and a deterministic
-// direction of negative curvature (internal header, not installed).
+// Spectral tools shared by the minimizers: the eigenvalue floor and a deterministic direction of
+// negative curvature (internal header, not installed).
 
 #include <Eigen/Eigenvalues>
 #include <optional>
@@ -13,10 +13,6 @@ using HessianSpectrum = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>;
 
 /// Eigenvalues below this (>= 0) count as zero: kEigenvalueFloor times the largest |eigenvalue|.
 double eigenvalue_floor(const HessianSpectrum& spectrum);
-
-/// -V diag(1 / max(|lambda_i|, floor)) V^T g: a descent direction for any symmetric Hessian.
-Eigen::VectorXd modified_newton_direction(const HessianSpectrum& spectrum,
-                                          const Eigen::VectorXd& gradient);
 
 /// A direction of negative curvature scaled so its largest component is kEscapeStepLength * L,
 /// or nothing when no eigenvalue is below -eigenvalue_floor. Deterministic sign ("buckle
