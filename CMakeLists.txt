@@ -12,6 +12,7 @@ endif()
 option(FPRM_WERROR "Treat compiler warnings as errors" OFF)
 option(FPRM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FPRM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(FPRM_WITH_OMPL "Build the OMPL bridge fprm::ompl when OMPL is found" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -21,7 +22,8 @@ include(cmake/FprmModule.cmake)
 
 # Modules in dependency order: each may use only those before it.
 set(FPRM_MODULES geometry mechanics planning io)
-foreach(module ${FPRM_MODULES} apps)
+# Optional bridges to other libraries (bridges/*), each its own target; the core never needs them.
+foreach(module ${FPRM_MODULES} bridges apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,5 +1,8 @@
 add_executable(fprm
+  bench_command.cpp
+  benchmark_log.cpp
   check_command.cpp
+  child_process.cpp
   flag_values.cpp
   main.cpp
   mesh_command.cpp
@@ -11,5 +14,13 @@ add_executable(fprm
   validate_command.cpp)
 target_include_directories(fprm PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fprm PRIVATE fprm::io CLI11::CLI11 TBB::tbb)
+target_compile_definitions(fprm PRIVATE FPRM_VERSION="${PROJECT_VERSION}")
+# --planner ompl:NAME through the optional OMPL bridge (bridges/ompl).
+if(TARGET fprm_ompl)
+  target_sources(fprm PRIVATE ompl_plan.cpp)
+  target_link_libraries(fprm PRIVATE fprm::ompl)
+else()
+  target_sources(fprm PRIVATE ompl_plan_unavailable.cpp)
+endif()
 fprm_set_warnings(fprm)
 install(TARGETS fprm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

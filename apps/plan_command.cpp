@@ -13,6 +13,7 @@
 
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/ompl_plan.hpp"
 #include "apps/scene_setup.hpp"
 #include "geometry/input_error.hpp"
 #include "io/path_file.hpp"
@@ -29,7 +30,8 @@ namespace {
 struct PlanFlags {
   std::string scene;
   std::string out = "path.json";
-  std::string roadmap;  ///< empty: plan from scratch and save nothing
+  std::string roadmap;           ///< empty: plan from scratch and save nothing
+  std::string planner = "fprm";  ///< or "ompl:NAME" (apps/ompl_plan.hpp)
   std::optional<std::uint64_t> seed;
   std::optional<double> max_time;
   int threads = 0;
@@ -196,6 +198,10 @@ int run_plan(const PlanFlags& flags) {
   const SceneSetup setup(scene);
   const SolveOptions solve_options;  // the solver's documented defaults
   const EquilibriumShapeSolver solver(scene.plate, solve_options);
+  if (flags.planner != "fprm")
+    return run_ompl_plan({scene, settings, setup, solver, flags.planner, flags.out,
+                          !flags.roadmap.empty(), flags.quiet, flags.smooth, flags.json_stats,
+                          started});
   FlexiblePrm planner(scene.plate, solver, setup.validator, settings.options);
   std::optional<SavedRoadmap> roadmap;
   if (!flags.roadmap.empty()) roadmap.emplace(flags.roadmap, scene, planner, solve_options);
@@ -260,6 +266,12 @@ void add_plan_command(CLI::App& app, Action& action) {
                       "Roadmap file (fprm-roadmap): if it exists, plan on it (it must have been "
                       "built for this scene, plate and resolution); afterwards write the grown "
                       "roadmap to it, solved or not");
+  command
+      ->add_option("--planner", flags->planner,
+                   "fprm (default) or ompl:NAME, an OMPL planner through the bridge "
+                   "(docs/ompl.md)")
+      ->check(CLI::Validator([](std::string& value) { return planner_choice_error(value); },
+                             "PLANNER"));
   command->add_option("--seed", flags->seed, "Random seed (default: the scene's planner.seed)");
   command->add_option("--max-time", flags->max_time,
                       "Wall-time budget, s (default: the scene's planner.max_time, else 60)");

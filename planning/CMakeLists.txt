@@ -13,6 +13,7 @@ fprm_add_module(planning
     path_validator.cpp
     planner_options.cpp
     plate_moves.cpp
+    query_endpoint.cpp
     random_streams.cpp
     roadmap.cpp
     shape_solver.cpp
@@ -31,6 +32,7 @@ fprm_add_module(planning
     path_validator.hpp
     planner_options.hpp
     plate_moves.hpp
+    query_endpoint.hpp
     random_streams.hpp
     roadmap.hpp
     shape_solver.hpp

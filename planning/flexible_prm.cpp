@@ -8,9 +8,8 @@
 #include <cmath>
 #include <iterator>
 #include <numeric>
-#include <sstream>
 
-#include "geometry/input_error.hpp"
+#include "planning/query_endpoint.hpp"
 #include "planning/random_streams.hpp"
 
 namespace fprm {
@@ -61,12 +60,6 @@ bool mechanical_failure(LocalPlanOutcome outcome) {
          outcome == LocalPlanOutcome::shape_mismatch;
 }
 
-std::string grasp_text(const Grasp& g) {
-  std::ostringstream out;
-  out << "[" << g.x1 << ", " << g.x3 << ", " << g.theta << "]";
-  return out.str();
-}
-
 }  // namespace
 
 std::string_view to_string(PlannerStatus status) {
@@ -94,23 +87,9 @@ FlexiblePrm::FlexiblePrm(const Plate& plate, const ShapeSolver& solver,
   clear();
 }
 
-Configuration FlexiblePrm::checked_endpoint(const Configuration& given, const char* field) const {
-  const ShapeResult solved =
-      given.shape.cols() > 0 ? solver_.solve(given.grasp, given.shape) : solver_.solve(given.grasp);
-  if (!solved.admissible)
-    throw InputError("", field, grasp_text(given.grasp),
-                     "the equilibrium for this grasp is unstable, did not converge, or exceeds the "
-                     "elastic limits");
-  Configuration out = given;
-  out.shape = solved.shape;
-  if (!validator_.is_valid(out))
-    throw InputError("", field, grasp_text(given.grasp), validator_.explain(out));
-  return out;
-}
-
 void FlexiblePrm::set_query(const Configuration& start, const Configuration& goal) {
-  const Configuration s = checked_endpoint(start, "start");
-  Configuration g = checked_endpoint(goal, "goal");
+  const Configuration s = checked_query_endpoint(solver_, validator_, start, "start");
+  Configuration g = checked_query_endpoint(solver_, validator_, goal, "goal");
   path_.clear();
   Query query;
   if (options_.rigid) {
@@ -118,13 +97,7 @@ void FlexiblePrm::set_query(const Configuration& start, const Configuration& goa
     g.shape = s.shape;
     query.goal_infeasible = !validator_.is_valid(g);
   }
-  for (const Grasp& q : {s.grasp, g.grasp}) {
-    GraspBounds& b = options_.grasp_bounds;
-    b.min =
-        Grasp{std::min(b.min.x1, q.x1), std::min(b.min.x3, q.x3), std::min(b.min.theta, q.theta)};
-    b.max =
-        Grasp{std::max(b.max.x1, q.x1), std::max(b.max.x3, q.x3), std::max(b.max.theta, q.theta)};
-  }
+  for (const Grasp& q : {s.grasp, g.grasp}) include_grasp(options_.grasp_bounds, q);
   query.start = query_node(s, std::nullopt);
   if (query.goal_infeasible) {
     query_ = query;

@@ -157,7 +157,6 @@ class FlexiblePrm {
   };
   void connect_in_order(const ToConnect& nodes, const TerminationCondition& condition);
 
-  Configuration checked_endpoint(const Configuration& given, const char* field) const;
   /// The node (other than `exclude`) holding exactly `c`, bit for bit, else a new node: the same
   /// query asked again of a saved roadmap reuses its start and goal instead of piling up copies.
   std::size_t query_node(Configuration c, std::optional<std::size_t> exclude);

@@ -1,0 +1,110 @@
+// fprm plan --planner ompl:NAME through the fprm::ompl bridge (docs/ompl.md).
+
+#include "apps/ompl_plan.hpp"
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <iomanip>
+#include <iostream>
+
+#include "apps/exit_codes.hpp"
+#include "bridges/ompl/ompl_planner.hpp"
+#include "bridges/ompl/planner_names.hpp"
+#include "geometry/input_error.hpp"
+#include "io/path_file.hpp"
+#include "planning/path_smoother.hpp"
+
+namespace fprm::cli {
+
+namespace {
+
+constexpr std::string_view kOmplPrefix = "ompl:";
+
+std::string choices_text() {
+  std::string text = "fprm";
+  for (const std::string& choice : ompl_planner_choices()) text += ", " + choice;
+  return text;
+}
+
+nlohmann::json stats_json(const ompl_bridge::OmplPlannerStats& stats, PlannerStatus status,
+                          double seconds, const OmplPlanRun& run) {
+  return {{"status", std::string(to_string(status))},
+          {"planner", run.planner},
+          {"ompl_status", stats.ompl_status},
+          {"seed", run.settings.options.seed},
+          {"seconds", seconds},
+          {"graph_states", stats.graph_states},
+          {"graph_motions", stats.graph_motions},
+          {"local_plans", stats.motions_checked},
+          {"local_plan_successes", stats.motions_valid},
+          {"equilibria", stats.equilibria},
+          {"collision_checks", stats.collision_checks},
+          {"solution_states", stats.solution_states}};
+}
+
+}  // namespace
+
+std::vector<std::string> ompl_planner_choices() {
+  std::vector<std::string> out;
+  for (const std::string& name : ompl_bridge::planner_names())
+    out.push_back(std::string(kOmplPrefix) + name);
+  return out;
+}
+
+std::string planner_choice_error(const std::string& planner) {
+  if (planner == "fprm") return "";
+  if (planner.starts_with(kOmplPrefix) &&
+      ompl_bridge::is_planner_name(planner.substr(kOmplPrefix.size())))
+    return "";
+  return planner + " is not a planner; known: " + choices_text();
+}
+
+int run_ompl_plan(const OmplPlanRun& run) {
+  if (const std::string error = planner_choice_error(run.planner); !error.empty())
+    throw InputError("", "--planner", run.planner, error);
+  if (run.settings.options.rigid)
+    throw InputError("", "--rigid", "", "is f-PRM's rigid baseline; not with --planner ompl:");
+  if (run.roadmap)
+    throw InputError("", "--roadmap", "", "saves f-PRM roadmaps; not with --planner ompl:");
+  ompl::msg::setLogLevel(run.quiet ? ompl::msg::LOG_NONE : ompl::msg::LOG_WARN);
+  // OMPL seeds its process-wide generator once, before the first OMPL object exists.
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(run.settings.options.seed & 0xffffffffu));
+  const std::string name = run.planner.substr(kOmplPrefix.size());
+  ompl_bridge::OmplPlanner planner(run.scene.plate, run.solver, run.setup.validator,
+                                   run.settings.options, name);
+  planner.set_query(run.setup.start, run.setup.goal);
+  const PlannerStatus status =
+      planner.solve(TerminationCondition::after_seconds(run.settings.max_time));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - run.started).count();
+  nlohmann::json stats = stats_json(planner.stats(), status, seconds, run);
+  if (!run.quiet)
+    std::cerr << "fprm plan: " << run.planner << " " << stats["status"].get<std::string>() << " in "
+              << std::fixed << std::setprecision(2) << seconds << " s ("
+              << stats["ompl_status"].get<std::string>() << "): " << stats["graph_states"]
+              << " states, " << stats["graph_motions"] << " motions; "
+              << stats["local_plan_successes"] << "/" << stats["local_plans"] << " local plans, "
+              << stats["equilibria"] << " equilibria, " << stats["collision_checks"]
+              << " collision checks\n";
+  if (run.json_stats) std::cout << stats.dump(2) << "\n";
+  if (status != PlannerStatus::solved) {
+    std::cerr << "fprm: no path within the budget (" << to_string(status) << ")\n";
+    return exit_code::no_path;
+  }
+  std::vector<Configuration> path = planner.path();
+  if (run.smooth) {
+    SmoothingOptions smoothing;
+    smoothing.seed = run.settings.options.seed;
+    SmoothingResult smoothed = smooth_path(path, run.scene.plate, planner.local_planner(),
+                                           run.solver.solver().energy(), smoothing);
+    path = std::move(smoothed.path);
+    stats["smoothing"] = {{"attempts", smoothed.attempts}, {"shortcuts", smoothed.shortcuts}};
+  }
+  stats["waypoints"] = path.size();
+  write_path_file(run.out, PathFile{run.scene.plate, path, stats});
+  if (!run.quiet)
+    std::cerr << "fprm plan: wrote " << path.size() << " waypoints to " << run.out << "\n";
+  return exit_code::ok;
+}
+
+}  // namespace fprm::cli

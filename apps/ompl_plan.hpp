@@ -1,0 +1,39 @@
+#pragma once
+// fprm plan --planner ompl:NAME (docs/ompl.md): the scene planned by an OMPL planner through the
+// fprm::ompl bridge. Built without OMPL, every ompl: name is refused (exit 2).
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "apps/scene_setup.hpp"
+#include "io/planner_settings.hpp"
+#include "io/scene_file.hpp"
+#include "planning/equilibrium_shape_solver.hpp"
+
+namespace fprm::cli {
+
+/// The values --planner accepts besides "fprm": "ompl:" + each OMPL planner name (none when
+/// built without OMPL).
+std::vector<std::string> ompl_planner_choices();
+
+/// Empty if `planner` is "fprm" or one of ompl_planner_choices(); else why not, naming it.
+std::string planner_choice_error(const std::string& planner);
+
+/// What run_plan has prepared, and its output flags.
+struct OmplPlanRun {
+  const Scene& scene;
+  const PlannerSettings& settings;  ///< with --seed and --max-time applied
+  const SceneSetup& setup;
+  const EquilibriumShapeSolver& solver;
+  std::string planner;  ///< "ompl:NAME"
+  std::string out;
+  bool roadmap = false;  ///< --roadmap given (f-PRM only)
+  bool quiet = false, smooth = true, json_stats = false;
+  std::chrono::steady_clock::time_point started;
+};
+
+/// Plans, prints and writes like fprm plan; returns its exit code.
+int run_ompl_plan(const OmplPlanRun& run);
+
+}  // namespace fprm::cli

@@ -1,0 +1,19 @@
+// fprm built without OMPL: no ompl: planner exists.
+
+#include "apps/ompl_plan.hpp"
+#include "geometry/input_error.hpp"
+
+namespace fprm::cli {
+
+std::vector<std::string> ompl_planner_choices() { return {}; }
+
+std::string planner_choice_error(const std::string& planner) {
+  if (planner == "fprm") return "";
+  return planner + " is not a planner: this fprm was built without OMPL, so only fprm exists";
+}
+
+int run_ompl_plan(const OmplPlanRun& run) {
+  throw InputError("", "--planner", run.planner, planner_choice_error(run.planner));
+}
+
+}  // namespace fprm::cli

@@ -1,0 +1,90 @@
+#include "bridges/ompl/ompl_planner.hpp"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <stdexcept>
+
+#include "bridges/ompl/local_planner_motion_validator.hpp"
+#include "bridges/ompl/planner_registry.hpp"
+#include "bridges/ompl/plate_problem.hpp"
+#include "bridges/ompl/solution_path.hpp"
+#include "planning/query_endpoint.hpp"
+
+namespace fprm::ompl_bridge {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+struct OmplPlanner::Problem {
+  ob::SpaceInformationPtr si;
+  ob::ProblemDefinitionPtr pdef;
+  ob::PlannerPtr planner;
+};
+
+OmplPlanner::OmplPlanner(const Plate& plate, const ShapeSolver& solver,
+                         const ConfigurationValidator& validator, const PlannerOptions& options,
+                         const std::string& name)
+    : plate_(plate),
+      solver_(solver),
+      validator_(validator),
+      options_(resolved(options, plate)),
+      name_(name),
+      local_planner_(plate, solver, validator, local_planner_options(options_)) {
+  if (!is_planner_name(name)) throw std::invalid_argument("unknown OMPL planner " + name);
+  if (options_.rigid) throw std::invalid_argument("OMPL planners have no rigid baseline");
+}
+
+OmplPlanner::~OmplPlanner() = default;
+
+void OmplPlanner::set_query(const Configuration& start, const Configuration& goal) {
+  const Configuration s = checked_query_endpoint(solver_, validator_, start, "start");
+  const Configuration g = checked_query_endpoint(solver_, validator_, goal, "goal");
+  path_.clear();
+  for (const Grasp& q : {s.grasp, g.grasp}) include_grasp(options_.grasp_bounds, q);
+  problem_ = std::make_unique<Problem>();
+  problem_->si = make_space_information(plate_, solver_, validator_, local_planner_, options_);
+  problem_->pdef = make_problem_definition(problem_->si, s, g);
+  problem_->planner = make_planner(name_, problem_->si);
+  problem_->planner->setProblemDefinition(problem_->pdef);
+  problem_->planner->setup();
+}
+
+PlannerStatus OmplPlanner::solve(const TerminationCondition& condition) {
+  if (!problem_) return PlannerStatus::no_query;
+  path_.clear();
+  stats_ = OmplPlannerStats{};
+  const std::uint64_t solves = solver_.solves(), checks = validator_.checks();
+  const auto& motions =
+      static_cast<const LocalPlannerMotionValidator&>(*problem_->si->getMotionValidator());
+  const std::uint64_t motions_before = motions.motions(), valid_before = motions.valid_motions();
+  const ob::PlannerStatus status = problem_->planner->solve(ob::PlannerTerminationCondition([&] {
+    return condition.reached(motions.valid_motions() - valid_before,
+                             motions.motions() - motions_before);
+  }));
+  stats_.ompl_status = status.asString();
+  ob::PlannerData data(problem_->si);
+  problem_->planner->getPlannerData(data);
+  stats_.graph_states = data.numVertices();
+  stats_.graph_motions = data.numEdges();
+  stats_.motions_checked = motions.motions() - motions_before;
+  stats_.motions_valid = motions.valid_motions() - valid_before;
+  PlannerStatus result = PlannerStatus::budget_exhausted;
+  if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+    auto& solution = *problem_->pdef->getSolutionPath()->as<og::PathGeometric>();
+    const auto& space = *problem_->si->getStateSpace()->as<PlateStateSpace>();
+    std::vector<Configuration> states;
+    for (const ob::State* state : solution.getStates())
+      states.push_back(space.configuration(state));
+    stats_.solution_states = states.size();
+    if (auto dense = dense_path(local_planner_, states)) {
+      path_ = std::move(*dense);
+      result = PlannerStatus::solved;
+    }
+  }
+  stats_.equilibria = solver_.solves() - solves;
+  stats_.collision_checks = validator_.checks() - checks;
+  return result;
+}
+
+}  // namespace fprm::ompl_bridge

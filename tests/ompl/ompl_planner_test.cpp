@@ -1,0 +1,98 @@
+// OMPL planners through the bridge on the analytic slot world with the toy solver: RRTConnect
+// solves it for most seeds within a budget of motion checks, and every path, whichever planner
+// found it, has what an fprm path promises.
+
+#include "bridges/ompl/ompl_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <ompl/util/Console.h>
+#include <stdexcept>
+
+#include "bridges/ompl/planner_names.hpp"
+#include "geometry/input_error.hpp"
+#include "planning/box_world_validator.hpp"
+#include "tests/planning/slot_world.hpp"
+#include "tests/planning/toy_shape_solver.hpp"
+#include "tests/support/eigen_compare.hpp"
+
+namespace fprm {
+namespace {
+
+using ompl_bridge::OmplPlanner;
+
+class OmplPlannerTest : public ::testing::Test {
+ protected:
+  OmplPlannerTest() { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); }
+
+  PlannerOptions options(std::uint64_t seed) const {
+    PlannerOptions o;
+    o.seed = seed;
+    o.workspace = world.workspace;
+    return o;
+  }
+
+  // Ends, density, validity and equilibrium on one branch, as FlexiblePrm's paths.
+  void expect_valid_path(const OmplPlanner& planner) const {
+    const std::vector<Configuration>& path = planner.path();
+    ASSERT_GE(path.size(), 2u);
+    EXPECT_TRUE(test::near(path.front().pose.translation, test::slot_start().pose.translation, 0));
+    EXPECT_TRUE(test::near(path.back().pose.translation, test::slot_goal().pose.translation, 0));
+    EXPECT_EQ(path.back().grasp.theta, test::slot_goal().grasp.theta);
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      ASSERT_TRUE(validator.is_valid(path[i])) << "waypoint " << i;
+      const ShapeResult again = solver.solve(path[i].grasp, path[i].shape);
+      ASSERT_TRUE(again.admissible) << "waypoint " << i;
+      ASSERT_TRUE(test::near(again.shape, path[i].shape, 1e-3 * plate.length)) << "waypoint " << i;
+      if (i > 0)
+        ASSERT_LE(displacement_bound(plate, path[i - 1], path[i]), planner.options().resolution)
+            << "waypoint " << i;
+    }
+  }
+
+  Plate plate = test::test_plate();
+  test::ToyShapeSolver solver{plate};
+  BoxWorld world = test::slot_world();
+  BoxWorldValidator validator{plate, world};
+};
+
+TEST_F(OmplPlannerTest, RrtConnectSolvesSlotWorldForMostSeeds) {
+  const std::uint64_t seeds = 6;
+  std::uint64_t solved = 0;
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    OmplPlanner planner(plate, solver, validator, options(seed), "RRTConnect");
+    planner.set_query(test::slot_start(), test::slot_goal());
+    if (planner.solve(TerminationCondition().with_max_steps(4000)) != PlannerStatus::solved)
+      continue;
+    ++solved;
+    expect_valid_path(planner);
+    EXPECT_GE(planner.stats().solution_states, 2u);
+    EXPECT_GT(planner.stats().equilibria, 0u);
+  }
+  EXPECT_GE(solved, 5u) << "of " << seeds << " seeds";
+}
+
+TEST_F(OmplPlannerTest, EveryPlannerRunsAndItsPathsAreValid) {
+  for (const std::string& name : ompl_bridge::planner_names()) {
+    SCOPED_TRACE(name);
+    OmplPlanner planner(plate, solver, validator, options(2), name);
+    planner.set_query(test::slot_start(), test::slot_goal());
+    const PlannerStatus status = planner.solve(TerminationCondition().with_max_steps(300));
+    EXPECT_TRUE(status == PlannerStatus::solved || status == PlannerStatus::budget_exhausted);
+    EXPECT_GT(planner.stats().motions_checked, 0u);
+    if (status == PlannerStatus::solved) expect_valid_path(planner);
+  }
+}
+
+TEST_F(OmplPlannerTest, RefusesUnknownPlannersAndBadQueries) {
+  EXPECT_THROW(OmplPlanner(plate, solver, validator, options(1), "NoSuchPlanner"),
+               std::invalid_argument);
+  OmplPlanner planner(plate, solver, validator, options(1), "RRTConnect");
+  EXPECT_EQ(planner.solve(TerminationCondition().with_max_steps(10)), PlannerStatus::no_query);
+  Configuration inside_wall = test::slot_start();
+  inside_wall.pose.translation.x() = 0.0;
+  EXPECT_THROW(planner.set_query(inside_wall, test::slot_goal()), InputError);
+}
+
+}  // namespace
+}  // namespace fprm

@@ -1,0 +1,61 @@
+// fprm plan --planner ompl:NAME end to end on the small open scene: RRTConnect finds paths for
+// most seeds and fprm validate accepts every one; unknown planner names are refused (exit 2).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/cli_runner.hpp"
+
+namespace fprm {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(PlanOmplCommand, RrtConnectPathsPassTheValidatorForMostSeeds) {
+  const std::string scene = test::open_scene();
+  const int seeds = 4;
+  int solved = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const std::string out =
+        (fs::temp_directory_path() / ("fprm_ompl_plan_" + std::to_string(seed) + ".json")).string();
+    fs::remove(out);
+    const auto plan = test::run_fprm("plan " + scene + " --planner ompl:RRTConnect --seed " +
+                                     std::to_string(seed) + " --max-time 120 --quiet --out " + out +
+                                     " --json-stats");
+    ASSERT_TRUE(plan.exit_code == 0 || plan.exit_code == 3) << plan.err;
+    const auto stats = nlohmann::json::parse(plan.out);
+    EXPECT_EQ(stats["planner"], "ompl:RRTConnect");
+    if (plan.exit_code != 0) continue;
+    ++solved;
+    EXPECT_EQ(stats["status"], "solved");
+    const auto validate = test::run_fprm("validate " + scene + " " + out + " --json");
+    ASSERT_EQ(validate.exit_code, 0) << validate.out << validate.err;
+    EXPECT_TRUE(nlohmann::json::parse(validate.out)["valid"].get<bool>());
+  }
+  EXPECT_GE(solved, 3) << "of " << seeds << " seeds";
+}
+
+TEST(PlanOmplCommand, UnknownPlannerNamesExitTwoNamingThem) {
+  const std::string scene = test::open_scene();
+  auto run = test::run_fprm("plan " + scene + " --planner ompl:NoSuchPlanner");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("ompl:NoSuchPlanner"), std::string::npos) << run.err;
+  run = test::run_fprm("plan " + scene + " --planner rrt");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("rrt"), std::string::npos) << run.err;
+  run = test::run_fprm("bench " + scene + " --planners fprm,ompl:Nope --runs 1");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("ompl:Nope"), std::string::npos) << run.err;
+}
+
+TEST(PlanOmplCommand, FprmOnlyFlagsAreRefusedWithOmplPlanners) {
+  const std::string scene = test::open_scene();
+  const auto run = test::run_fprm("plan " + scene + " --planner ompl:PRM --rigid");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--rigid"), std::string::npos) << run.err;
+}
+
+}  // namespace
+}  // namespace fprm
