@@ -2,7 +2,6 @@
 
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
@@ -33,6 +32,8 @@ Allocator allocator() {
   return [](const ob::SpaceInformationPtr& si) { return std::make_shared<P>(si); };
 }
 
+// Not BITstar (nor ABIT*, AIT*): they sample through an informed sampler, which OMPL 1.5 has only
+// for RealVector, SE2 and SE3 spaces ("PathLengthDirectInfSampler only supports ...").
 const std::vector<std::pair<std::string, Allocator>>& registry() {
   static const std::vector<std::pair<std::string, Allocator>> planners = {
       {"RRTConnect", allocator<og::RRTConnect>()},
@@ -46,7 +47,6 @@ const std::vector<std::pair<std::string, Allocator>>& registry() {
       {"LazyPRM", allocator<og::LazyPRM>()},
       {"PRMstar", allocator<og::PRMstar>()},
       {"LazyPRMstar", allocator<og::LazyPRMstar>()},
-      {"BITstar", allocator<og::BITstar>()},
       {"EST", allocator<og::EST>()},
       {"BiEST", allocator<og::BiEST>()},
       {"SBL", allocator<og::SBL>()},

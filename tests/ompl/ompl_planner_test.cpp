@@ -44,9 +44,10 @@ class OmplPlannerTest : public ::testing::Test {
       const ShapeResult again = solver.solve(path[i].grasp, path[i].shape);
       ASSERT_TRUE(again.admissible) << "waypoint " << i;
       ASSERT_TRUE(test::near(again.shape, path[i].shape, 1e-3 * plate.length)) << "waypoint " << i;
-      if (i > 0)
+      if (i > 0) {
         ASSERT_LE(displacement_bound(plate, path[i - 1], path[i]), planner.options().resolution)
             << "waypoint " << i;
+      }
     }
   }
 
