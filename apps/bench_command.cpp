@@ -145,6 +145,7 @@ BenchmarkRun bench_run(const std::string& scene, const std::string& planner, int
   if (plan.killed) status = BenchmarkStatus::abort;
   run["status ENUM"] = std::to_string(static_cast<int>(status));
   run["time REAL"] = text(plan.seconds);
+  run["cpu time REAL"] = text(plan.cpu_seconds);
   const nlohmann::json stats = read_json(files.out);
   if (stats.is_object()) {
     const bool fprm = planner == "fprm";
@@ -178,11 +179,12 @@ double median(std::vector<double> values) {
 
 /// One CSV row per scene and planner: success, validity and medians over solved runs.
 void print_summary(std::ostream& out, const std::string& scene, const BenchmarkPlanner& p) {
-  std::vector<double> times, states;
+  std::vector<double> times, cpu_times, states;
   std::size_t valid = 0;
   for (const BenchmarkRun& run : p.runs) {
     if (run.at("solved BOOLEAN") != "1") continue;
     times.push_back(std::stod(run.at("time REAL")));
+    cpu_times.push_back(std::stod(run.at("cpu time REAL")));
     if (const auto it = run.find("graph states INTEGER"); it != run.end() && !it->second.empty())
       states.push_back(std::stod(it->second));
     const auto correct = run.find("correct solution BOOLEAN");
@@ -190,6 +192,7 @@ void print_summary(std::ostream& out, const std::string& scene, const BenchmarkP
   }
   out << scene << "," << p.name << "," << p.runs.size() << "," << times.size() << "," << valid
       << "," << (times.empty() ? "" : text(median(times))) << ","
+      << (cpu_times.empty() ? "" : text(median(cpu_times))) << ","
       << (states.empty() ? "" : text(median(states))) << "\n";
 }
 
@@ -210,7 +213,7 @@ int run_bench(const BenchFlags& flags) {
   const std::size_t total = scenes.size() * planners.size() * std::size_t(flags.runs);
   std::cerr << "fprm bench: " << scenes.size() << " scenes x " << planners.size() << " planners x "
             << flags.runs << " runs of at most " << flags.max_time << " s\n";
-  std::cout << "scene,planner,runs,solved,valid,median_time_s,median_graph_states\n";
+  std::cout << "scene,planner,runs,solved,valid,median_time_s,median_cpu_s,median_graph_states\n";
   std::size_t done = 0;
   for (const Scene& scene : scenes) {
     const PlannerSettings settings =

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -47,8 +48,9 @@ ChildResult run_child(const std::vector<std::string>& argv, const std::string& o
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
   int status = 0;
+  rusage usage{};
   for (;;) {
-    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
     if (done == pid) break;
     if (done < 0 && errno != EINTR) throw std::runtime_error("waitpid failed");
     if (!result.killed && elapsed() > limit) {
@@ -58,6 +60,8 @@ ChildResult run_child(const std::vector<std::string>& argv, const std::string& o
     std::this_thread::sleep_for(std::chrono::duration<double>(kPollInterval));
   }
   result.seconds = elapsed();
+  const auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  result.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   return result;

@@ -8,10 +8,11 @@
 namespace fprm::cli {
 
 struct ChildResult {
-  int exit_code = -1;    ///< the program's exit status; -1 if it did not exit normally
-  int signal = 0;        ///< the signal that ended it, if any
-  bool killed = false;   ///< it overran `limit` and was killed (signal is then SIGKILL)
-  double seconds = 0.0;  ///< wall time
+  int exit_code = -1;        ///< the program's exit status; -1 if it did not exit normally
+  int signal = 0;            ///< the signal that ended it, if any
+  bool killed = false;       ///< it overran `limit` and was killed (signal is then SIGKILL)
+  double seconds = 0.0;      ///< wall time
+  double cpu_seconds = 0.0;  ///< user + system time of the program (and its waited-for children)
 };
 
 /// Runs `argv` (argv[0] a path) with stdout to `out_file`, stderr to `err_file` and stdin from
