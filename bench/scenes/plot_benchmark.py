@@ -18,6 +18,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# Both time axes are logarithmic from here (s): runs of fprm on easy scenes take tens of ms.
+SHORTEST = 0.01
+
 
 def main(db_file, png_file):
     db = sqlite3.connect(db_file)
@@ -36,15 +39,17 @@ def main(db_file, png_file):
                 "plannerConfigs.name = ?", (experiment, planner)).fetchall()
             if not runs:
                 continue
-            good = sorted(t for t, solved, correct in runs if solved == 1 and correct == 1)
-            xs, ys = [0.0], [0.0]
+            good = sorted(max(t, SHORTEST) for t, solved, correct in runs
+                          if solved == 1 and correct == 1)
+            xs, ys = [SHORTEST], [0.0]
             for k, t in enumerate(good, 1):
                 xs += [t, t]
                 ys += [ys[-1], k / len(runs)]
             xs.append(limit)
             ys.append(ys[-1])
             success.plot(xs, ys, color=colors[planner], label=planner)
-            failed = [t for t, solved, correct in runs if not (solved == 1 and correct == 1)]
+            failed = [max(t, SHORTEST) for t, solved, correct in runs
+                      if not (solved == 1 and correct == 1)]
             times.scatter([column] * len(good), good, color=colors[planner], s=14)
             times.scatter([column] * len(failed), failed, color=colors[planner], marker="x", s=14)
             if good:
@@ -54,13 +59,15 @@ def main(db_file, png_file):
         success.set_title(f"{name}: share solved within t")
         success.set_xlabel("t (s)")
         success.set_ylim(-0.02, 1.02)
-        success.set_xscale("symlog", linthresh=1.0)
+        success.set_xscale("log")
+        success.set_xlim(SHORTEST, 2.0 * limit)
         success.legend(fontsize=7, loc="lower right")
         times.set_title(f"{name}: time per run (x: not solved)")
         times.set_xticks(range(len(planners)))
         times.set_xticklabels([p.replace("ompl:", "") for p in planners], rotation=30,
                               fontsize=7)
-        times.set_yscale("symlog", linthresh=1.0)
+        times.set_yscale("log")
+        times.set_ylim(SHORTEST, 4.0 * limit)
         times.set_ylabel("s")
     fig.tight_layout()
     fig.savefig(png_file, dpi=110)

@@ -79,5 +79,19 @@ print(json.dumps({'runs': rows, 'experiments': experiments})))";
   fs::remove_all(dir);
 }
 
+TEST(BenchCommand, RunsThatFindNoPathAreRecordedToo) {
+  const fs::path log =
+      fs::temp_directory_path() / ("fprm_bench_timeout_" + std::to_string(::getpid()) + ".log");
+  const auto bench =
+      test::run_fprm("bench " + test::open_scene() +
+                     " --planners ompl:RRTConnect --runs 2 --max-time 1e-6 --out " + log.string());
+  ASSERT_EQ(bench.exit_code, 0) << bench.err;
+  const std::string text = test::slurp(log);
+  EXPECT_NE(text.find("2 runs\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("ompl:RRTConnect\n"), std::string::npos) << text;
+  EXPECT_NE(bench.out.find("open_scene,ompl:RRTConnect,2,0,0,"), std::string::npos) << bench.out;
+  fs::remove(log);
+}
+
 }  // namespace
 }  // namespace fprm
