@@ -8,4 +8,5 @@ inline constexpr int bad_input = 2;
 inline constexpr int no_path = 3;
 inline constexpr int not_admissible = 4;
 inline constexpr int not_valid = 5;
+inline constexpr int no_equilibrium = 6;
 }  // namespace fprm::exit_code

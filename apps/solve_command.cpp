@@ -27,6 +27,7 @@ struct SolveFlags {
   std::string method = "newton";
   std::string quadrature = "gauss";
   int samples = 101;
+  int max_iterations = 0;
   bool json = false;
 };
 
@@ -38,6 +39,17 @@ std::string model_warning(const PlateSpec& spec, bool locking) {
          "artificial stretching (membrane locking), so the shape, strain and curvature above "
          "are not trustworthy; use more control points (omit control_points to let fprm choose)";
   return out.str();
+}
+
+// The verdict on a solve: admissible only for a converged, stable equilibrium within the elastic
+// limits. A solve that found no stable equilibrium says so instead of judging the limits.
+ElasticCheck verdict(const Equilibrium& result, ElasticCheck check) {
+  if (result.converged && result.stable) return check;
+  check.admissible = false;
+  check.reason = result.converged ? "no stable equilibrium found (the solver stopped at a saddle)"
+                                  : "no stable equilibrium found (the solver did not converge in " +
+                                        std::to_string(result.iterations) + " iterations)";
+  return check;
 }
 
 nlohmann::json to_json(const PlateSpec& spec, const Equilibrium& result, const ElasticCheck& check,
@@ -121,9 +133,14 @@ int run_solve(const SolveFlags& flags) {
   options.method = flags.method == "cg" ? Minimizer::conjugate_gradient : Minimizer::newton;
   options.quadrature =
       flags.quadrature == "simpson" ? Quadrature::simpson : Quadrature::gauss_legendre;
+  if (flags.max_iterations < 0)
+    throw InputError("", "--max-iterations", std::to_string(flags.max_iterations),
+                     "must be at least 1 (or 0 for the default)");
+  options.max_iterations = flags.max_iterations;
   const EquilibriumSolver solver(spec.plate, options);
   const Equilibrium result = solver.solve(grasp);
-  const ElasticCheck check = check_elastic_limits(spec.plate, grasp, result.control_points);
+  const ElasticCheck check =
+      verdict(result, check_elastic_limits(spec.plate, grasp, result.control_points));
   const std::string warning = model_warning(spec, locking_suspected(spec.plate, result));
 
   const std::string quadrature = quadrature_description(options, spec.plate.control_points);
@@ -135,9 +152,9 @@ int run_solve(const SolveFlags& flags) {
     print_summary(std::cout, spec, result, check, quadrature);
   }
   if (!warning.empty()) std::cerr << "fprm: warning: " << warning << "\n";
-  if (!result.converged) {
-    std::cerr << "fprm: the equilibrium solver did not converge for this grasp\n";
-    return exit_code::internal_error;
+  if (!result.converged || !result.stable) {
+    std::cerr << "fprm: " << check.reason << "\n";
+    return exit_code::no_equilibrium;
   }
   return check.admissible ? exit_code::ok : exit_code::not_admissible;
 }
@@ -149,7 +166,7 @@ void add_solve_command(CLI::App& app, Action& action) {
   CLI::App* command = app.add_subcommand(
       "solve",
       "Compute one equilibrium of the plate under a grasp (exit 0 admissible, 4 outside "
-      "the elastic limits, 2 bad input)");
+      "the elastic limits, 6 no stable equilibrium found, 2 bad input)");
   command->add_option("--plate", flags->plate_file, "Plate JSON file, or a scene file")
       ->required()
       ->check(CLI::ExistingFile);
@@ -170,6 +187,8 @@ void add_solve_command(CLI::App& app, Action& action) {
                    "simpson (the paper's rule)")
       ->check(CLI::IsMember({"gauss", "simpson"}));
   command->add_option("--samples", flags->samples, "Midline points in the JSON 'curve' (101)");
+  command->add_option("--max-iterations", flags->max_iterations,
+                      "Iteration cap of the solver (0: default, 200 Newton / 200000 CG)");
   command->add_flag("--json", flags->json, "Print one JSON object instead of a summary");
   command->callback([flags, &action] { action = [flags] { return run_solve(*flags); }; });
 }

@@ -4,6 +4,9 @@ fprm_add_module(mechanics
     default_start.cpp
     default_start.hpp
     elastic_energy.cpp
+    elastica_model.cpp
+    elastica_shooting.cpp
+    elastica_shooting.hpp
     elastic_limits.cpp
     equilibrium.cpp
     hessian_modification.cpp
@@ -25,6 +28,7 @@ fprm_add_module(mechanics
     sparse_newton.cpp
   HEADERS
     elastic_energy.hpp
+    elastica_model.hpp
     elastic_limits.hpp
     equilibrium.hpp
     grasp.hpp

@@ -1,5 +1,6 @@
 #include "mechanics/default_start.hpp"
 
+#include <Eigen/QR>
 #include <cmath>
 
 namespace fprm {
@@ -27,6 +28,23 @@ ControlPoints hermite_default_start(const Plate& plate, const Grasp& grasp) {
   while (points.cols() < plate.control_points) points = elevate_degree(points);
   // Elevation keeps the end tangents, so this only removes roundoff in P1 and P(n-1).
   apply_grasp(plate, grasp, points);
+  return points;
+}
+
+ControlPoints fit_arc_length_samples(const Plate& plate, const Grasp& grasp,
+                                     const Eigen::Matrix2Xd& samples) {
+  const int n = plate.degree();
+  const Eigen::Index k = samples.cols() - 1;
+  ControlPoints points = ControlPoints::Zero(2, n + 1);
+  apply_grasp(plate, grasp, points);
+  Eigen::MatrixXd free_basis(k + 1, n - 3);
+  Eigen::MatrixXd rhs = samples.transpose();
+  for (Eigen::Index j = 0; j <= k; ++j) {
+    const Eigen::VectorXd basis = bernstein_basis(n, static_cast<double>(j) / k);
+    free_basis.row(j) = basis.segment(2, n - 3).transpose();
+    for (const int i : {0, 1, n - 1, n}) rhs.row(j) -= basis[i] * points.col(i).transpose();
+  }
+  points.middleCols(2, n - 3) = free_basis.colPivHouseholderQr().solve(rhs).transpose();
   return points;
 }
 

@@ -64,23 +64,18 @@ std::string quadrature_description(const SolveOptions& options, int control_poin
 
 EquilibriumSolver::EquilibriumSolver(const Plate& plate, SolveOptions options)
     : plate_(validated(plate)), options_(options), energy_(energy_for(plate, options)) {
-  if (plate.control_points > tuning::kContinuationControlPoints) {
-    Plate coarse = plate;
-    coarse.control_points = tuning::kContinuationControlPoints;
-    SolveOptions coarse_options = options;
-    coarse_options.simpson_intervals = 0;  // the coarse model's own default rule
-    coarse_options.gauss_spans = 0;
-    coarse_options.gauss_points = 0;
-    coarse_ = std::make_shared<const EquilibriumSolver>(coarse, coarse_options);
-  }
+  ElasticaOptions start;
+  start.steps = std::max(tuning::kStartElasticaSteps, 2 * plate.control_points);
+  start.tolerance = tuning::kStartElasticaTolerance;
+  start_model_ = std::make_shared<const ElasticaSolver>(plate, start);
 }
 
 ControlPoints EquilibriumSolver::default_start(const Grasp& grasp) const {
-  if (!coarse_) return hermite_default_start(plate_, grasp);
-  ControlPoints points = coarse_->solve(grasp).control_points;
-  while (points.cols() < plate_.control_points) points = elevate_degree(points);
-  apply_grasp(plate_, grasp, points);  // exact again after the elevation's roundoff
-  return points;
+  if (grasp_reachable(plate_, grasp)) {
+    const ElasticaSolution elastica = start_model_->solve(grasp);
+    if (elastica.converged) return fit_arc_length_samples(plate_, grasp, elastica.nodes);
+  }
+  return hermite_default_start(plate_, grasp);
 }
 
 Equilibrium EquilibriumSolver::solve(const Grasp& grasp) const {

@@ -8,6 +8,7 @@
 
 #include "geometry/bezier_curve.hpp"
 #include "mechanics/elastic_energy.hpp"
+#include "mechanics/elastica_model.hpp"
 #include "mechanics/grasp.hpp"
 #include "mechanics/plate.hpp"
 
@@ -109,16 +110,16 @@ class EquilibriumSolver {
   const SolveOptions& options() const { return options_; }
   const ElasticEnergy& energy() const { return energy_; }
 
-  /// Deterministic default start. Up to 8 control points: the cubic Hermite curve between the
-  /// grasped ends with end tangents of length L, degree-elevated to n (so the grasp's four
-  /// control points hold). Beyond 8: the 8-point equilibrium from that curve, degree-elevated to
-  /// n — a continuation in the number of control points that lands on the same branch and makes
-  /// cold solves of 16–24 points 3–6x faster (measured) than starting from the Hermite curve,
-  /// whose uneven speed costs the fine model 50–130 iterations.
+  /// Deterministic default start: the default equilibrium of the exact elastica
+  /// (ElasticaSolver::solve(grasp): stable, not self-crossing, with the grasp's tangent
+  /// winding; a compressed plate buckled towards +x3), solved coarsely (tuning constants
+  /// kStartElastica*) and fitted by least squares with u proportional to arc length, the four
+  /// grasped points exact. For a grasp beyond reach, or if no elastica start converges, the cubic
+  /// Hermite curve between the grasped ends with end tangents of length L, degree-elevated to n.
   ControlPoints default_start(const Grasp& grasp) const;
 
-  /// Equilibrium from default_start(grasp). Straight compressed starts (pure end-shortening)
-  /// are saddles; the solver leaves them deterministically so the midpoint moves to +x3.
+  /// Equilibrium from default_start(grasp). A start that is a saddle (e.g. a straight
+  /// compressed Hermite fallback) is left deterministically so the midpoint moves to +x3.
   Equilibrium solve(const Grasp& grasp) const;
   /// Equilibrium from `warm_start` (2 x (n+1); its four grasped points are overwritten), for
   /// continuation along a path: the result stays on the branch of the start. Throws InputError
@@ -159,9 +160,9 @@ class EquilibriumSolver {
   Plate plate_;
   SolveOptions options_;
   ElasticEnergy energy_;
-  // The 8-point solver of the continuation start (null up to 8 points). Immutable, so copies of
-  // this solver may share it.
-  std::shared_ptr<const EquilibriumSolver> coarse_;
+  // The coarse exact elastica of the default start. Immutable, so copies of this solver may
+  // share it.
+  std::shared_ptr<const ElasticaSolver> start_model_;
 };
 
 }  // namespace fprm

@@ -68,9 +68,13 @@ inline constexpr double kEscapeStepLength = 0.05;
 // 1.1e-5 / 3.4e-5 / 1.2e-4 L, 2.5 (n+1) 4e-7 / 9e-8 / 1.1e-5 L, 3 (n+1) < 3e-8 L on all three.
 inline constexpr int kGaussPointsPerControlPoint = 3;
 
-// Cold solves of more control points start from the equilibrium of this many (the paper's
-// count), degree-elevated: measured 3-6x faster for 16 and 24 points than from the Hermite curve.
-inline constexpr int kContinuationControlPoints = 8;
+// The default start's elastica (docs/mechanics.md, "The default start"): RK4 steps (at least
+// twice the control points, so the least-squares fit is overdetermined) and the end-point
+// tolerance (fraction of L). A start only has to lie in the basin of the Bézier minimum, which
+// is itself ~1e-4 L from the exact shape at 16 points; 32 steps put the end within ~1e-5 L of
+// the exact elastica's at curvatures up to 16/L (clamped buckle at x1 = 0.2 L).
+inline constexpr int kStartElasticaSteps = 32;
+inline constexpr double kStartElasticaTolerance = 1e-6;
 
 // Default iteration caps: Newton converges in 5-30 iterations from the default start on every
 // grasp of the tests; CG needs up to ~1e5 on a locked thin plate (condition number ~1e8).

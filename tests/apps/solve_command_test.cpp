@@ -72,6 +72,44 @@ TEST(SolveCommand, ThePaperModelWarnsAboutLocking) {
   EXPECT_NE(run.err.find("locking"), std::string::npos);
 }
 
+// 1 m x 0.1 m x 1 mm steel (E 200 GPa, nu 0.3) compressed to 0.3 L: the stable buckle, not the
+// self-crossing loop of lower energy.
+const std::string kSteelStrip = R"({"length": 1.0, "width": 0.1, "thickness": 0.001,
+    "youngs_modulus": 2e11, "poisson_ratio": 0.3, "yield_strain": 0.01})";
+
+TEST(SolveCommand, ACompressiveGraspGivesTheStableBuckle) {
+  const std::string plate = test::temp_file("steel_strip.json", kSteelStrip);
+  const auto run = test::run_fprm("solve --plate " + plate + " --grasp 0.3 0 0 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(json["converged"].get<bool>());
+  EXPECT_TRUE(json["stable"].get<bool>());
+  EXPECT_TRUE(json["admissible"].get<bool>());
+  // The exact elastica's midpoint is 0.357 L above the x1 axis.
+  EXPECT_NEAR(json["curve"][50][2].get<double>(), 0.357, 0.015);
+  // A symmetric arch: the curve never goes back past its start or its end.
+  for (const auto& point : json["curve"]) {
+    EXPECT_GT(point[2].get<double>(), -1e-9);
+  }
+}
+
+TEST(SolveCommand, ANonConvergedSolveIsNeverAdmissible) {
+  const std::string plate = test::temp_file("steel_strip.json", kSteelStrip);
+  const std::string solve = "solve --plate " + plate + " --grasp 0.3 0 0 --max-iterations 2";
+  const auto json_run = test::run_fprm(solve + " --json");
+  EXPECT_EQ(json_run.exit_code, 6) << json_run.err;
+  EXPECT_NE(json_run.err.find("no stable equilibrium found"), std::string::npos) << json_run.err;
+  const auto json = nlohmann::json::parse(json_run.out);
+  EXPECT_FALSE(json["converged"].get<bool>());
+  EXPECT_FALSE(json["admissible"].get<bool>());
+  EXPECT_NE(json["reason"].get<std::string>().find("did not converge"), std::string::npos);
+  const auto text_run = test::run_fprm(solve);
+  EXPECT_EQ(text_run.exit_code, 6);
+  EXPECT_NE(text_run.out.find("verdict      NOT admissible: no stable equilibrium found"),
+            std::string::npos)
+      << text_run.out;
+}
+
 struct BadInput {
   const char* name;
   std::string plate_json;  // empty: use the arguments as they are
@@ -123,7 +161,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"few_grasp_values", "{\"length\": 0.5, " + kGood + "}", "--grasp 0.4 0",
                  "--grasp"},
         BadInput{"flag_points", "{\"length\": 0.5, " + kGood + "}",
-                 "--grasp 0.4 0 0 --control-points 3", "--control-points"}),
+                 "--grasp 0.4 0 0 --control-points 3", "--control-points"},
+        BadInput{"flag_iterations", "{\"length\": 0.5, " + kGood + "}",
+                 "--grasp 0.4 0 0 --max-iterations -1", "--max-iterations"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -1,11 +1,13 @@
 fprm_add_test_suite(fprm_mechanics_tests
   SOURCES
+    compressive_grasp_test.cpp
     continuation_test.cpp
     control_point_choice_test.cpp
     convergence_test.cpp
     default_quadrature_test.cpp
     elastic_energy_test.cpp
     elastic_limits_test.cpp
+    elastica_model_test.cpp
     equilibrium_test.cpp
     plate_test.cpp
     quadrature_test.cpp

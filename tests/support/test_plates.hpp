@@ -18,4 +18,8 @@ inline Plate spring_steel_belt(int control_points = 16) {
   return plate;
 }
 
+/// 1 m x 0.1 m x 1 mm steel (E 200 GPa, nu 0.3, elastic-limit strain 1e-2), L/h = 1000, at
+/// fprm's default 16 control points: the plate of the compressive-grasp checks.
+inline Plate steel_strip() { return Plate{1.0, 0.1, 1e-3, Material{200e9, 0.3, 1e-2, ""}, 16}; }
+
 }  // namespace fprm::test
