@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "mechanics/elastica_model.hpp"
 #include "mechanics/equilibrium.hpp"
 
 namespace fprm {
@@ -179,6 +180,52 @@ void BM_ConjugateGradientWarm(benchmark::State& state) {
   warm(state, Minimizer::conjugate_gradient, Quadrature::simpson, false);
 }
 
+// The exact elastica (512 RK4 steps, docs/mechanics.md) on the same belt and grasps, range(0) the
+// grasp: cold is ElasticaSolver::solve(grasp) (its starts in order until a stable, uncrossed
+// equilibrium), warm shoots from the previous equilibrium's wrench after the warm() step of
+// range(1).
+void BM_ElasticaCold(benchmark::State& state) {
+  const ElasticaSolver solver(belt(16));
+  const Grasp grasp = kGrasps[state.range(0)];
+  ElasticaSolution e;
+  for (auto _ : state) {
+    e = solver.solve(grasp);
+    benchmark::DoNotOptimize(e.energy);
+  }
+  state.counters["iterations_per_solve"] = e.iterations;
+  state.counters["converged"] = e.converged && e.stable;
+  state.counters["energy_J"] = e.energy;
+  state.SetLabel("exact elastica, cold");
+}
+
+void BM_ElasticaWarm(benchmark::State& state) {
+  const ElasticaSolver solver(belt(16));
+  const Grasp grasp = kGrasps[state.range(0)];
+  const ElasticaSolution from = solver.solve(grasp);
+  const double scale = static_cast<double>(state.range(1));
+  const Grasp next{grasp.x1 + 0.001 * scale, grasp.x3, grasp.theta + 0.01 * scale};
+  ElasticaSolution e;
+  for (auto _ : state) {
+    e = solver.solve(next, from.curvature[0], from.force);
+    benchmark::DoNotOptimize(e.energy);
+  }
+  state.counters["iterations_per_solve"] = e.iterations;
+  state.counters["converged"] = e.converged && e.stable;
+  state.counters["energy_J"] = e.energy;
+  state.SetLabel("exact elastica, warm (previous wrench)");
+}
+
+void elastica_grasps(benchmark::internal::Benchmark* b) {
+  for (const int grasp : {0, 1}) b->Args({grasp});
+  b->Unit(benchmark::kMicrosecond);
+}
+
+void elastica_steps(benchmark::internal::Benchmark* b) {
+  for (const int grasp : {0, 1})
+    for (const int scale : {1, 4}) b->Args({grasp, scale});
+  b->Unit(benchmark::kMicrosecond);
+}
+
 void paper_and_reference_counts(benchmark::internal::Benchmark* b) {
   for (const int count : {8, 16})
     for (const int grasp : {0, 1}) b->Args({count, grasp});
@@ -220,6 +267,8 @@ BENCHMARK(BM_NewtonWarmPlannerComposite)->Apply(warm_steps);
 BENCHMARK(BM_ConjugateGradientCold)->Apply(paper_counts);
 BENCHMARK(BM_ConjugateGradientColdGauss)->Apply(paper_counts);
 BENCHMARK(BM_ConjugateGradientWarm)->Apply(paper_warm_steps);
+BENCHMARK(BM_ElasticaCold)->Apply(elastica_grasps);
+BENCHMARK(BM_ElasticaWarm)->Apply(elastica_steps);
 
 // The console table plus, at the end, the ratio rows of the header comment.
 class RatioReporter : public benchmark::ConsoleReporter {
