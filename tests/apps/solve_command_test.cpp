@@ -85,8 +85,8 @@ TEST(SolveCommand, ACompressiveGraspGivesTheStableBuckle) {
   EXPECT_TRUE(json["converged"].get<bool>());
   EXPECT_TRUE(json["stable"].get<bool>());
   EXPECT_TRUE(json["admissible"].get<bool>());
-  // The exact elastica's midpoint is 0.357 L above the x1 axis.
-  EXPECT_NEAR(json["curve"][50][2].get<double>(), 0.357, 0.015);
+  // The exact elastica's midpoint is 0.3997 L above the x1 axis (elliptic integrals: k = 0.7902).
+  EXPECT_NEAR(json["curve"][50][2].get<double>(), 0.3997, 0.015);
   // A symmetric arch: the curve never goes back past its start or its end.
   for (const auto& point : json["curve"]) {
     EXPECT_GT(point[2].get<double>(), -1e-9);

@@ -77,7 +77,7 @@ TEST(CompressiveGrasp, ThirtyPercentGraspGivesTheBuckledShape) {
   // Measured: energy 1.4 % above the exact elastica's, shape within 1.1e-2 L (16 points on a
   // plate turned to +-2 rad; 24 points: 1.4e-4 and 3.4e-4 L).
   expect_physical(plate, grasp, o, 1.5e-2);
-  // Buckled towards +x3, symmetric: the midpoint is the highest point, about 0.36 L up.
+  // Buckled towards +x3, symmetric: the midpoint is the highest point, 0.40 L up.
   const BezierCurve curve(o.bezier.control_points);
   EXPECT_NEAR(curve.evaluate(0.5).y(), o.exact.nodes(1, o.exact.nodes.cols() / 2),
               1.5e-2 * plate.length);
