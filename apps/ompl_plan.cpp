@@ -28,6 +28,8 @@ std::string choices_text() {
 
 nlohmann::json stats_json(const ompl_bridge::OmplPlannerStats& stats, PlannerStatus status,
                           double seconds, const OmplPlanRun& run) {
+  nlohmann::json failures = nlohmann::json::object();
+  for (const auto& [why, count] : stats.motion_failures) failures[why] = count;
   return {{"status", std::string(to_string(status))},
           {"planner", run.planner},
           {"ompl_status", stats.ompl_status},
@@ -37,6 +39,7 @@ nlohmann::json stats_json(const ompl_bridge::OmplPlannerStats& stats, PlannerSta
           {"graph_motions", stats.graph_motions},
           {"local_plans", stats.motions_checked},
           {"local_plan_successes", stats.motions_valid},
+          {"local_plan_failures", failures},
           {"equilibria", stats.equilibria},
           {"collision_checks", stats.collision_checks},
           {"solution_states", stats.solution_states}};

@@ -16,8 +16,14 @@ bool LocalPlannerMotionValidator::plan(const ompl::base::State* s1,
                                        const ompl::base::State* s2) const {
   // Planners hand over interpolated states unchecked (OMPL's DiscreteMotionValidator checks the
   // end state too), and the local planner's precondition is two valid equilibria.
-  return si_->isValid(s2) &&
-         planner_.plan(plate_space_.configuration(s1), plate_space_.configuration(s2)).success();
+  if (!si_->isValid(s2)) {
+    invalid_targets_.fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  const LocalPlanOutcome outcome =
+      planner_.plan(plate_space_.configuration(s1), plate_space_.configuration(s2)).outcome;
+  outcomes_[std::size_t(outcome)].fetch_add(1, std::memory_order_relaxed);
+  return outcome == LocalPlanOutcome::success;
 }
 
 bool LocalPlannerMotionValidator::checkMotion(const ompl::base::State* s1,

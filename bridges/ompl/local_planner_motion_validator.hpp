@@ -3,6 +3,7 @@
 /// f-PRM edge means (docs/ompl.md).
 
 #include <ompl/base/MotionValidator.h>
+#include <array>
 #include <atomic>
 #include <cstdint>
 
@@ -35,13 +36,21 @@ class LocalPlannerMotionValidator : public ompl::base::MotionValidator {
   /// Motions checked and found valid so far; safe to read while another thread plans.
   std::uint64_t motions() const { return motions_.load(std::memory_order_relaxed); }
   std::uint64_t valid_motions() const { return valid_motions_.load(std::memory_order_relaxed); }
+  /// Motions refused because their end state is not valid (not admissible, or in collision).
+  std::uint64_t invalid_targets() const { return invalid_targets_.load(std::memory_order_relaxed); }
+  /// Local plans (of motions whose end state is valid) that ended in `outcome`.
+  std::uint64_t outcomes(LocalPlanOutcome outcome) const {
+    return outcomes_[std::size_t(outcome)].load(std::memory_order_relaxed);
+  }
 
  private:
   bool plan(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
   const PlateStateSpace& plate_space_;
   const LocalPlanner& planner_;
-  mutable std::atomic<std::uint64_t> motions_{0}, valid_motions_{0};
+  mutable std::atomic<std::uint64_t> motions_{0}, valid_motions_{0}, invalid_targets_{0};
+  mutable std::array<std::atomic<std::uint64_t>, std::size_t(LocalPlanOutcome::shape_mismatch) + 1>
+      outcomes_{};
 };
 
 }  // namespace fprm::ompl_bridge

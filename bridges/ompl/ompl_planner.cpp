@@ -58,6 +58,14 @@ PlannerStatus OmplPlanner::solve(const TerminationCondition& condition) {
   const auto& motions =
       static_cast<const LocalPlannerMotionValidator&>(*problem_->si->getMotionValidator());
   const std::uint64_t motions_before = motions.motions(), valid_before = motions.valid_motions();
+  const std::uint64_t invalid_targets_before = motions.invalid_targets();
+  constexpr LocalPlanOutcome kFailures[] = {
+      LocalPlanOutcome::rigid_motion_invalid, LocalPlanOutcome::inadmissible,
+      LocalPlanOutcome::deformation_invalid, LocalPlanOutcome::snap_through,
+      LocalPlanOutcome::shape_mismatch};
+  std::vector<std::uint64_t> failures_before;
+  for (const LocalPlanOutcome outcome : kFailures)
+    failures_before.push_back(motions.outcomes(outcome));
   const ob::PlannerStatus status = problem_->planner->solve(ob::PlannerTerminationCondition([&] {
     return condition.reached(motions.valid_motions() - valid_before,
                              motions.motions() - motions_before);
@@ -69,6 +77,11 @@ PlannerStatus OmplPlanner::solve(const TerminationCondition& condition) {
   stats_.graph_motions = data.numEdges();
   stats_.motions_checked = motions.motions() - motions_before;
   stats_.motions_valid = motions.valid_motions() - valid_before;
+  stats_.motion_failures.emplace_back("end state invalid",
+                                      motions.invalid_targets() - invalid_targets_before);
+  for (std::size_t k = 0; k < std::size(kFailures); ++k)
+    stats_.motion_failures.emplace_back(std::string(to_string(kFailures[k])),
+                                        motions.outcomes(kFailures[k]) - failures_before[k]);
   PlannerStatus result = PlannerStatus::budget_exhausted;
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
     auto& solution = *problem_->pdef->getSolutionPath()->as<og::PathGeometric>();

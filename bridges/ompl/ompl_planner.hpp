@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planning/flexible_prm.hpp"
@@ -20,7 +21,9 @@ struct OmplPlannerStats {
   std::uint64_t equilibria = 0;        ///< ShapeSolver calls (sampling, interpolation, edges)
   std::uint64_t collision_checks = 0;  ///< configurations checked by the validator
   std::size_t solution_states = 0;     ///< of OMPL's solution path, before densifying
-  std::string ompl_status;             ///< OMPL's PlannerStatus in words ("Exact solution", ...)
+  /// Why motions were refused: "end state invalid", then each failing LocalPlanOutcome in words.
+  std::vector<std::pair<std::string, std::uint64_t>> motion_failures;
+  std::string ompl_status;  ///< OMPL's PlannerStatus in words ("Exact solution", ...)
 };
 
 /// Plans with the OMPL planner `name` (ompl_bridge::planner_names()) in the space of
