@@ -7,7 +7,8 @@ BENCH.db is what `ompl_benchmark_statistics FILE.log ... -d BENCH.db` made of fp
 One row of two panels per experiment (scene): on the left, the share of runs solved (with a path
 that `fprm validate` accepts) within t seconds, against t; on the right, every run's time per
 planner (solved runs as dots, unsolved ones as crosses at the time they gave up) with the median
-of the solved runs as a bar.
+of the solved runs as a bar. Prints the same as a Markdown table on stdout: per scene and planner,
+runs solved with a valid path out of runs, and their median time.
 """
 
 import sqlite3
@@ -22,6 +23,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 SHORTEST = 0.01
 
 
+def median(values):
+    values = sorted(values)
+    n = len(values)
+    return values[n // 2] if n % 2 else 0.5 * (values[n // 2 - 1] + values[n // 2])
+
+
 def main(db_file, png_file):
     db = sqlite3.connect(db_file)
     experiments = db.execute("SELECT id, name, timelimit FROM experiments ORDER BY id").fetchall()
@@ -30,14 +37,18 @@ def main(db_file, png_file):
     colors = {name: plt.cm.tab10(i % 10) for i, name in enumerate(planners)}
     fig, axes = plt.subplots(len(experiments), 2, figsize=(12, 3.2 * len(experiments)),
                              squeeze=False)
+    print("| scene | " + " | ".join(planners) + " |")
+    print("| --- |" + " --- |" * len(planners))
     for row, (experiment, name, limit) in enumerate(experiments):
         success, times = axes[row]
+        cells = []
         for column, planner in enumerate(planners):
             runs = db.execute(
                 "SELECT runs.time, runs.solved, runs.correct_solution FROM runs JOIN plannerConfigs "
                 "ON runs.plannerid = plannerConfigs.id WHERE runs.experimentid = ? AND "
                 "plannerConfigs.name = ?", (experiment, planner)).fetchall()
             if not runs:
+                cells.append("")
                 continue
             good = sorted(max(t, SHORTEST) for t, solved, correct in runs
                           if solved == 1 and correct == 1)
@@ -52,10 +63,11 @@ def main(db_file, png_file):
                       if not (solved == 1 and correct == 1)]
             times.scatter([column] * len(good), good, color=colors[planner], s=14)
             times.scatter([column] * len(failed), failed, color=colors[planner], marker="x", s=14)
+            cells.append(f"{len(good)}/{len(runs)}" +
+                         (f", {median(good):.2g} s" if good else ""))
             if good:
-                median = good[len(good) // 2] if len(good) % 2 else \
-                    0.5 * (good[len(good) // 2 - 1] + good[len(good) // 2])
-                times.hlines(median, column - 0.3, column + 0.3, color=colors[planner])
+                times.hlines(median(good), column - 0.3, column + 0.3, color=colors[planner])
+        print(f"| {name} | " + " | ".join(cells) + " |")
         success.set_title(f"{name}: share solved within t")
         success.set_xlabel("t (s)")
         success.set_ylim(-0.02, 1.02)
