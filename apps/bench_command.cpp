@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -158,6 +159,15 @@ BenchmarkRun bench_run(const std::string& scene, const std::string& planner, int
     run["local plans INTEGER"] = count("local_plans");
     run["equilibria solved INTEGER"] = count("equilibria");
     run["collision checks INTEGER"] = count("collision_checks");
+    // OMPL runs: why motions were refused. Words only in the name (ompl_benchmark_statistics
+    // makes it an SQL column name).
+    const nlohmann::json failures = stats.value("local_plan_failures", nlohmann::json::object());
+    for (auto it = failures.begin(); it != failures.end(); ++it) {
+      std::string name = "refused " + it.key();
+      std::replace_if(
+          name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, ' ');
+      run[name + " INTEGER"] = std::to_string(it.value().get<std::uint64_t>());
+    }
   }
   if (!solved) return run;
   const ChildResult validate = run_child({exe, "validate", scene, files.path, "--json"}, files.out,
@@ -232,7 +242,18 @@ int run_bench(const BenchFlags& flags) {
     for (const std::string& planner : planners) {
       experiment.planners.push_back(BenchmarkPlanner{planner, {}, {}});
       for (int seed = 1; seed <= flags.runs; ++seed) {
-        BenchmarkRun run = bench_run(scene.path, planner, seed, flags, files);
+        BenchmarkRun run;
+        try {
+          run = bench_run(scene.path, planner, seed, flags, files);
+        } catch (const std::exception& error) {
+          // Whatever went wrong with this run (its output unreadable, say) costs only this run.
+          std::cerr << "fprm bench: " << experiment.name << " " << planner << " seed " << seed
+                    << ": " << error.what() << "\n";
+          run = BenchmarkRun{{"seed INTEGER", std::to_string(seed)},
+                             {"solved BOOLEAN", "0"},
+                             {"status ENUM", std::to_string(int(BenchmarkStatus::crash))},
+                             {"time REAL", text(flags.max_time)}};
+        }
         ++done;
         std::cerr << "fprm bench: [" << done << "/" << total << "] " << experiment.name << " "
                   << planner << " seed " << seed << ": "
