@@ -71,7 +71,9 @@ EquilibriumSolver::EquilibriumSolver(const Plate& plate, SolveOptions options)
 }
 
 ControlPoints EquilibriumSolver::default_start(const Grasp& grasp) const {
-  if (grasp_reachable(plate_, grasp)) {
+  // At full extension (chord = L) the only inextensible shape is the straight one, which the
+  // Hermite curve is exactly; the elastica's shooting is singular there.
+  if (std::hypot(grasp.x1, grasp.x3) < plate_.length) {
     const ElasticaSolution elastica = start_model_->solve(grasp);
     if (elastica.converged) return fit_arc_length_samples(plate_, grasp, elastica.nodes);
   }

@@ -114,8 +114,9 @@ class EquilibriumSolver {
   /// (ElasticaSolver::solve(grasp): stable, not self-crossing, with the grasp's tangent
   /// winding; a compressed plate buckled towards +x3), solved coarsely (tuning constants
   /// kStartElastica*) and fitted by least squares with u proportional to arc length, the four
-  /// grasped points exact. For a grasp beyond reach, or if no elastica start converges, the cubic
-  /// Hermite curve between the grasped ends with end tangents of length L, degree-elevated to n.
+  /// grasped points exact. For a grasp at or beyond full extension (chord >= L: the straight
+  /// plate, or none), or if no elastica start converges, the cubic Hermite curve between the
+  /// grasped ends with end tangents of length L, degree-elevated to n.
   ControlPoints default_start(const Grasp& grasp) const;
 
   /// Equilibrium from default_start(grasp). A start that is a saddle (e.g. a straight
