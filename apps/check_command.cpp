@@ -14,6 +14,7 @@
 #include "geometry/plate_surface.hpp"
 #include "io/equilibrium_json.hpp"
 #include "io/scene_file.hpp"
+#include "planning/collision_validator.hpp"
 
 namespace fprm::cli {
 
@@ -49,8 +50,12 @@ int run_check(const CheckFlags& flags) {
   const PlateCollisionModel plate(
       triangulate_plate(BezierCurve(shape.control_points), scene.plate.width));
   const bool in_collision = world.in_collision(plate, pose);
-  const double clearance = world.clearance(plate, pose);
+  const double midsurface_clearance = world.clearance(plate, pose);
   const double ray_clearance = world.ray_clearance(plate, pose);
+  // Clearance is between solids: the midsurface thickened by h/2 each side, less the mesh's
+  // chordal error (docs/geometry.md).
+  const double solid_offset = required_midsurface_distance(scene.plate, ValidityRules{});
+  const double clearance = midsurface_clearance - solid_offset;
   const bool keeps_clearance = !in_collision && clearance >= scene.clearance;
   const bool valid = elastic.admissible && shape.stable && in_workspace && keeps_clearance;
 
@@ -66,6 +71,7 @@ int run_check(const CheckFlags& flags) {
         {"in_collision", in_collision},
         {"in_workspace", in_workspace},
         {"clearance", distance_json(clearance)},
+        {"midsurface_clearance", distance_json(midsurface_clearance)},
         {"ray_clearance_upper_bound", distance_json(ray_clearance)},
         {"required_clearance", scene.clearance},
         {"valid", valid}};
@@ -75,8 +81,10 @@ int run_check(const CheckFlags& flags) {
               << (elastic.admissible ? "admissible" : "NOT admissible: " + elastic.reason) << "\n"
               << "workspace    " << (in_workspace ? "inside" : "OUTSIDE") << "\n"
               << "collision    " << (in_collision ? "IN COLLISION" : "free") << "\n"
-              << "clearance    " << clearance << " m exact (required " << scene.clearance
-              << " m); rays give at most " << ray_clearance << " m\n"
+              << "clearance    " << clearance << " m between the plate's solid ("
+              << scene.plate.thickness << " m thick) and the obstacles (required "
+              << scene.clearance << " m); midsurface " << midsurface_clearance
+              << " m exact, rays give at most " << ray_clearance << " m\n"
               << "verdict      " << (valid ? "valid" : "NOT valid") << "\n";
   }
   return valid ? exit_code::ok : exit_code::not_valid;

@@ -10,6 +10,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
@@ -21,6 +22,7 @@
 #include "io/roadmap_file.hpp"
 #include "planning/equilibrium_shape_solver.hpp"
 #include "planning/flexible_prm.hpp"
+#include "planning/motion_certificate.hpp"
 #include "planning/path_smoother.hpp"
 
 namespace fprm::cli {
@@ -244,9 +246,21 @@ int run_plan(const PlanFlags& flags) {
     if (!flags.quiet) print_smoothing(std::cerr, smoothed);
   }
   path_stats["waypoints"] = path.size();
+  CertificateOptions certificate;
+  certificate.cap = certificate_cap(settings.options.resolution);
+  const PathMotionCertificate proof =
+      certify_path_motion(scene.plate, setup.validator, path, certificate);
+  if (!proof.certified)
+    throw std::logic_error("the planned path's motion is not certified at step " +
+                           std::to_string(proof.step));
+  path_stats["certified_clearance"] = scene.clearance + proof.least_margin;
+  path_stats["certified_clearance_step"] = proof.step;
+  path_stats["certified_clearance_at"] = proof.where;
   write_path_file(flags.out, PathFile{scene.plate, path, path_stats});
   if (!flags.quiet)
-    std::cerr << "fprm plan: wrote " << path.size() << " waypoints to " << flags.out << "\n";
+    std::cerr << "fprm plan: wrote " << path.size() << " waypoints to " << flags.out
+              << "; certified clearance " << scene.clearance + proof.least_margin
+              << " m over the whole motion\n";
   return exit_code::ok;
 }
 

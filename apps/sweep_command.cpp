@@ -25,6 +25,7 @@
 #include "io/planner_settings.hpp"
 #include "io/scene_file.hpp"
 #include "planning/configuration.hpp"
+#include "planning/configuration_motion.hpp"
 
 namespace fprm::cli {
 
@@ -43,15 +44,22 @@ struct SweepFlags {
   bool json = false;
 };
 
-// Rejects a path whose steps break the assumption the margin is derived from.
-void require_steps_within(const PathFile& path, double resolution, const std::string& file) {
+// The most any plate point travels along one step of the path's motion (motion_speed_bound),
+// which the containment margin is derived from; rejects a path whose steps move the plate more
+// than the resolution (largest_displacement).
+double longest_step_travel(const PathFile& path, double resolution, const std::string& file) {
+  double longest = 0.0;
   for (std::size_t i = 0; i + 1 < path.waypoints.size(); ++i) {
-    const double step = displacement_bound(path.plate, path.waypoints[i], path.waypoints[i + 1]);
+    const Configuration& a = path.waypoints[i];
+    const Configuration& b = path.waypoints[i + 1];
+    const double step = largest_displacement(path.plate, a, b);
     if (!(step <= resolution * (1 + 1e-9)))
       throw InputError(file, "waypoints[" + std::to_string(i + 1) + "]", std::to_string(step),
                        "moves the plate more than the scene's resolution " +
                            std::to_string(resolution) + " m from the waypoint before it");
+    longest = std::max(longest, motion_speed_bound(path.plate, a, b));
   }
+  return longest;
 }
 
 // Indices of `count` waypoints evenly spaced in path length (the sum of displacement bounds),
@@ -118,7 +126,7 @@ int run_sweep(const SweepFlags& flags) {
   const double resolution =
       parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace)
           .options.resolution;
-  require_steps_within(path, resolution, flags.path);
+  const double step_travel = longest_step_travel(path, resolution, flags.path);
   require_mesh_extension(flags.out);
   if (!flags.frames_dir.empty()) create_frames_directory(flags.frames_dir);
 
@@ -128,7 +136,7 @@ int run_sweep(const SweepFlags& flags) {
   for (const Configuration& c : path.waypoints) states.push_back({c.shape, c.pose});
   const double tolerance = kSheetTolerancePerResolution * resolution;
   SweepOptions options;
-  options.margin = plate_sweep_margin(flags.offset, path.plate.thickness, resolution, tolerance);
+  options.margin = plate_sweep_margin(flags.offset, path.plate.thickness, step_travel, tolerance);
   options.alpha = flags.alpha;
   const SweptVolume swept =
       swept_volume(plate_sheets(states, path.plate.width, tolerance), options);

@@ -1,6 +1,7 @@
 // fprm validate: re-checks a path file against its scene, independently of the planner that
 // wrote it (FORMATS.md "Path file").
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -23,6 +24,11 @@ struct ValidateFlags {
   bool json = false;
 };
 
+// JSON has no infinity.
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
 void require_same_plate(const Plate& scene, const Plate& path, const std::string& file) {
   const bool same = scene.length == path.length && scene.width == path.width &&
                     scene.thickness == path.thickness &&
@@ -42,7 +48,9 @@ int run_validate(const ValidateFlags& flags) {
   // Twice the planner's Gauss points on other nodes: a path is only accepted if its equilibria
   // do not depend on the quadrature (FORMATS.md asks writers for that).
   const EquilibriumSolver solver(path.plate, validation_solve_options(path.plate));
-  const PathRules rules{settings.options.resolution};
+  PathRules rules;
+  rules.resolution = settings.options.resolution;
+  rules.clearance = scene.clearance;
   const PathReport report =
       validate_path(path.waypoints, setup.start, setup.goal, solver, setup.validator, rules);
 
@@ -57,6 +65,12 @@ int run_validate(const ValidateFlags& flags) {
                                 {"largest_equilibrium_drift", report.largest_equilibrium_drift},
                                 {"largest_energy", report.largest_energy},
                                 {"length", report.length},
+                                {"certified_clearance", finite_or_null(report.certified_clearance)},
+                                {"certified_clearance_step", report.certified_clearance_step},
+                                {"certified_clearance_at", report.certified_clearance_at},
+                                {"least_self_distance", finite_or_null(report.least_self_distance)},
+                                {"certificate_evaluations", report.certificate_evaluations},
+                                {"branch_solves", report.branch_solves},
                                 {"problems", problems}}
                      .dump(2)
               << "\n";
@@ -66,6 +80,13 @@ int run_validate(const ValidateFlags& flags) {
               << rules.resolution << " m); largest re-minimization drift "
               << report.largest_equilibrium_drift << " m; largest energy " << report.largest_energy
               << " J\n";
+    if (report.valid())
+      std::cout << "  certified clearance " << report.certified_clearance
+                << " m between the plate's solid and the obstacles over the whole motion (least "
+                   "at step "
+                << report.certified_clearance_step << " -> " << report.certified_clearance_step + 1
+                << ", s = " << report.certified_clearance_at << "); required " << scene.clearance
+                << " m\n";
     const std::size_t shown = std::min<std::size_t>(report.problems.size(), 20);
     for (std::size_t i = 0; i < shown; ++i)
       std::cout << "  waypoint " << report.problems[i].waypoint << ": " << report.problems[i].what
@@ -84,7 +105,8 @@ void add_validate_command(CLI::App& app, Action& action) {
   CLI::App* command = app.add_subcommand(
       "validate",
       "Re-check a path file against its scene: grasps, equilibria, elastic limits, "
-      "collisions, workspace and step size (exit 0 valid, 5 not valid, 2 bad input)");
+      "self-contact, the certified motion of the thick plate between waypoints, one equilibrium "
+      "branch, workspace and step size (exit 0 valid, 5 not valid, 2 bad input)");
   command->add_option("scene", flags->scene, "Scene file")->required()->check(CLI::ExistingFile);
   command->add_option("path", flags->path, "Path file (fprm-path JSON)")
       ->required()

@@ -4,6 +4,7 @@ fprm_add_module(geometry
     collision_world.cpp
     input_error.cpp
     mesh_reader.cpp
+    midline_self_contact.cpp
     obstacle_assembly.cpp
     plate_surface.cpp
     rigid_transform.cpp
@@ -16,6 +17,7 @@ fprm_add_module(geometry
     collision_world.hpp
     input_error.hpp
     mesh_reader.hpp
+    midline_self_contact.hpp
     obstacle_assembly.hpp
     plate_surface.hpp
     rigid_transform.hpp

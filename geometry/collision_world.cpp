@@ -406,6 +406,17 @@ double CollisionWorld::clearance(const PlateCollisionModel& plate, const Pose& p
   return std::sqrt(d2);
 }
 
+double CollisionWorld::clearance_up_to(const PlateCollisionModel& plate, const Pose& pose,
+                                       double cap) const {
+  impl_->clearance_calls.fetch_add(1, std::memory_order_relaxed);
+  if (!(cap > 0.0)) return 0.0;
+  if (impl_->nodes.empty() || plate.tree_.empty()) return cap;
+  PosedPlate& posed = Impl::pose_plate(plate, pose);
+  const double d2 = impl_->min_squared_distance(plate, posed, cap * cap, false);
+  if (d2 == 0.0 || impl_->inside_closed_obstacle(posed.vertex(0))) return 0.0;
+  return std::min(cap, std::sqrt(d2));
+}
+
 double CollisionWorld::clearance(const TriangleMesh& plate_local, const Pose& pose) const {
   return clearance(PlateCollisionModel(plate_local), pose);
 }

@@ -70,6 +70,11 @@ class CollisionWorld {
   double clearance(const PlateCollisionModel& plate, const Pose& pose) const;
   double clearance(const TriangleMesh& plate_local, const Pose& pose) const;
 
+  /// min(clearance(plate, pose), cap): the exact distance where it is below `cap`, else `cap`
+  /// (the search prunes everything farther, so a small cap is much cheaper than clearance()).
+  /// For the margins of the motion certificate, which need distances only up to a step's length.
+  double clearance_up_to(const PlateCollisionModel& plate, const Pose& pose, double cap) const;
+
   /// True when the plate is in collision or clearance(plate, pose) < distance, decided with
   /// early exit (faster than computing the clearance): a configuration respects a scene's
   /// safety clearance d (FORMATS.md; 0 forbids contact only) iff !closer_than(plate, pose, d).

@@ -141,9 +141,9 @@ std::vector<TriangleMesh> plate_sheets(const std::vector<PlateState>& states, do
   return sheets;
 }
 
-double plate_sweep_margin(double offset, double thickness, double resolution,
+double plate_sweep_margin(double offset, double thickness, double step_length,
                           double chordal_tolerance) {
-  return offset + thickness / 2 + resolution / 2 + chordal_tolerance;
+  return offset + thickness / 2 + step_length / 2 + chordal_tolerance;
 }
 
 double mesh_distance(const TriangleMesh& a, const TriangleMesh& b) {

@@ -61,13 +61,14 @@ std::vector<TriangleMesh> plate_sheets(const std::vector<PlateState>& states, do
 
 /// The margin (m) for which swept_volume(plate_sheets(...)) contains every point the plate
 /// solid occupies along the continuous motion, grown by `offset`, when no plate point travels
-/// more than `resolution` between consecutive states (FORMATS.md "Path file"):
-/// offset + thickness / 2 + resolution / 2 + chordal_tolerance. Derivation: a point x of the
-/// solid at an instant between states i and i+1 is within h/2 of a midsurface point p(t), whose
-/// trajectory from p_i to p_{i+1} is at most `resolution` long, so p(t) is within resolution / 2
-/// of p_i or of p_{i+1} (the shorter part of the trajectory), and those lie within
-/// chordal_tolerance of sheet i or i+1. Preconditions: all arguments finite and >= 0.
-double plate_sweep_margin(double offset, double thickness, double resolution,
+/// more than `step_length` along the motion between consecutive states (the path's motion and
+/// its speed bound, docs/path-format.md): offset + thickness / 2 + step_length / 2 +
+/// chordal_tolerance. Derivation: a point x of the solid at an instant between states i and i+1
+/// is within h/2 of a midsurface point p(t), whose trajectory from p_i to p_{i+1} is at most
+/// `step_length` long, so p(t) is within step_length / 2 of p_i or of p_{i+1} (the shorter part
+/// of the trajectory), and those lie within chordal_tolerance of sheet i or i+1.
+/// Preconditions: all arguments finite and >= 0.
+double plate_sweep_margin(double offset, double thickness, double step_length,
                           double chordal_tolerance);
 
 /// Exact least distance (m) between the triangles of `a` and those of `b` (0 when they touch;

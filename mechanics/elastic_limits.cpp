@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -34,6 +35,14 @@ std::string format(const char* pattern, double a, double b) {
 
 }  // namespace
 
+SelfDistanceOptions self_contact_options(const Plate& plate, double cap) {
+  SelfDistanceOptions options;
+  options.neighbourhood = std::numbers::pi / (2.0 * plate.curvature_limit());
+  options.tolerance = 0.1 * plate.thickness;
+  options.cap = cap > 0.0 ? cap : std::max(plate.thickness, plate.length / 20.0);
+  return options;
+}
+
 ElasticCheck check_elastic_limits(const Plate& plate, const Grasp& grasp,
                                   const ControlPoints& points, int samples) {
   if (samples < 2) throw std::invalid_argument("check_elastic_limits: need at least 2 samples");
@@ -57,7 +66,15 @@ ElasticCheck check_elastic_limits(const Plate& plate, const Grasp& grasp,
     check.max_curvature = std::max(check.max_curvature, std::abs(cross) / (speed * speed * speed));
   }
 
+  check.self_distance = self_distance(BezierCurve(points), self_contact_options(plate));
+  check.self_contact = !(check.self_distance >= plate.thickness);
+
   std::vector<std::string> reasons;
+  if (check.self_contact)
+    reasons.push_back(
+        format("self-contact: two parts of the plate come %.3g m close, less than "
+               "its thickness %.3g m",
+               check.self_distance, plate.thickness));
   if (!check.reachable)
     reasons.push_back(
         format("the grasped edges are %.4g m apart, more than the plate length %.4g m",

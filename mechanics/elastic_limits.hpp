@@ -4,6 +4,7 @@
 #include <string>
 
 #include "geometry/bezier_curve.hpp"
+#include "geometry/midline_self_contact.hpp"
 #include "mechanics/equilibrium.hpp"
 #include "mechanics/grasp.hpp"
 #include "mechanics/plate.hpp"
@@ -17,12 +18,29 @@ struct ElasticCheck {
   double strain_limit = 0.0;     ///< epsilon_max of the material (plane strain limit)
   double curvature_limit = 0.0;  ///< 2 epsilon_max / h (curvature limit)
   bool reachable = false;        ///< grasp_reachable(): the chord is at most L
-  /// reachable && max_strain <= strain_limit && max_curvature <= curvature_limit.
+  /// m: a lower bound of the least distance between two parts of the midline that are not
+  /// neighbours (self_contact_options); h or more (or +infinity) when they stay apart.
+  double self_distance = 0.0;
+  /// self_distance < h: the plate's solid touches or crosses itself.
+  bool self_contact = false;
+  /// reachable && !self_contact && max_strain <= strain_limit && max_curvature <=
+  /// curvature_limit.
   bool admissible = false;
   /// Empty when admissible; else each violated limit in plain words, joined by "; ", e.g.
   /// "curvature 31.2 1/m exceeds the limit 24 1/m".
   std::string reason;
 };
+
+/// How check_elastic_limits looks for self-contact (docs/mechanics.md, "Self-contact"): parts of
+/// the midline less than pi / (4 kappa_max) apart along it (kappa_max = 2 eps_max / h, the
+/// curvature limit) are neighbours, never compared; a polyline within h/10 of the midline is
+/// compared, up to a distance of `cap` (by default max(h, L/20): the blend of two shapes a step
+/// apart is then free of self-contact when their control points move by less than L/20 - h,
+/// five of the planner's default resolutions L/100; planning/motion_certificate.hpp). Within the
+/// curvature limit two points s <= pi / kappa_max apart along the midline are at least 2 s / pi
+/// apart in space, so no pair of neighbours (nor of points between a neighbourhood and twice it)
+/// can be closer than h: only a midline that folds back on itself is found.
+SelfDistanceOptions self_contact_options(const Plate& plate, double cap = 0.0);
 
 /// Default number of samples along u for check_elastic_limits: 257 (u = j/256). Curvature and
 /// strain of a degree-n Bézier curve vary on a scale ~1/n in u, so this is several samples per

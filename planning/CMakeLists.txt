@@ -4,10 +4,12 @@ fprm_add_module(planning
     collision_validator.cpp
     configuration.cpp
     configuration_metric.cpp
+    configuration_motion.cpp
     configuration_validator.cpp
     equilibrium_shape_solver.cpp
     flexible_prm.cpp
     local_planner.cpp
+    motion_certificate.cpp
     nearest_neighbors.cpp
     path_smoother.cpp
     path_validator.cpp
@@ -23,10 +25,12 @@ fprm_add_module(planning
     collision_validator.hpp
     configuration.hpp
     configuration_metric.hpp
+    configuration_motion.hpp
     configuration_validator.hpp
     equilibrium_shape_solver.hpp
     flexible_prm.hpp
     local_planner.hpp
+    motion_certificate.hpp
     nearest_neighbors.hpp
     path_smoother.hpp
     path_validator.hpp

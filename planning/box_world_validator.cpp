@@ -1,5 +1,7 @@
 #include "planning/box_world_validator.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace fprm {
@@ -25,25 +27,27 @@ Eigen::Matrix3Xd BoxWorldValidator::surface_points(const ControlPoints& shape) c
   return points;
 }
 
-bool BoxWorldValidator::collides(const Eigen::Matrix3Xd& local, const Pose& pose) const {
+double BoxWorldValidator::gap(const Eigen::Matrix3Xd& local, const Pose& pose) const {
   const Eigen::Matrix3Xd world =
       (rotation_matrix(pose.rotation) * local).colwise() + pose.translation;
-  for (const Eigen::AlignedBox3d& box : world_.obstacles) {
-    for (Eigen::Index k = 0; k < world.cols(); ++k) {
-      // exteriorDistance is 0 inside the box, so "closer than clearance" covers contact too.
-      const double distance = box.exteriorDistance(Eigen::Vector3d(world.col(k)));
-      if (distance <= world_.clearance) return true;
-    }
-  }
-  return false;
+  double least = std::numeric_limits<double>::infinity();
+  for (const Eigen::AlignedBox3d& box : world_.obstacles)
+    for (Eigen::Index k = 0; k < world.cols(); ++k)
+      // exteriorDistance is 0 inside the box, so a point inside has no gap either.
+      least = std::min(least, box.exteriorDistance(Eigen::Vector3d(world.col(k))));
+  return least - world_.clearance;
 }
 
-std::size_t BoxWorldValidator::check(const ControlPoints& shape, std::span<const Pose> poses,
-                                     bool stop_at_invalid, std::vector<bool>& valid) const {
+std::size_t BoxWorldValidator::evaluate(const ControlPoints& shape, std::span<const Pose> poses,
+                                        double cap, bool stop_at_invalid,
+                                        std::vector<double>& margin) const {
   const Eigen::Matrix3Xd local = surface_points(shape);
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    valid[i] = world_.workspace.contains(poses[i].translation) && !collides(local, poses[i]);
-    if (!valid[i] && stop_at_invalid) return i + 1;
+    if (world_.workspace.contains(poses[i].translation)) {
+      const double beyond = gap(local, poses[i]);
+      if (beyond > 0.0) margin[i] = std::min(beyond, cap);
+    }
+    if (margin[i] == kInvalid && stop_at_invalid) return i + 1;
   }
   return poses.size();
 }
@@ -51,7 +55,7 @@ std::size_t BoxWorldValidator::check(const ControlPoints& shape, std::span<const
 std::string BoxWorldValidator::explain(const Configuration& configuration) const {
   if (!world_.workspace.contains(configuration.pose.translation))
     return "translation outside the workspace";
-  if (collides(surface_points(configuration.shape), configuration.pose))
+  if (!(gap(surface_points(configuration.shape), configuration.pose) > 0.0))
     return world_.clearance > 0.0 ? "in collision or closer than the clearance to an obstacle"
                                   : "in collision with an obstacle";
   return "valid";

@@ -17,8 +17,9 @@ struct BoxWorld {
 };
 
 /// Valid if the translation is in the workspace and every sample point of the surface (a grid of
-/// `length_samples` midline parameters × `width_samples` across the width) keeps `clearance` from
-/// every obstacle. Immutable; thread-safe.
+/// `length_samples` midline parameters × `width_samples` across the width) keeps more than
+/// `clearance` from every obstacle; the margin is the sample points' least distance beyond it
+/// (the sample points only: the thickness is not modelled). Immutable; thread-safe.
 class BoxWorldValidator final : public ConfigurationValidator {
  public:
   BoxWorldValidator(const Plate& plate, BoxWorld world, int length_samples = 41,
@@ -27,13 +28,14 @@ class BoxWorldValidator final : public ConfigurationValidator {
   std::string explain(const Configuration& configuration) const override;
 
  protected:
-  std::size_t check(const ControlPoints& shape, std::span<const Pose> poses, bool stop_at_invalid,
-                    std::vector<bool>& valid) const override;
+  std::size_t evaluate(const ControlPoints& shape, std::span<const Pose> poses, double cap,
+                       bool stop_at_invalid, std::vector<double>& margin) const override;
 
  private:
   /// 3 x samples surface points in the plate frame.
   Eigen::Matrix3Xd surface_points(const ControlPoints& shape) const;
-  bool collides(const Eigen::Matrix3Xd& local, const Pose& pose) const;
+  /// Least distance of the sample points beyond the clearance (negative: a collision).
+  double gap(const Eigen::Matrix3Xd& local, const Pose& pose) const;
 
   Plate plate_;
   BoxWorld world_;

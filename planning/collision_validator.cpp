@@ -4,21 +4,36 @@
 
 namespace fprm {
 
+double required_midsurface_distance(const Plate& plate, const ValidityRules& rules) {
+  return 0.5 * plate.thickness + rules.clearance + rules.mesh.chordal_tolerance;
+}
+
 CollisionValidator::CollisionValidator(const Plate& plate, const CollisionWorld& world,
                                        ValidityRules rules)
-    : width_(plate.width), world_(world), rules_(std::move(rules)) {}
+    : width_(plate.width),
+      thickness_(plate.thickness),
+      required_(required_midsurface_distance(plate, rules)),
+      world_(world),
+      rules_(std::move(rules)) {}
 
 PlateCollisionModel CollisionValidator::model(const ControlPoints& shape) const {
   return PlateCollisionModel(triangulate_plate(BezierCurve(shape), width_, rules_.mesh));
 }
 
-std::size_t CollisionValidator::check(const ControlPoints& shape, std::span<const Pose> poses,
-                                      bool stop_at_invalid, std::vector<bool>& valid) const {
+std::size_t CollisionValidator::evaluate(const ControlPoints& shape, std::span<const Pose> poses,
+                                         double cap, bool stop_at_invalid,
+                                         std::vector<double>& margin) const {
   const PlateCollisionModel plate = model(shape);
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    valid[i] = rules_.workspace.contains(poses[i].translation) &&
-               !world_.closer_than(plate, poses[i], rules_.clearance);
-    if (!valid[i] && stop_at_invalid) return i + 1;
+    if (rules_.workspace.contains(poses[i].translation)) {
+      if (cap > 0.0) {
+        const double beyond = world_.clearance_up_to(plate, poses[i], required_ + cap) - required_;
+        if (beyond >= 0.0) margin[i] = beyond;
+      } else if (!world_.closer_than(plate, poses[i], required_)) {
+        margin[i] = 0.0;
+      }
+    }
+    if (margin[i] == kInvalid && stop_at_invalid) return i + 1;
   }
   return poses.size();
 }
@@ -33,10 +48,14 @@ std::string CollisionValidator::explain(const Configuration& configuration) cons
   }
   const PlateCollisionModel plate = model(configuration.shape);
   if (world_.in_collision(plate, configuration.pose)) return "the plate is in collision";
-  if (world_.closer_than(plate, configuration.pose, rules_.clearance)) {
+  if (world_.closer_than(plate, configuration.pose, required_)) {
+    const double midsurface = world_.clearance(plate, configuration.pose);
     std::ostringstream out;
-    out << "the plate is " << world_.clearance(plate, configuration.pose)
-        << " m from an obstacle, less than the clearance " << rules_.clearance << " m";
+    out.precision(4);
+    out << "the plate's midsurface is " << midsurface << " m from an obstacle, so its solid ("
+        << thickness_ << " m thick, mesh error " << rules_.mesh.chordal_tolerance
+        << " m) keeps only " << midsurface - (required_ - rules_.clearance)
+        << " m, less than the clearance " << rules_.clearance << " m";
     return out.str();
   }
   return "valid";

@@ -1,6 +1,6 @@
 #pragma once
 /// ConfigurationValidator backed by the geometry module: the triangulated plate against a
-/// CollisionWorld, the scene's safety clearance, and the workspace box.
+/// CollisionWorld, the plate's thickness, the scene's safety clearance, and the workspace box.
 
 #include <Eigen/Geometry>
 
@@ -10,16 +10,22 @@
 
 namespace fprm {
 
-/// What the scene asks of every configuration (FORMATS.md `workspace`, `clearance`).
+/// What the scene asks of every configuration (docs/scene-format.md `workspace`, `clearance`).
 struct ValidityRules {
   Eigen::AlignedBox3d workspace;  ///< the plate frame's translation must lie in it
-  double clearance = 0.0;         ///< m; 0 forbids contact only
-  PlateMeshOptions mesh;          ///< how the plate is triangulated for the checks
+  double clearance = 0.0;         ///< m between the plate's solid and the obstacles; 0: no contact
+  PlateMeshOptions mesh;          ///< how the midsurface is triangulated for the checks
 };
 
-/// Valid = translation inside the workspace and !world.closer_than(plate, pose, clearance). The
-/// plate is meshed and its collision model built once per call, whatever the number of poses.
-/// Thread-safe (CollisionWorld's queries are).
+/// The least distance (m) the triangulated midsurface must keep from the obstacles so that the
+/// plate's solid (the midsurface thickened by h/2 each side) keeps `rules.clearance`: h/2 +
+/// clearance + the mesh's chordal tolerance (the true midsurface lies within it of the mesh).
+double required_midsurface_distance(const Plate& plate, const ValidityRules& rules);
+
+/// Valid = translation inside the workspace and the midsurface mesh at least
+/// required_midsurface_distance from the obstacles; the margin is the mesh's distance beyond
+/// that (exact, CollisionWorld::clearance_up_to). The plate is meshed and its collision model
+/// built once per call, whatever the number of poses. Thread-safe (CollisionWorld's queries are).
 class CollisionValidator final : public ConfigurationValidator {
  public:
   /// `world` must outlive the validator.
@@ -28,13 +34,15 @@ class CollisionValidator final : public ConfigurationValidator {
   std::string explain(const Configuration& configuration) const override;
 
  protected:
-  std::size_t check(const ControlPoints& shape, std::span<const Pose> poses, bool stop_at_invalid,
-                    std::vector<bool>& valid) const override;
+  std::size_t evaluate(const ControlPoints& shape, std::span<const Pose> poses, double cap,
+                       bool stop_at_invalid, std::vector<double>& margin) const override;
 
  private:
   PlateCollisionModel model(const ControlPoints& shape) const;
 
   double width_;
+  double thickness_;
+  double required_;  // required_midsurface_distance
   const CollisionWorld& world_;
   ValidityRules rules_;
 };

@@ -30,9 +30,10 @@ ShapeResult EquilibriumShapeSolver::compute_continued(const Grasp& grasp,
 
 ShapeResult EquilibriumShapeSolver::judged(const Grasp& grasp, Equilibrium equilibrium) const {
   ShapeResult result;
-  result.admissible =
-      equilibrium.converged && equilibrium.stable &&
-      check_elastic_limits(solver_.plate(), grasp, equilibrium.control_points).admissible;
+  const ElasticCheck limits =
+      check_elastic_limits(solver_.plate(), grasp, equilibrium.control_points);
+  result.admissible = equilibrium.converged && equilibrium.stable && limits.admissible;
+  result.self_distance = limits.self_distance;
   result.shape = std::move(equilibrium.control_points);
   return result;
 }

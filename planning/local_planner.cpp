@@ -3,9 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <deque>
+#include <limits>
 #include <utility>
 #include <vector>
+
+#include "geometry/midline_self_contact.hpp"
+#include "mechanics/elastic_limits.hpp"
+#include "planning/configuration_motion.hpp"
+#include "planning/motion_certificate.hpp"
 
 namespace fprm {
 
@@ -29,64 +34,64 @@ std::string_view to_string(LocalPlanOutcome outcome) {
 
 namespace {
 
-// Indices 0 .. n-1: the last, then the midpoints of ever finer halvings of the motion
-// (breadth first), so that checks are spread over the whole motion from the start.
-std::vector<std::size_t> coarse_to_fine(std::size_t n) {
-  std::vector<std::size_t> order;
-  if (n == 0) return order;
-  order.reserve(n);
-  order.push_back(n - 1);
-  // Open intervals (lo, hi) of indices not yet ordered; lo = -1 stands before index 0.
-  std::deque<std::pair<std::ptrdiff_t, std::ptrdiff_t>> open{{-1, std::ptrdiff_t(n) - 1}};
-  while (!open.empty()) {
-    const auto [lo, hi] = open.front();
-    open.pop_front();
-    if (hi - lo < 2) continue;
-    const std::ptrdiff_t mid = lo + (hi - lo) / 2;
-    order.push_back(std::size_t(mid));
-    open.emplace_back(lo, mid);
-    open.emplace_back(mid, hi);
-  }
-  return order;
+LocalPlannerOptions with_cap(LocalPlannerOptions options) {
+  if (!(options.certificate_cap > 0.0))
+    options.certificate_cap = certificate_cap(options.resolution);
+  return options;
 }
 
 }  // namespace
 
 LocalPlanner::LocalPlanner(const Plate& plate, const ShapeSolver& solver,
                            const ConfigurationValidator& validator, LocalPlannerOptions options)
-    : plate_(plate), solver_(solver), validator_(validator), options_(options) {}
+    : plate_(plate), solver_(solver), validator_(validator), options_(with_cap(options)) {}
 
 LocalPath LocalPlanner::extend(const Configuration& from, const Grasp& grasp,
                                const Pose& pose) const {
-  return follow(from, grasp, pose, RigidCheck::valid_prefix);
+  double margin = 0.0;
+  return follow(from, grasp, pose, RigidCheck::valid_prefix, margin);
 }
 
 LocalPath LocalPlanner::follow(const Configuration& from, const Grasp& grasp, const Pose& pose,
-                               RigidCheck check) const {
+                               RigidCheck check, double& margin) const {
   LocalPath path;
   path.configurations.push_back(from);
-  path.outcome = rigid_phase(from, pose, check, path.configurations);
+  margin = validator_.margin(from, options_.certificate_cap);
+  if (margin < 0.0) {
+    path.outcome = LocalPlanOutcome::rigid_motion_invalid;
+    return path;
+  }
+  path.outcome = rigid_phase(from, pose, check, path.configurations, margin);
   if (path.outcome == LocalPlanOutcome::success)
-    path.outcome = grasp_phase(grasp, path.configurations, path.solves);
+    path.outcome = grasp_phase(grasp, path.configurations, margin, path.solves);
   return path;
 }
 
 LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to) const {
-  LocalPath path = follow(from, to.grasp, to.pose, RigidCheck::all_coarse_to_fine);
+  double margin = 0.0;
+  LocalPath path = follow(from, to.grasp, to.pose, RigidCheck::all_coarse_to_fine, margin);
   if (!path.success()) return path;
   const Configuration& reached = path.configurations.back();
   const double gap = displacement_bound(plate_, reached, to);
   if (max_control_point_distance(reached.shape, to.shape) > options_.shape_match_tolerance ||
-      gap > options_.resolution)
+      gap > options_.resolution) {
     path.outcome = LocalPlanOutcome::shape_mismatch;
-  else if (gap > 0.0)
-    path.configurations.push_back(to);
+  } else if (gap > 0.0) {
+    // The last small step onto the node's own shape is certified like every other.
+    CertificateOptions certificate;
+    certificate.cap = options_.certificate_cap;
+    const double to_margin = validator_.margin(to, options_.certificate_cap);
+    if (!certify_motion(plate_, validator_, reached, margin, to, to_margin, certificate).certified)
+      path.outcome = LocalPlanOutcome::deformation_invalid;
+    else
+      path.configurations.push_back(to);
+  }
   return path;
 }
 
 LocalPlanOutcome LocalPlanner::rigid_phase(const Configuration& from, const Pose& target,
-                                           RigidCheck check,
-                                           std::vector<Configuration>& out) const {
+                                           RigidCheck check, std::vector<Configuration>& out,
+                                           double& margin) const {
   Configuration end = from;
   end.pose = target;
   const double total = displacement_bound(plate_, from, end);
@@ -94,76 +99,135 @@ LocalPlanOutcome LocalPlanner::rigid_phase(const Configuration& from, const Pose
   // Uniform steps from the end-to-end bound; the bound is not exactly linear along the motion
   // (rotation chords), so refine until every consecutive pair satisfies it.
   auto steps = static_cast<std::size_t>(std::ceil(total / options_.resolution));
-  std::vector<Pose> poses;
+  std::vector<Configuration> grid;
   for (;;) {
-    poses.clear();
-    Configuration previous = from;
+    grid.assign(1, from);
     bool fine = true;
     for (std::size_t k = 1; k <= steps && fine; ++k) {
       Configuration next = from;
       next.pose = k == steps ? target : interpolate(from.pose, target, double(k) / double(steps));
-      fine = displacement_bound(plate_, previous, next) <= options_.resolution;
-      poses.push_back(next.pose);
-      previous = std::move(next);
+      fine = displacement_bound(plate_, grid.back(), next) <= options_.resolution;
+      grid.push_back(std::move(next));
     }
     if (fine) break;
     steps *= 2;
   }
-  if (check == RigidCheck::all_coarse_to_fine) {
-    std::vector<Pose> ordered;
-    ordered.reserve(poses.size());
-    for (const std::size_t k : coarse_to_fine(poses.size())) ordered.push_back(poses[k]);
-    if (validator_.valid_prefix(from.shape, ordered) < ordered.size())
-      return LocalPlanOutcome::rigid_motion_invalid;
+  RigidCertification certification{
+      *this, grid, check,
+      std::vector<double>(grid.size(), std::numeric_limits<double>::quiet_NaN()), 0};
+  certification.margins.front() = margin;
+  certification.margins.back() = validator_.margin(grid.back(), options_.certificate_cap);
+  if (check == RigidCheck::all_coarse_to_fine && !(certification.margins.back() >= 0.0))
+    return LocalPlanOutcome::rigid_motion_invalid;
+  const bool whole = certification.certify(0, grid.size() - 1);
+  for (std::size_t k = 1; k <= certification.certified_to; ++k) out.push_back(grid[k]);
+  margin = certification.margins[certification.certified_to];
+  return whole ? LocalPlanOutcome::success : LocalPlanOutcome::rigid_motion_invalid;
+}
+
+bool LocalPlanner::RigidCertification::certify(std::size_t i, std::size_t j) {
+  const Plate& plate = planner.plate_;
+  const double margin_i = margins[i], margin_j = margins[j];
+  if (margin_j >= 0.0 && margin_i + margin_j >= motion_speed_bound(plate, grid[i], grid[j])) {
+    certified_to = j;
+    return true;
   }
-  const std::size_t valid = check == RigidCheck::all_coarse_to_fine
-                                ? poses.size()
-                                : validator_.valid_prefix(from.shape, poses);
-  for (std::size_t k = 0; k < valid; ++k) {
-    out.push_back(from);
-    out.back().pose = poses[k];
+  if (j == i + 1) {
+    if (!(margin_j >= 0.0)) return false;
+    CertificateOptions options;
+    options.cap = planner.options_.certificate_cap;
+    if (!certify_motion(plate, planner.validator_, grid[i], margin_i, grid[j], margin_j, options)
+             .certified)
+      return false;
+    certified_to = j;
+    return true;
   }
-  return valid == poses.size() ? LocalPlanOutcome::success : LocalPlanOutcome::rigid_motion_invalid;
+  const std::size_t middle = i + (j - i) / 2;
+  margins[middle] = planner.validator_.margin(grid[middle], planner.options_.certificate_cap);
+  if (!(margins[middle] >= 0.0)) {
+    // Extending keeps the certified part before the invalid pose.
+    if (check == RigidCheck::valid_prefix) certify(i, middle);
+    return false;
+  }
+  if (!certify(i, middle)) return false;
+  return certify(middle, j);
 }
 
 LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Configuration>& out,
-                                           std::size_t& solves) const {
+                                           double& margin, std::size_t& solves) const {
   const Configuration start = out.back();  // the shape of `from`, at the target pose
   const double L = plate_.length;
   const double grasp_length =
       std::sqrt(std::pow(target.x1 - start.grasp.x1, 2) + std::pow(target.x3 - start.grasp.x3, 2) +
                 std::pow(L * (target.theta - start.grasp.theta), 2));
-  if (grasp_length > 0.0) {
-    double s = 0.0;
-    double h = std::min(1.0, options_.resolution / grasp_length);
-    while (s < 1.0) {
-      const Configuration& current = out.back();
-      const double s_next = std::min(1.0, s + h);
-      Configuration candidate;
-      candidate.grasp = s_next == 1.0 ? target : interpolate(start.grasp, target, s_next);
-      candidate.pose = start.pose;
-      ShapeResult solved = solver_.solve(candidate.grasp, current.shape, current.grasp);
-      ++solves;
-      if (!solved.admissible) return LocalPlanOutcome::inadmissible;
-      candidate.shape = std::move(solved.shape);
-      const double moved = displacement_bound(plate_, current, candidate);
-      // Along a continuous branch the motion is about proportional to the grasp step, so the
-      // next step is scaled by the measured motion (aiming below the resolution) instead of
-      // halved or doubled blindly: fewer rejected solves per edge.
-      const double scale = moved > 0.0
-                               ? planner_tuning::kGraspStepTarget * options_.resolution / moved
-                               : planner_tuning::kGraspStepMaxGrowth;
-      if (moved > options_.resolution) {
-        const double h_min = options_.min_grasp_step / grasp_length;
-        if (h <= h_min) return LocalPlanOutcome::snap_through;
-        h = std::max(h_min, h * std::min(0.5, scale));
-        continue;
-      }
-      if (!validator_.is_valid(candidate)) return LocalPlanOutcome::deformation_invalid;
-      out.push_back(std::move(candidate));
-      s = s_next;
-      h = std::min(1.0, h * std::clamp(scale, 1.0, planner_tuning::kGraspStepMaxGrowth));
+  if (grasp_length == 0.0) return LocalPlanOutcome::success;
+  CertificateOptions certificate;
+  certificate.cap = options_.certificate_cap;
+  // Conservative advancement: `margin` is a lower bound of the current configuration's margin
+  // (its own, or what is left of the last computed one after the motion since), and a step
+  // whose points move less than it needs no check.
+  double current_self = self_distance(BezierCurve(start.shape), self_contact_options(plate_));
+  double s = 0.0;
+  double h = std::min(1.0, options_.resolution / grasp_length);
+  const double h_min = options_.min_grasp_step / grasp_length;
+  // Retries the step smaller; false when it already is the smallest.
+  const auto shrink = [&](double factor) {
+    if (h <= h_min) return false;
+    h = std::max(h_min, h * factor);
+    return true;
+  };
+  while (s < 1.0) {
+    const Configuration& current = out.back();
+    const double s_next = std::min(1.0, s + h);
+    Configuration candidate;
+    candidate.grasp = s_next == 1.0 ? target : interpolate(start.grasp, target, s_next);
+    candidate.pose = start.pose;
+    ShapeResult solved = solver_.solve(candidate.grasp, current.shape, current.grasp);
+    ++solves;
+    if (!solved.admissible) return LocalPlanOutcome::inadmissible;
+    candidate.shape = std::move(solved.shape);
+    const double moved = displacement_bound(plate_, current, candidate);
+    // Along a continuous branch the motion is about proportional to the grasp step, so the
+    // next step is scaled by the measured motion (aiming below the resolution) instead of
+    // halved or doubled blindly: fewer rejected solves per edge.
+    const double scale = moved > 0.0
+                             ? planner_tuning::kGraspStepTarget * options_.resolution / moved
+                             : planner_tuning::kGraspStepMaxGrowth;
+    if (moved > options_.resolution) {
+      if (!shrink(std::min(0.5, scale))) return LocalPlanOutcome::snap_through;
+      continue;
     }
+    // One branch: the step is reversible. Moving the grasp back from the new equilibrium must
+    // return to the old one; past a fold it stays on the branch it jumped to.
+    const ShapeResult back = solver_.solve(current.grasp, candidate.shape, candidate.grasp);
+    ++solves;
+    if (!back.admissible ||
+        max_control_point_distance(back.shape, current.shape) > options_.shape_match_tolerance) {
+      if (!shrink(0.5)) return LocalPlanOutcome::snap_through;
+      continue;
+    }
+    // No self-contact on the way (the blend of the two shapes), then the obstacles.
+    const bool self_free = blended_self_distance(current.shape, current_self, candidate.shape,
+                                                 solved.self_distance) >= plate_.thickness;
+    const double speed = motion_speed_bound(plate_, current, candidate);
+    double candidate_margin = margin - speed;
+    bool certified = self_free && candidate_margin >= 0.0;
+    if (self_free && !certified) {
+      candidate_margin = validator_.margin(candidate, options_.certificate_cap);
+      if (candidate_margin < 0.0) return LocalPlanOutcome::deformation_invalid;
+      certified = certify_motion(plate_, validator_, current, margin, candidate, candidate_margin,
+                                 certificate)
+                      .certified;
+    }
+    if (!certified) {
+      if (!shrink(0.5)) return LocalPlanOutcome::deformation_invalid;
+      continue;
+    }
+    margin = candidate_margin;
+    current_self = solved.self_distance;
+    out.push_back(std::move(candidate));
+    s = s_next;
+    h = std::min(1.0, h * std::clamp(scale, 1.0, planner_tuning::kGraspStepMaxGrowth));
   }
   return LocalPlanOutcome::success;
 }

@@ -16,9 +16,10 @@ enum class LocalPlanOutcome {
   success,
   rigid_motion_invalid,  ///< a pose of the rigid phase is in collision or outside the workspace
   inadmissible,          ///< a grasp sample's equilibrium is unstable or beyond the elastic limits
-  deformation_invalid,   ///< a deformed sample is in collision or outside the workspace
-  snap_through,          ///< the equilibrium jumps: the shape moves by more than the resolution
-                         ///< however small the grasp step
+  deformation_invalid,   ///< a deformed sample, or the motion to it, is invalid or cannot be
+                         ///< certified (too close to an obstacle or to self-contact)
+  snap_through,          ///< the equilibrium jumps: the shape moves by more than the resolution,
+                         ///< or a step is not reversible, however small the grasp step
   shape_mismatch,        ///< the branch followed ends in another shape than the target node's
 };
 
@@ -34,16 +35,24 @@ struct LocalPath {
   bool success() const { return outcome == LocalPlanOutcome::success; }
 };
 
-/// Plans from one equilibrium configuration to another:
+/// Plans from one equilibrium configuration to another, certifying every step of its motion
+/// (planning/motion_certificate.hpp, docs/path-format.md "Certificate"):
 /// 1. rigid phase, shape and grasp of `from`: the pose moves along interpolate(Pose) in uniform
-///    steps, refined until consecutive poses satisfy the resolution bound, all checked through the
-///    validator's one-shape fast path before any mechanics (plan(): coarse to fine, extend(): in
-///    order);
+///    steps, refined until consecutive poses satisfy the resolution bound; the margins of the
+///    ends are computed, and a stretch of poses whose end margins cover its speed bound is
+///    certified whole, else it is halved at its middle pose (plan(): all or nothing, the last
+///    pose first; extend(): the certified prefix is kept);
 /// 2. grasp phase at the pose of `to`: the grasp moves along the straight segment, with adaptive
 ///    steps (each scaled by the plate's measured motion per step, planner_tuning::
 ///    kGraspStepTarget, and retried smaller when the shape moves more than the resolution); each
-///    sample is solved warm-started from the previous shape so the plate follows one branch;
-/// 3. the end shape must be `to`'s stored shape within shape_match_tolerance.
+///    sample is solved warm-started from the previous shape so the plate follows one branch,
+///    and each step must be reversible (solving back from the new shape at the old grasp
+///    returns the old shape: past a fold the plate stays on the branch it jumped to), free of
+///    self-contact along the blend (blended_self_distance), and certified against the obstacles:
+///    a step that moves the plate less than the margin left needs no check (conservative
+///    advancement), others get their margin computed and certify_motion;
+/// 3. the end shape must be `to`'s stored shape within shape_match_tolerance, and the last small
+///    step onto it is certified too.
 /// Deterministic; const and thread-safe if the solver and validator are.
 class LocalPlanner {
  public:
@@ -67,12 +76,25 @@ class LocalPlanner {
   /// the last pose first and then midpoints of ever finer halvings, all or nothing (plan(): a
   /// blocked motion is rejected after a few checks instead of after the whole free stretch).
   enum class RigidCheck { valid_prefix, all_coarse_to_fine };
+  // The phases append to `out` and keep `margin` a lower bound of the margin of out.back().
   LocalPlanOutcome rigid_phase(const Configuration& from, const Pose& target, RigidCheck check,
-                               std::vector<Configuration>& out) const;
+                               std::vector<Configuration>& out, double& margin) const;
   LocalPath follow(const Configuration& from, const Grasp& grasp, const Pose& pose,
-                   RigidCheck check) const;
-  LocalPlanOutcome grasp_phase(const Grasp& target, std::vector<Configuration>& out,
+                   RigidCheck check, double& margin) const;
+  LocalPlanOutcome grasp_phase(const Grasp& target, std::vector<Configuration>& out, double& margin,
                                std::size_t& solves) const;
+
+  // Bisection of the rigid phase's pose grid: certify(i, j) proves the motion from grid[i] to
+  // grid[j] valid, computing margins of middle poses where the ends' do not suffice, and
+  // advances certified_to over what it proved.
+  struct RigidCertification {
+    const LocalPlanner& planner;
+    const std::vector<Configuration>& grid;
+    RigidCheck check;
+    std::vector<double> margins;  // NaN where not computed
+    std::size_t certified_to = 0;
+    bool certify(std::size_t i, std::size_t j);
+  };
 
   const Plate& plate_;
   const ShapeSolver& solver_;

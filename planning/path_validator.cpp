@@ -1,9 +1,13 @@
 #include "planning/path_validator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "mechanics/elastic_limits.hpp"
+#include "planning/configuration_motion.hpp"
+#include "planning/motion_certificate.hpp"
+#include "planning/planner_options.hpp"
 
 namespace fprm {
 
@@ -16,14 +20,92 @@ std::string metres(double value) {
   return out.str();
 }
 
+std::string fraction(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
+
 bool same_place(const Configuration& a, const Configuration& b, double length) {
   const Eigen::Vector3d grasp_a(a.grasp.x1, a.grasp.x3, a.grasp.theta);
   const Eigen::Vector3d grasp_b(b.grasp.x1, b.grasp.x3, b.grasp.theta);
   const double tolerance = 1e-9 * std::max(length, 1.0);
-  return (grasp_a - grasp_b).cwiseAbs().maxCoeff() <= tolerance &&
-         (a.pose.translation - b.pose.translation).cwiseAbs().maxCoeff() <= tolerance &&
-         rotation_distance(a.pose.rotation, b.pose.rotation) <= 1e-9;
+  // Written as negations so that NaN fails.
+  return !((grasp_a - grasp_b).cwiseAbs().maxCoeff() > tolerance) &&
+         !((a.pose.translation - b.pose.translation).cwiseAbs().maxCoeff() > tolerance) &&
+         !(rotation_distance(a.pose.rotation, b.pose.rotation) > 1e-9);
 }
+
+bool finite(const Configuration& c) {
+  return std::isfinite(c.grasp.x1) && std::isfinite(c.grasp.x3) && std::isfinite(c.grasp.theta) &&
+         c.pose.translation.allFinite() && c.pose.rotation.allFinite() && c.shape.allFinite();
+}
+
+// The branch check of one step (see validate_path): whether the equilibria a and b of grasps
+// ga and gb lie on one branch. `problem` says why not.
+class BranchCheck {
+ public:
+  BranchCheck(const EquilibriumSolver& solver, const PathRules& rules, std::size_t& solves)
+      : solver_(solver),
+        rules_(rules),
+        tolerance_(rules.equilibrium_tolerance * solver.plate().length),
+        solves_(solves) {}
+
+  bool same_branch(const Grasp& ga, const ControlPoints& a, const Grasp& gb, const ControlPoints& b,
+                   int depth, std::string& problem) {
+    // A rigid step: one equilibrium, already re-minimized as a waypoint.
+    if (ga.x1 == gb.x1 && ga.x3 == gb.x3 && ga.theta == gb.theta && a == b) return true;
+    if (!continues_to(ga, a, gb, b, "this waypoint's", "the next", problem) ||
+        !continues_to(gb, b, ga, a, "the next waypoint's", "this", problem))
+      return false;
+    if (max_control_point_distance(a, b) <= 0.25 * rules_.resolution) return true;
+    if (depth >= rules_.branch_depth) {
+      problem = "the equilibrium moves by " + metres(max_control_point_distance(a, b)) +
+                " over a grasp step of 2^-" + std::to_string(depth) +
+                " of this step: a jump between the waypoints";
+      return false;
+    }
+    const Grasp gm = interpolate(ga, gb, 0.5);
+    const Equilibrium middle = solver_.solve(gm, a, ga);
+    ++solves_;
+    if (!middle.converged || !middle.stable) {
+      problem =
+          "the equilibrium followed from this waypoint loses stability between the "
+          "waypoints (a fold)";
+      return false;
+    }
+    return same_branch(ga, a, gm, middle.control_points, depth + 1, problem) &&
+           same_branch(gm, middle.control_points, gb, b, depth + 1, problem);
+  }
+
+ private:
+  // The equilibrium continued from `from` (at grasp gf) to grasp gt must be `to`.
+  bool continues_to(const Grasp& gf, const ControlPoints& from, const Grasp& gt,
+                    const ControlPoints& to, const char* from_name, const char* to_name,
+                    std::string& problem) {
+    const Equilibrium continued = solver_.solve(gt, from, gf);
+    ++solves_;
+    if (!continued.converged || !continued.stable) {
+      problem = std::string("continuing ") + from_name + " equilibrium to " + to_name +
+                " grasp gives no stable equilibrium (a fold between the waypoints)";
+      return false;
+    }
+    const double off = max_control_point_distance(continued.control_points, to);
+    if (off >= tolerance_) {
+      problem = std::string("continuing ") + from_name + " equilibrium to " + to_name +
+                " grasp ends " + metres(off) + " from " + to_name +
+                " shape: the waypoints lie on different branches (a snap-through)";
+      return false;
+    }
+    return true;
+  }
+
+  const EquilibriumSolver& solver_;
+  const PathRules& rules_;
+  double tolerance_;
+  std::size_t& solves_;
+};
 
 }  // namespace
 
@@ -53,6 +135,12 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
   if (!same_place(waypoints.back(), goal, length))
     problem(waypoints.size() - 1, "the last waypoint is not the scene's goal");
 
+  CertificateOptions certificate;
+  certificate.cap = certificate_cap(rules.resolution);
+  // Per waypoint: usable (its numbers can be computed with), margin, self-distance.
+  std::vector<bool> usable(waypoints.size(), false);
+  std::vector<double> margin(waypoints.size(), ConfigurationValidator::kInvalid);
+  std::vector<double> self(waypoints.size(), 0.0);
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const Configuration& waypoint = waypoints[i];
     if (waypoint.shape.cols() != plate.control_points) {
@@ -60,34 +148,90 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
                      std::to_string(plate.control_points));
       continue;
     }
+    if (!finite(waypoint)) {
+      problem(i, "has a value that is not a finite number");
+      continue;
+    }
+    usable[i] = true;
     ControlPoints fixed = waypoint.shape;
     apply_grasp(plate, waypoint.grasp, fixed);
     const double fixed_error = max_control_point_distance(fixed, waypoint.shape);
-    if (fixed_error > rules.grasp_tolerance * length)
+    if (!(fixed_error <= rules.grasp_tolerance * length))
       problem(i, "its control points miss the grasp's fixed points by " + metres(fixed_error));
 
     const Equilibrium again = solver.solve(waypoint.grasp, waypoint.shape);
     const double drift = max_control_point_distance(again.control_points, waypoint.shape);
     report.largest_equilibrium_drift = std::max(report.largest_equilibrium_drift, drift);
     report.largest_energy = std::max(report.largest_energy, again.energy.total());
-    if (!again.converged || drift >= rules.equilibrium_tolerance * length)
+    if (!again.converged || !(drift < rules.equilibrium_tolerance * length))
       problem(i, "is not an equilibrium: re-minimizing moves a control point by " + metres(drift));
     else if (!again.stable)
       problem(i, "is not a stable equilibrium (the Hessian is not positive definite)");
 
     const ElasticCheck elastic = check_elastic_limits(plate, waypoint.grasp, waypoint.shape);
+    self[i] = elastic.self_distance;
+    report.least_self_distance = std::min(report.least_self_distance, elastic.self_distance);
     if (!elastic.admissible) problem(i, "is outside the elastic limits: " + elastic.reason);
-    if (!validator.is_valid(waypoint)) problem(i, "is not valid: " + validator.explain(waypoint));
-
-    if (i + 1 < waypoints.size() && waypoints[i + 1].shape.cols() == plate.control_points) {
-      const double step = displacement_bound(plate, waypoint, waypoints[i + 1]);
-      report.largest_step = std::max(report.largest_step, step);
-      report.length += step;
-      if (step > rules.resolution * (1.0 + 1e-9))
-        problem(i, "the step to the next waypoint moves the plate up to " + metres(step) +
-                       ", more than the resolution " + metres(rules.resolution));
-    }
+    margin[i] = validator.margin(waypoint, certificate.cap);
+    if (!(margin[i] >= 0.0)) problem(i, "is not valid: " + validator.explain(waypoint));
   }
+
+  std::size_t least_step = 0;
+  double least_at = 0.0, least_margin = std::numeric_limits<double>::infinity();
+  BranchCheck branch(solver, rules, report.branch_solves);
+  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
+    if (!usable[i] || !usable[i + 1]) continue;
+    const Configuration& a = waypoints[i];
+    const Configuration& b = waypoints[i + 1];
+    const std::string step = "the step to waypoint " + std::to_string(i + 1) + " ";
+    const double moved = largest_displacement(plate, a, b);
+    report.largest_step = std::max(report.largest_step, moved);
+    report.length += moved;
+    if (!(moved <= rules.resolution * (1.0 + 1e-9)))
+      problem(i, step + "moves the plate up to " + metres(moved) + ", more than the resolution " +
+                     metres(rules.resolution));
+
+    if (margin[i] >= 0.0 && margin[i + 1] >= 0.0) {
+      const MotionCertificate proof =
+          certify_motion(plate, validator, a, margin[i], b, margin[i + 1], certificate);
+      report.certificate_evaluations += proof.evaluations;
+      if (!proof.certified) {
+        const Configuration there = interpolate(a, b, proof.where);
+        problem(i, step + (proof.invalid_sample
+                               ? "is not valid at s = " + fraction(proof.where) + ": " +
+                                     validator.explain(there)
+                               : "cannot be certified: near s = " + fraction(proof.where) +
+                                     " the plate may come " + metres(-proof.least_margin) +
+                                     " closer to an obstacle than the clearance allows"));
+      } else if (proof.least_margin < least_margin) {
+        least_margin = proof.least_margin;
+        least_step = i;
+        least_at = proof.where;
+      }
+    }
+
+    const double blend_self = blended_self_distance(a.shape, self[i], b.shape, self[i + 1]);
+    report.least_self_distance = std::min(report.least_self_distance, blend_self);
+    if (!(blend_self >= plate.thickness))
+      problem(i, step + "may bring two parts of the plate within " + metres(blend_self) +
+                     " of each other, less than its thickness (self-contact)");
+    const Configuration middle = interpolate(a, b, 0.5);
+    const ElasticCheck elastic = check_elastic_limits(plate, middle.grasp, middle.shape);
+    if (!(elastic.max_strain <= elastic.strain_limit) ||
+        !(elastic.max_curvature <= elastic.curvature_limit))
+      problem(i, step + "leaves the elastic limits halfway: " + elastic.reason);
+
+    std::string why;
+    if (!branch.same_branch(a.grasp, a.shape, b.grasp, b.shape, 0, why))
+      problem(i, step + "does not stay on one equilibrium branch: " + why);
+  }
+  if (waypoints.size() == 1 && margin[0] >= 0.0) least_margin = margin[0];
+  report.certified_clearance = rules.clearance + least_margin;
+  report.certified_clearance_step = least_step;
+  report.certified_clearance_at = least_at;
+  std::stable_sort(
+      report.problems.begin(), report.problems.end(),
+      [](const PathProblem& x, const PathProblem& y) { return x.waypoint < y.waypoint; });
   return report;
 }
 

@@ -36,7 +36,12 @@ PlannerOptions resolved(const PlannerOptions& options, const Plate& plate) {
 
 LocalPlannerOptions local_planner_options(const PlannerOptions& o) {
   return LocalPlannerOptions{o.resolution, o.shape_match_tolerance,
-                             planner_tuning::kMinGraspStepFraction * o.resolution};
+                             planner_tuning::kMinGraspStepFraction * o.resolution,
+                             certificate_cap(o.resolution)};
+}
+
+double certificate_cap(double resolution) {
+  return planner_tuning::kCertificateCapFactor * resolution;
 }
 
 }  // namespace fprm

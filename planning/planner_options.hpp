@@ -29,6 +29,12 @@ inline constexpr double kMinGraspStepFraction = 1.0 / 64.0;
 /// doubling of the original scheme).
 inline constexpr double kGraspStepTarget = 0.8;
 inline constexpr double kGraspStepMaxGrowth = 2.0;
+/// Margins (distances beyond the required clearance, ConfigurationValidator::margins) are asked
+/// up to this many resolutions: two margins at the cap certify a rigid motion of up to twice as
+/// many resolutions with no check in between (planning/motion_certificate.hpp), and
+/// `fprm validate` asks up to the same cap, so that every step the planner certified is certified
+/// again.
+inline constexpr double kCertificateCapFactor = 8.0;
 /// Nearest-neighbour candidates fetched in the R^15 embedding per neighbour wanted before
 /// reranking by the true metric (the embedding distorts distances by at most pi/2).
 inline constexpr std::size_t kNeighborOversampling = 2;
@@ -110,10 +116,16 @@ GraspBounds default_grasp_bounds(const Plate& plate);
 
 /// Options of the local planner (paper section 3.1).
 struct LocalPlannerOptions {
-  double resolution = 0.0;  ///< m; no plate point moves more between checked configurations
+  double resolution = 0.0;  ///< m; no plate point moves more between consecutive configurations
   double shape_match_tolerance = 0.0;  ///< m; end shape vs target node's shape
   double min_grasp_step = 0.0;         ///< m (metric units); below it a jump is a snap-through
+  /// m; margins are asked up to this (CertificateOptions::cap); 0: kCertificateCapFactor times
+  /// the resolution.
+  double certificate_cap = 0.0;
 };
+
+/// The certificate cap of a path of this resolution: kCertificateCapFactor resolutions.
+double certificate_cap(double resolution);
 
 /// Options of FlexiblePrm. Zero-valued lengths mean "derive from the plate" (documented per
 /// field); counts default to the paper's experiments (section 4).

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 
 #include "geometry/bezier_curve.hpp"
 #include "mechanics/grasp.hpp"
@@ -15,6 +16,9 @@ namespace fprm {
 struct ShapeResult {
   ControlPoints shape;      ///< 2 x (n+1) control points in the plate frame
   bool admissible = false;  ///< converged, stable, and within the elastic limits (paper 3.1)
+  /// m: lower bound of the distance between parts of the midline that are not neighbours
+  /// (ElasticCheck::self_distance); +infinity when the implementation does not compute it.
+  double self_distance = std::numeric_limits<double>::infinity();
 };
 
 /// Computes the equilibrium of the plate for a grasp (paper section 2.5). Implementations must be

@@ -2,6 +2,7 @@ fprm_add_test_suite(fprm_geometry_tests
   SOURCES
     bezier_curve_test.cpp
     collision_world_test.cpp
+    midline_self_contact_test.cpp
     obstacle_assembly_test.cpp
     plate_surface_test.cpp
     rigid_transform_test.cpp

@@ -61,8 +61,9 @@ TEST_F(LocalPlannerTest, FreeSpaceSucceedsWithinResolution) {
   std::size_t deformed = 0;
   for (std::size_t i = 1; i < path.configurations.size(); ++i)
     deformed += path.configurations[i].grasp.x1 != path.configurations[i - 1].grasp.x1;
-  EXPECT_GE(path.solves, deformed);
-  EXPECT_LE(path.solves, deformed + deformed / 4 + 1);
+  // Each kept sample costs its solve and the reversibility check's solve back.
+  EXPECT_GE(path.solves, 2 * deformed);
+  EXPECT_LE(path.solves, 2 * (deformed + deformed / 4 + 1));
   // The rigid phase comes first: the grasp does not change before the pose has arrived.
   for (const Configuration& c : path.configurations) {
     if (c.grasp.x1 != from.grasp.x1) {
@@ -98,9 +99,10 @@ TEST_F(LocalPlannerTest, RigidMotionThroughWallFailsBeforeAnyMechanics) {
   EXPECT_EQ(prefix.outcome, LocalPlanOutcome::rigid_motion_invalid);
   EXPECT_LT(prefix.configurations.back().pose.translation.x() + from.shape(0, 7), 0.6);
   EXPECT_GT(prefix.configurations.back().pose.translation.x() + from.shape(0, 7), 0.6 - 0.005);
-  // plan() needs the whole motion: checked coarse to fine, the wall (in the middle of the
-  // motion) is met after a few checks, extend() walks the 0.22 m of free motion first.
-  EXPECT_GE(extend_checks, 50u);
+  // plan() needs the whole motion: the last pose and the middle, where the wall is, are met
+  // after a few checks. extend() certifies the 0.22 m of free motion before the wall by
+  // bisection from margins instead of checking its 55 poses one by one.
+  EXPECT_LE(extend_checks, 20u);
   EXPECT_LE(plan_checks, 3u);
 }
 
@@ -130,6 +132,27 @@ TEST_F(LocalPlannerTest, DetectsSnapThroughAndBranchMismatch) {
   // On one branch, the same grasp change is fine.
   const Configuration right_low = node({0.3, 0.0, 0.5}, {0, 0, 0}, {0, 0, 0}, &right.shape);
   EXPECT_EQ(planner.plan(right, right_low).outcome, LocalPlanOutcome::success);
+}
+
+// A fold whose jump is smaller than the resolution: with the grasped edges 0.99995 L apart the
+// toy's bow is 1.4 mm, so the jump from the left to the right branch at theta = 0.6 moves the
+// plate by less than the 4 mm resolution and the shape-change test alone would pass it. The
+// reversibility check finds it.
+TEST_F(LocalPlannerTest, FoldWithAJumpBelowTheResolutionIsFound) {
+  const BoxWorldValidator validator(plate, open_world());
+  const LocalPlanner planner(plate, solver, validator, options);
+  const double x1 = 0.99995 * plate.length;
+  Configuration before, after;
+  before.grasp = after.grasp = Grasp{x1, 0.0, test::ToyShapeSolver::kFoldTheta};
+  before.shape = solver.shape(before.grasp, 1.0);
+  after.shape = solver.shape(after.grasp, -1.0);
+  ASSERT_LT(displacement_bound(plate, before, after), options.resolution);
+  ASSERT_GT(max_control_point_distance(before.shape, after.shape), options.shape_match_tolerance);
+  const Configuration left = node({x1, 0.0, 0.55}, {0, 0, 0}, {0, 0, 0});
+  const Configuration right = node({x1, 0.0, 0.65}, {0, 0, 0}, {0, 0, 0});
+  ASSERT_GT(test::ToyShapeSolver::branch_of(left.shape), 0.0);
+  ASSERT_LT(test::ToyShapeSolver::branch_of(right.shape), 0.0);
+  EXPECT_EQ(planner.plan(left, right).outcome, LocalPlanOutcome::snap_through);
 }
 
 TEST_F(LocalPlannerTest, InadmissibleGraspOnTheWayFails) {

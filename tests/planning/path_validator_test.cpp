@@ -1,0 +1,167 @@
+#include "planning/path_validator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/obstacle_assembly.hpp"
+#include "planning/box_world_validator.hpp"
+#include "planning/collision_validator.hpp"
+#include "tests/geometry/test_meshes.hpp"
+#include "tests/support/test_plates.hpp"
+
+namespace fprm {
+namespace {
+
+bool mentions(const PathReport& report, std::size_t waypoint, const std::string& words) {
+  for (const PathProblem& problem : report.problems)
+    if (problem.waypoint == waypoint && problem.what.find(words) != std::string::npos) return true;
+  return false;
+}
+
+std::string all_problems(const PathReport& report) {
+  std::string text;
+  for (const PathProblem& problem : report.problems)
+    text += std::to_string(problem.waypoint) + ": " + problem.what + "\n";
+  return text;
+}
+
+// The flat belt standing in the y-z plane, its midline pointing down (plate x1 -> world -z,
+// x2 -> y, x3 -> x), its lower edge at height `tip_z`, at world x = `x`.
+Configuration standing_belt(const Plate& plate, const EquilibriumSolver& solver, double x,
+                            double tip_z) {
+  Configuration c;
+  c.grasp = Grasp{plate.length, 0.0, 0.0};
+  c.shape = solver.solve(c.grasp).control_points;
+  Eigen::Matrix3d r;
+  r.col(0) = -Eigen::Vector3d::UnitZ();
+  r.col(1) = Eigen::Vector3d::UnitY();
+  r.col(2) = Eigen::Vector3d::UnitX();
+  c.pose.rotation = rotation_vector(r);
+  c.pose.translation = Eigen::Vector3d(x, 0.0, tip_z + plate.length);
+  return c;
+}
+
+// A 2 mm cube at the origin; the belt's lower edge passes over it from x = -2.5 mm to +2.5 mm
+// in one step of 5 mm (the resolution), `gap` above its top face. Both waypoints are 1.5 mm
+// and more from the cube, valid; between them the edge passes `gap` over the cube.
+struct GrazingScene {
+  Plate plate = test::spring_steel_belt();
+  EquilibriumSolver solver{plate, validation_solve_options(plate)};
+  CollisionWorld world{ObstacleAssembly::from_meshes({ObstacleMesh{
+      "cube", test::box_mesh(Eigen::Vector3d::Constant(-0.001), Eigen::Vector3d::Constant(0.001)),
+      Pose{}}})};
+  ValidityRules rules = [] {
+    ValidityRules r;
+    r.workspace = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2));
+    return r;
+  }();
+  CollisionValidator validator{plate, world, rules};
+  PathRules path_rules = [] {
+    PathRules p;
+    p.resolution = 0.005;
+    return p;
+  }();
+
+  PathReport validate(double gap) const {
+    const Configuration a = standing_belt(plate, solver, -0.0025, 0.001 + gap);
+    const Configuration b = standing_belt(plate, solver, 0.0025, 0.001 + gap);
+    return validate_path({a, b}, a, b, solver, validator, path_rules);
+  }
+};
+
+TEST(PathValidator, GrazingBetweenWaypointsIsRejectedNamingTheStep) {
+  const GrazingScene scene;
+  // Within h/2 = 0.25 mm: the solid touches the cube halfway, though no waypoint does.
+  const PathReport close = scene.validate(0.0002);
+  EXPECT_FALSE(close.valid());
+  EXPECT_TRUE(mentions(close, 0, "the step to waypoint 1")) << all_problems(close);
+  EXPECT_FALSE(mentions(close, 1, "")) << all_problems(close);  // the waypoints themselves pass
+  // Through the cube: a sampled configuration collides.
+  const PathReport through = scene.validate(-0.0005);
+  EXPECT_FALSE(through.valid());
+  EXPECT_TRUE(mentions(through, 0, "is not valid at s = 0.5")) << all_problems(through);
+  // 2 mm above: certified, and the certified clearance is below the true least gap (1.75 mm
+  // of the solid) but not by more than the mesh error and the certificate's slack.
+  const PathReport clear = scene.validate(0.002);
+  EXPECT_TRUE(clear.valid()) << all_problems(clear);
+  EXPECT_LE(clear.certified_clearance, 0.002 - 0.5 * scene.plate.thickness + 1e-9);
+  EXPECT_GE(clear.certified_clearance, 0.0);
+}
+
+TEST(PathValidator, WaypointWithinHalfTheThicknessIsRejected) {
+  const GrazingScene scene;
+  // The edge 0.17 mm from the cube's side: the midsurface is clear, the 0.5 mm solid is not.
+  const Configuration a = standing_belt(scene.plate, scene.solver, -0.001 - 0.00017, -0.01);
+  const PathReport report =
+      validate_path({a}, a, a, scene.solver, scene.validator, scene.path_rules);
+  EXPECT_FALSE(report.valid());
+  EXPECT_TRUE(mentions(report, 0, "solid")) << all_problems(report);
+}
+
+TEST(PathValidator, RigidSlideInFreeSpaceIsValid) {
+  const GrazingScene scene;
+  std::vector<Configuration> path;
+  for (int k = 0; k <= 10; ++k)
+    path.push_back(standing_belt(scene.plate, scene.solver, 0.2 + 0.004 * k, 0.0));
+  const PathReport report = validate_path(path, path.front(), path.back(), scene.solver,
+                                          scene.validator, scene.path_rules);
+  EXPECT_TRUE(report.valid()) << all_problems(report);
+  EXPECT_NEAR(report.largest_step, 0.004, 1e-9);
+  EXPECT_EQ(report.branch_solves, 0u);  // rigid steps: one equilibrium, nothing to continue
+}
+
+// The belt buckled between grasps 0.95 L apart, its second edge turned step by step: at some
+// angle the buckle snaps to the other side. Two waypoints just before and just after the snap
+// are both stable equilibria, and their step moves the plate less than the (generous)
+// resolution; the branch check must still find that they lie on different branches.
+TEST(PathValidator, FoldCrossedBetweenWaypointsIsRejected) {
+  const Plate plate = test::spring_steel_belt();
+  const EquilibriumSolver solver(plate, validation_solve_options(plate));
+  BoxWorld empty;
+  empty.workspace =
+      Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2));
+  const BoxWorldValidator validator(plate, empty);
+  PathRules rules;
+  rules.resolution = 0.5 * plate.length;
+
+  for (const double direction : {1.0, -1.0}) {
+    Grasp grasp{0.95 * plate.length, 0.0, 0.0};
+    Equilibrium current = solver.solve(grasp);
+    ASSERT_TRUE(current.converged && current.stable);
+    double last_change = 0.0;
+    for (int k = 1; k <= 150; ++k) {
+      Grasp next = grasp;
+      next.theta = direction * 0.01 * k;
+      const Equilibrium solved = solver.solve(next, current.control_points, grasp);
+      if (!solved.converged || !solved.stable) break;
+      const double change =
+          max_control_point_distance(solved.control_points, current.control_points);
+      if (k > 3 && change > 8.0 * last_change && change > 0.01 * plate.length) {
+        Configuration a, b;
+        a.grasp = grasp;
+        a.shape = current.control_points;
+        b.grasp = next;
+        b.shape = solved.control_points;
+        b.pose = a.pose;
+        const PathReport report = validate_path({a, b}, a, b, solver, validator, rules);
+        EXPECT_LE(report.largest_step, rules.resolution);
+        EXPECT_FALSE(report.valid());
+        EXPECT_TRUE(mentions(report, 0, "one equilibrium branch")) << all_problems(report);
+        // The same two grasps with the plate on one branch (solved back from b) are accepted.
+        Configuration b_back = b;
+        a.shape = solver.solve(a.grasp, b.shape, b.grasp).control_points;
+        const PathReport same = validate_path({a, b_back}, a, b_back, solver, validator, rules);
+        EXPECT_TRUE(same.valid()) << all_problems(same);
+        return;
+      }
+      last_change = change;
+      grasp = next;
+      current = solved;
+    }
+  }
+  FAIL() << "no snap-through found by turning the second edge of the buckled belt";
+}
+
+}  // namespace
+}  // namespace fprm
