@@ -51,8 +51,12 @@ int run_validate(const ValidateFlags& flags) {
   PathRules rules;
   rules.resolution = settings.options.resolution;
   rules.clearance = scene.clearance;
-  const PathReport report =
-      validate_path(path.waypoints, setup.start, setup.goal, solver, setup.validator, rules);
+  // Branches are followed in the model the planner solved with (the default options).
+  SolveOptions planner_options;
+  planner_options.compute_min_eigenvalue = false;  // as EquilibriumShapeSolver solves
+  const EquilibriumSolver planner_model(path.plate, planner_options);
+  const PathReport report = validate_path(path.waypoints, setup.start, setup.goal, solver,
+                                          setup.validator, rules, &planner_model);
 
   if (flags.json) {
     nlohmann::json problems = nlohmann::json::array();

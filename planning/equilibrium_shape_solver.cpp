@@ -1,7 +1,6 @@
 #include "planning/equilibrium_shape_solver.hpp"
 
 #include "mechanics/elastic_limits.hpp"
-#include "planning/configuration.hpp"
 
 namespace fprm {
 
@@ -26,14 +25,7 @@ ShapeResult EquilibriumShapeSolver::compute(const Grasp& grasp,
 ShapeResult EquilibriumShapeSolver::compute_continued(const Grasp& grasp,
                                                       const ControlPoints& warm_start,
                                                       const Grasp& warm_grasp) const {
-  if (solver_.options().method != Minimizer::newton)
-    return judged(grasp, solver_.solve(grasp, warm_start));
-  // EquilibriumSolver::solve(grasp, warm_start, warm_grasp) is exactly this; the predictor is
-  // kept to measure the correction.
-  const ControlPoints predicted = solver_.predicted_start(grasp, warm_start, warm_grasp);
-  ShapeResult result = judged(grasp, solver_.solve(grasp, predicted));
-  result.corrector = max_control_point_distance(predicted, result.shape);
-  return result;
+  return judged(grasp, solver_.solve(grasp, warm_start, warm_grasp));
 }
 
 ShapeResult EquilibriumShapeSolver::judged(const Grasp& grasp, Equilibrium equilibrium) const {

@@ -21,8 +21,7 @@ class EquilibriumShapeSolver final : public ShapeSolver {
 
  protected:
   ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const override;
-  /// Predictor–corrector continuation: EquilibriumSolver::solve(grasp, warm_start, warm_grasp),
-  /// with ShapeResult::corrector set.
+  /// Predictor–corrector continuation: EquilibriumSolver::solve(grasp, warm_start, warm_grasp).
   ShapeResult compute_continued(const Grasp& grasp, const ControlPoints& warm_start,
                                 const Grasp& warm_grasp) const override;
 

@@ -197,19 +197,16 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Conf
       if (!shrink(std::min(0.5, scale))) return LocalPlanOutcome::snap_through;
       continue;
     }
-    // One branch: the predictor was barely corrected, or else the step is reversible (moving the
-    // grasp back from the new equilibrium returns to the old one; past a fold the plate stays on
-    // the branch it jumped to).
-    const double change = max_control_point_distance(candidate.shape, current.shape);
-    if (!(solved.corrector <=
-          planner_tuning::kPredictorBound * change + planner_tuning::kPredictorFloor * L)) {
-      const ShapeResult back = solver_.solve(current.grasp, candidate.shape, candidate.grasp);
-      ++solves;
-      if (!back.admissible ||
-          max_control_point_distance(back.shape, current.shape) > options_.shape_match_tolerance) {
-        if (!shrink(0.5)) return LocalPlanOutcome::snap_through;
-        continue;
-      }
+    // One branch, both ways (an edge is used in either direction): moving the grasp back from
+    // the new equilibrium must return to the old one. Past a fold the plate stays on the branch
+    // it jumped to; from a bifurcation (a plate pulled taut) the two directions may choose
+    // different equilibria.
+    const ShapeResult back = solver_.solve(current.grasp, candidate.shape, candidate.grasp);
+    ++solves;
+    if (!back.admissible ||
+        max_control_point_distance(back.shape, current.shape) > options_.shape_match_tolerance) {
+      if (!shrink(0.5)) return LocalPlanOutcome::snap_through;
+      continue;
     }
     // No self-contact on the way (the blend of the two shapes), then the obstacles.
     const bool self_free = blended_self_distance(current.shape, current_self, candidate.shape,

@@ -54,29 +54,38 @@ class BranchCheck {
 
   bool same_branch(const Grasp& ga, const ControlPoints& a, const Grasp& gb, const ControlPoints& b,
                    int depth, std::string& problem) {
-    // A rigid step: one equilibrium, already re-minimized as a waypoint.
-    if (ga.x1 == gb.x1 && ga.x3 == gb.x3 && ga.theta == gb.theta && a == b) return true;
-    if (!continues_to(ga, a, gb, b, "this waypoint's", "the next", problem) ||
-        !continues_to(gb, b, ga, a, "the next waypoint's", "this", problem))
-      return false;
-    if (max_control_point_distance(a, b) <= 0.25 * rules_.resolution) return true;
+    // Shapes within the equilibrium tolerance are one equilibrium as far as any check can tell;
+    // a jump stays larger than that however fine the grasp step.
+    if (max_control_point_distance(a, b) < tolerance_) return true;
+    // Continuing either end to the other's grasp must reach the other's shape.
+    const bool reversible = continues_to(ga, a, gb, b, "this waypoint's", "the next", problem) &&
+                            continues_to(gb, b, ga, a, "the next waypoint's", "this", problem);
+    if (reversible && max_control_point_distance(a, b) <= 0.25 * rules_.resolution) return true;
     if (depth >= rules_.branch_depth) {
-      problem = "the equilibrium moves by " + metres(max_control_point_distance(a, b)) +
-                " over a grasp step of 2^-" + std::to_string(depth) +
-                " of this step: a jump between the waypoints";
+      if (reversible)
+        problem = "the equilibrium moves by " + metres(max_control_point_distance(a, b)) +
+                  " over a grasp step of 2^-" + std::to_string(depth) +
+                  " of this step: a jump between the waypoints";
+      else
+        problem += " (over a grasp step of 2^-" + std::to_string(depth) + " of this step)";
       return false;
     }
+    // The middle solved from either end: from a bifurcation (a plate pulled taut that starts to
+    // buckle) the two ends may pick different equilibria there, and one continuous branch is
+    // enough; past a fold neither joins the two halves.
     const Grasp gm = interpolate(ga, gb, 0.5);
-    const Equilibrium middle = solver_.solve(gm, a, ga);
-    ++solves_;
-    if (!middle.converged || !middle.stable) {
-      problem =
-          "the equilibrium followed from this waypoint loses stability between the "
-          "waypoints (a fold)";
-      return false;
+    for (const ControlPoints* from : {&a, &b}) {
+      const Equilibrium middle = solver_.solve(gm, *from, from == &a ? ga : gb);
+      ++solves_;
+      if (!middle.converged || !middle.stable) {
+        problem = "the equilibrium followed between the waypoints loses stability (a fold)";
+        continue;
+      }
+      if (same_branch(ga, a, gm, middle.control_points, depth + 1, problem) &&
+          same_branch(gm, middle.control_points, gb, b, depth + 1, problem))
+        return true;
     }
-    return same_branch(ga, a, gm, middle.control_points, depth + 1, problem) &&
-           same_branch(gm, middle.control_points, gb, b, depth + 1, problem);
+    return false;
   }
 
  private:
@@ -118,7 +127,8 @@ SolveOptions validation_solve_options(const Plate& plate) {
 
 PathReport validate_path(const std::vector<Configuration>& waypoints, const Configuration& start,
                          const Configuration& goal, const EquilibriumSolver& solver,
-                         const ConfigurationValidator& validator, const PathRules& rules) {
+                         const ConfigurationValidator& validator, const PathRules& rules,
+                         const EquilibriumSolver* branch_solver) {
   const Plate& plate = solver.plate();
   const double length = plate.length;
   PathReport report;
@@ -178,7 +188,7 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
 
   std::size_t least_step = 0;
   double least_at = 0.0, least_margin = std::numeric_limits<double>::infinity();
-  BranchCheck branch(solver, rules, report.branch_solves);
+  BranchCheck branch(branch_solver ? *branch_solver : solver, rules, report.branch_solves);
   for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
     if (!usable[i] || !usable[i + 1]) continue;
     const Configuration& a = waypoints[i];

@@ -75,11 +75,18 @@ SolveOptions validation_solve_options(const Plate& plate);
 /// certificate_cap(resolution)); no self-contact along it (blended_self_distance) and the
 /// elastic limits at its middle; and one branch: the equilibrium continued from each end to the
 /// other's grasp is the other end's shape (to equilibrium_tolerance L), and where the two
-/// shapes differ by more than a quarter of the resolution the grasp segment is halved, its
-/// middle solved from the first end, and each half checked the same way (up to branch_depth
+/// shapes differ by more than a quarter of the resolution, or a continuation misses, the grasp
+/// segment is halved, its middle solved from either end, and both halves checked the same way
+/// (up to branch_depth times); shapes closer than the tolerance always pass, so a pitchfork (a
+/// taut plate starting to buckle) passes while a fold's jump fails at every depth.
 /// times). Every continued equilibrium must be converged and stable.
+/// The branch checks solve with `branch_solver` (null: `solver`): near a bifurcation, such as a
+/// plate pulled taut, which equilibrium a continuation reaches can depend on the quadrature, so
+/// `fprm validate` follows branches with the model the path was planned with (default options)
+/// while it re-minimizes waypoints with the finer rule.
 PathReport validate_path(const std::vector<Configuration>& waypoints, const Configuration& start,
                          const Configuration& goal, const EquilibriumSolver& solver,
-                         const ConfigurationValidator& validator, const PathRules& rules);
+                         const ConfigurationValidator& validator, const PathRules& rules,
+                         const EquilibriumSolver* branch_solver = nullptr);
 
 }  // namespace fprm

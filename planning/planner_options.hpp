@@ -35,15 +35,6 @@ inline constexpr double kGraspStepMaxGrowth = 2.0;
 /// `fprm validate` asks up to the same cap, so that every step the planner certified is certified
 /// again.
 inline constexpr double kCertificateCapFactor = 8.0;
-/// One branch along a grasp step (LocalPlanner): the step's equilibrium is taken to continue
-/// the old one when the solver's correction of its tangent predictor (ShapeResult::corrector)
-/// is at most kPredictorBound times the shape's change plus kPredictorFloor L (the solver's
-/// tolerance with a wide margin): on a smooth branch the correction is second order in the step,
-/// a jump to another branch is corrected by about its whole size. Otherwise the step must be
-/// reversible (solved back to the old grasp it returns to the old shape), which costs a solve.
-/// kPredictorFloor is a thousand times the solver's step tolerance 1e-9 L.
-inline constexpr double kPredictorBound = 0.25;
-inline constexpr double kPredictorFloor = 1e-6;
 /// Nearest-neighbour candidates fetched in the R^15 embedding per neighbour wanted before
 /// reranking by the true metric (the embedding distorts distances by at most pi/2).
 inline constexpr std::size_t kNeighborOversampling = 2;

@@ -19,10 +19,6 @@ struct ShapeResult {
   /// m: lower bound of the distance between parts of the midline that are not neighbours
   /// (ElasticCheck::self_distance); +infinity when the implementation does not compute it.
   double self_distance = std::numeric_limits<double>::infinity();
-  /// m: for a continuation (solve with a warm grasp), the largest control-point distance
-  /// between the predicted start and the equilibrium reached; NaN when the implementation has no
-  /// predictor. On a smooth branch it is second order in the grasp step.
-  double corrector = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Computes the equilibrium of the plate for a grasp (paper section 2.5). Implementations must be
