@@ -15,7 +15,12 @@ Eigen::Quaterniond quaternion_of(const Eigen::Vector3d& rotation_vector) {
 
 Pose interpolate(const Pose& a, const Pose& b, double s) {
   Pose out;
-  out.translation = (1.0 - s) * a.translation + s * b.translation;
+  // Each coordinate stays between the ends' even after rounding, so a box (the workspace)
+  // containing both ends contains every intermediate translation (the motion certificate relies
+  // on it instead of checking them).
+  out.translation = (a.translation + s * (b.translation - a.translation))
+                        .cwiseMax(a.translation.cwiseMin(b.translation))
+                        .cwiseMin(a.translation.cwiseMax(b.translation));
   const Eigen::Quaterniond q = quaternion_of(a.rotation).slerp(s, quaternion_of(b.rotation));
   out.rotation = rotation_vector(q.toRotationMatrix());
   return out;

@@ -32,7 +32,9 @@ TEST(CheckCommand, TheSceneStartIsValidWithEveryContractKey) {
 TEST(CheckCommand, AFlatPlateAtTheGoalPoseCollides) {
   const auto json = check_json("--grasp 0.5 0 0 --translation 0.0554 0 0.0408 --rotation 0 0 0", 5);
   EXPECT_TRUE(json["in_collision"].get<bool>());
-  EXPECT_DOUBLE_EQ(json["clearance"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(json["midsurface_clearance"].get<double>(), 0.0);
+  // The solid's clearance: the midsurface's less h/2 (0.25 mm) and the mesh error (0.1 mm).
+  EXPECT_NEAR(json["clearance"].get<double>(), -0.00035, 1e-12);
   EXPECT_FALSE(json["valid"].get<bool>());
 }
 

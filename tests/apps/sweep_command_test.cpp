@@ -86,9 +86,11 @@ TEST(SweepCommand, LiftedFlatPlateSweepsABoxGrownByTheCertifiedMargin) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto report = nlohmann::json::parse(run.out);
   const double margin = report["margin"], wrap_offset = report["offset"];
-  // offset + h/2 + resolution/2 + resolution/10 (plate_sweep_margin, sheets meshed to r/10).
-  EXPECT_NEAR(report["required_margin"].get<double>(), offset + kThickness / 2 + 0.0025 + 0.0005,
-              1e-12);
+  // offset + h/2 + T/2 + resolution/10 (plate_sweep_margin, sheets meshed to r/10), T the
+  // largest speed bound of the path's steps, at most the 5 mm resolution for this lift.
+  EXPECT_LE(report["required_margin"].get<double>(),
+            offset + kThickness / 2 + 0.0025 + 0.0005 + 1e-12);
+  EXPECT_GT(report["required_margin"].get<double>(), offset + kThickness / 2 + 0.0005);
   EXPECT_GE(margin, report["required_margin"].get<double>());
 
   const TriangleMesh swept = read_mesh(out);
