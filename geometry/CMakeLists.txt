@@ -3,6 +3,8 @@ fprm_add_module(geometry
     bezier_curve.cpp
     collision_world.cpp
     input_error.cpp
+    input_file.cpp
+    mesh_header_check.cpp
     mesh_reader.cpp
     obstacle_assembly.cpp
     plate_surface.cpp
@@ -15,6 +17,9 @@ fprm_add_module(geometry
     bezier_curve.hpp
     collision_world.hpp
     input_error.hpp
+    input_file.hpp
+    input_limits.hpp
+    mesh_header_check.hpp
     mesh_reader.hpp
     obstacle_assembly.hpp
     plate_surface.hpp

@@ -7,6 +7,10 @@
 
 namespace fprm {
 
+/// At most limits::kMaxExcerpt characters of `text` for an error message, control characters
+/// shown as '?', with the full length said when it had to be cut; unchanged when short and clean.
+std::string excerpt(const std::string& text);
+
 /// Bad input: names where it came from (a file, or empty for values given in code or on the
 /// command line), the field or flag at fault, the offending value as text, and why.
 class InputError : public std::runtime_error {

@@ -9,11 +9,13 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <vector>
 
 #include "geometry/input_error.hpp"
+#include "geometry/input_file.hpp"
+#include "geometry/input_limits.hpp"
+#include "geometry/mesh_header_check.hpp"
 
 namespace fprm {
 
@@ -60,7 +62,7 @@ TriangleMesh read_mesh(const std::string& path) {
   if (extension != ".off" && extension != ".ply" && extension != ".obj" && extension != ".stl")
     throw InputError(path, "format", extension.empty() ? "(none)" : extension,
                      "unsupported mesh format (use OFF, PLY, OBJ or STL)");
-  if (!std::ifstream(path).good()) throw InputError(path, "", "", "cannot open the mesh file");
+  check_mesh_header(path, extension, require_regular_file(path, kMaxMeshFileBytes));
 
   std::vector<Point> cgal_points;
   std::vector<Polygon> polygons;
@@ -73,9 +75,9 @@ TriangleMesh read_mesh(const std::string& path) {
   std::map<std::array<double, 3>, std::size_t> seen;
   for (std::size_t i = 0; i < cgal_points.size(); ++i) {
     for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(cgal_points[i][k]))
+      if (!(std::abs(cgal_points[i][k]) <= limits::kMaxCoordinate))
         throw InputError(path, "vertex " + std::to_string(i), std::to_string(cgal_points[i][k]),
-                         "coordinate is not a finite number");
+                         "coordinate is not a finite number within +-1e6 m");
     const std::array<double, 3> key = {cgal_points[i].x(), cgal_points[i].y(), cgal_points[i].z()};
     const auto [it, inserted] = seen.emplace(key, points.size());
     if (inserted) points.emplace_back(key[0], key[1], key[2]);

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "geometry/input_error.hpp"
+#include "geometry/input_limits.hpp"
+#include "io/json_reader.hpp"
 
 namespace fprm {
 
@@ -16,7 +18,7 @@ nlohmann::json control_points_to_json(const ControlPoints& points) {
 ControlPoints control_points_from_json(const nlohmann::json& value, int count,
                                        const std::string& source, const std::string& key) {
   const auto fail = [&](const std::string& reason) {
-    throw InputError(source, key, value.dump(), reason);
+    throw InputError(source, key, json_excerpt(value), reason);
   };
   if (!value.is_array() || static_cast<int>(value.size()) != count)
     fail("must be an array of " + std::to_string(count) + " points [x1, 0, x3]");
@@ -28,8 +30,8 @@ ControlPoints control_points_from_json(const nlohmann::json& value, int count,
       fail("point " + std::to_string(i) + " must be three numbers [x1, 0, x3]");
     const double x1 = point[0].get<double>(), x2 = point[1].get<double>(),
                  x3 = point[2].get<double>();
-    if (!std::isfinite(x1) || !std::isfinite(x3))
-      fail("point " + std::to_string(i) + " must be finite");
+    if (!(std::abs(x1) <= limits::kMaxCoordinate && std::abs(x3) <= limits::kMaxCoordinate))
+      fail("point " + std::to_string(i) + " must be finite and within +-1e6 m");
     if (x2 != 0.0) fail("point " + std::to_string(i) + " must lie in the x1-x3 plane (x2 = 0)");
     points.col(i) << x1, x3;
   }

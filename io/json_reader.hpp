@@ -3,6 +3,7 @@
 /// an InputError naming the file, the full key path (e.g. "plate.thickness") and the value.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -10,11 +11,24 @@
 
 namespace fprm {
 
-/// Parses JSON text; a syntax error becomes an InputError naming `source` and the byte offset.
-nlohmann::json parse_json_text(const std::string& text, const std::string& source);
+/// Largest JSON input file read whole into memory (bytes): a path of a million waypoints
+/// takes about 400 MB; the parsed document then takes several times more.
+inline constexpr std::uintmax_t kMaxJsonFileBytes = std::uintmax_t{1} << 30;
 
-/// Reads a whole file as JSON; a missing or unreadable file or bad JSON is an InputError.
+/// Parses JSON text strictly. InputError naming `source` for: a syntax error (with line, column
+/// and a short excerpt), a number beyond the range of a double, a key repeated in one object
+/// (naming its key path), or nesting deeper than limits::kMaxJsonDepth. `callback`, if given,
+/// sees every parse event after these checks (nlohmann::json::parser_callback_t semantics).
+nlohmann::json parse_json_text(const std::string& text, const std::string& source,
+                               const nlohmann::json::parser_callback_t& callback = nullptr);
+
+/// Reads a whole file as JSON as parse_json_text does; the file must be a regular file of at
+/// most kMaxJsonFileBytes (InputError otherwise).
 nlohmann::json read_json_file(const std::string& path);
+
+/// A JSON value as error messages quote it: compact, at most limits::kMaxExcerpt characters,
+/// without ever writing out more than that of a large array, object or string.
+std::string json_excerpt(const nlohmann::json& value);
 
 class JsonObjectReader {
  public:
@@ -27,10 +41,18 @@ class JsonObjectReader {
   std::optional<double> optional_number(const std::string& key) const;
   int integer(const std::string& key) const;
   std::optional<int> optional_integer(const std::string& key) const;
+  /// A whole number in [0, 2^64 - 1] (seeds).
+  std::optional<std::uint64_t> optional_unsigned(const std::string& key) const;
   std::string string(const std::string& key) const;
   std::optional<std::string> optional_string(const std::string& key) const;
   /// An array of exactly three finite numbers.
   Eigen::Vector3d vector3(const std::string& key) const;
+  /// vector3 with every coordinate within +-limits::kMaxCoordinate (m): points, translations.
+  Eigen::Vector3d position(const std::string& key) const;
+  /// vector3 of norm at most limits::kMaxAngle (rad): rotation vectors.
+  Eigen::Vector3d rotation(const std::string& key) const;
+  /// A grasp [x1, x3, theta]: x1 and x3 within +-kMaxCoordinate m, |theta| <= kMaxAngle rad.
+  Eigen::Vector3d grasp(const std::string& key) const;
   /// The member itself (must exist), for nested objects and arrays.
   const nlohmann::json& member(const std::string& key) const;
   /// Reader for a nested object member.

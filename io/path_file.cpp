@@ -19,10 +19,10 @@ Configuration read_waypoint(const nlohmann::json& value, const std::string& file
                             const std::string& key, const Plate& plate) {
   const JsonObjectReader reader(value, file, key);
   reader.reject_unknown_keys({"grasp", "translation", "rotation", "control_points"});
-  const Eigen::Vector3d grasp = reader.vector3("grasp");
+  const Eigen::Vector3d grasp = reader.grasp("grasp");
   Configuration configuration;
   configuration.grasp = Grasp{grasp[0], grasp[1], grasp[2]};
-  configuration.pose = Pose{reader.vector3("translation"), reader.vector3("rotation")};
+  configuration.pose = Pose{reader.position("translation"), reader.rotation("rotation")};
   configuration.shape =
       control_points_from_json(reader.member("control_points"), plate.control_points, file,
                                reader.key_path("control_points"));

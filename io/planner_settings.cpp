@@ -7,18 +7,26 @@ namespace fprm {
 
 namespace {
 
+// A million of anything the planner counts (nodes, neighbours, poses per grasp, steps) is far
+// beyond the bundled scenes' needs (hundreds) and still fits in memory.
+constexpr int kMaxCount = 1'000'000;
+
+// About 116 days: beyond, the deadline would overflow the clock's range for no purpose.
+constexpr double kMaxTime = 1e7;
+
 std::size_t count(const JsonObjectReader& reader, const std::string& key, std::size_t fallback,
                   std::size_t minimum) {
   const std::optional<int> value = reader.optional_integer(key);
   if (!value) return fallback;
-  if (*value < static_cast<int>(minimum))
-    reader.fail(key, "must be at least " + std::to_string(minimum));
+  if (*value < static_cast<int>(minimum) || *value > kMaxCount)
+    reader.fail(key,
+                "must be from " + std::to_string(minimum) + " to " + std::to_string(kMaxCount));
   return static_cast<std::size_t>(*value);
 }
 
 GraspBounds read_grasp_bounds(const JsonObjectReader& reader) {
   reader.reject_unknown_keys({"min", "max"});
-  const Eigen::Vector3d low = reader.vector3("min"), high = reader.vector3("max");
+  const Eigen::Vector3d low = reader.grasp("min"), high = reader.grasp("max");
   if ((low.array() > high.array()).any()) reader.fail("max", "must be >= min in every coordinate");
   return {Grasp{low[0], low[1], low[2]}, Grasp{high[0], high[1], high[2]}};
 }
@@ -34,12 +42,10 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
                               "rigid", "slide_origins"});
   PlannerSettings settings;
   PlannerOptions& options = settings.options;
-  if (const auto seed = reader.optional_integer("seed")) {
-    if (*seed < 0) reader.fail("seed", "must be a non-negative whole number");
-    options.seed = static_cast<std::uint64_t>(*seed);
-  }
+  if (const auto seed = reader.optional_unsigned("seed")) options.seed = *seed;
   if (const auto time = reader.optional_number("max_time")) {
-    if (*time <= 0) reader.fail("max_time", "must be a positive number of seconds");
+    if (!(*time > 0 && *time <= kMaxTime))
+      reader.fail("max_time", "must be a positive number of seconds, at most 1e7");
     settings.max_time = *time;
   }
   if (const auto resolution = reader.optional_number("resolution")) {

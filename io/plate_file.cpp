@@ -1,12 +1,17 @@
 #include "io/plate_file.hpp"
 
 #include "geometry/input_error.hpp"
+#include "geometry/input_limits.hpp"
 #include "io/json_reader.hpp"
 #include "mechanics/control_point_choice.hpp"
 
 namespace fprm {
 
 namespace {
+
+// Ten times diamond's 1.2e12 Pa: anything stiffer is a unit slip (GPa for Pa, say), and the
+// energies it gives would leave the range the solver's tolerances are made for.
+constexpr double kMaxYoungsModulus = 1e13;
 
 Material parse_material(const JsonObjectReader& reader) {
   const bool named = reader.has("material");
@@ -43,7 +48,13 @@ PlateSpec parse_plate(const nlohmann::json& object, const std::string& source,
   plate.width = reader.number("width");
   plate.thickness = reader.number("thickness");
   plate.material = parse_material(reader);
+  for (const char* key : {"length", "width", "thickness"})
+    if (!(reader.number(key) <= limits::kMaxCoordinate)) reader.fail(key, "must be at most 1e6 m");
+  if (reader.has("youngs_modulus") && !(reader.number("youngs_modulus") <= kMaxYoungsModulus))
+    reader.fail("youngs_modulus", "must be at most 1e13 Pa");
   const std::optional<int> count = reader.optional_integer("control_points");
+  if (count && *count > kMaxControlPoints)
+    reader.fail("control_points", "must be at most " + std::to_string(kMaxControlPoints));
   spec.control_points_given = count.has_value();
   // Validate the physical parameters before the count rule uses them.
   plate.control_points = count.value_or(5);
@@ -53,6 +64,11 @@ PlateSpec parse_plate(const nlohmann::json& object, const std::string& source,
     throw InputError(source, reader.key_path(error.field()), error.value(), error.reason());
   }
   if (!count) plate.control_points = default_control_points(plate);
+  if (plate.control_points > kMaxControlPoints)
+    reader.fail("thickness", "makes the plate so thin that it needs " +
+                                 std::to_string(plate.control_points) +
+                                 " control points, more than the " +
+                                 std::to_string(kMaxControlPoints) + " fprm can validate");
   return spec;
 }
 

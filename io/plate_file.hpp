@@ -7,8 +7,14 @@
 #include <string>
 
 #include "mechanics/plate.hpp"
+#include "mechanics/quadrature.hpp"
 
 namespace fprm {
+
+/// Most control points a plate may have: fprm validate re-minimizes every waypoint with a
+/// Gauss rule of 6(n+1) points (validation_solve_options), and the largest rule fprm builds has
+/// kMaxGaussPoints.
+inline constexpr int kMaxControlPoints = kMaxGaussPoints / 6;
 
 struct PlateSpec {
   Plate plate;

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "geometry/input_error.hpp"
+#include "geometry/input_file.hpp"
+#include "geometry/mesh_reader.hpp"
 #include "io/atomic_file.hpp"
 #include "io/equilibrium_json.hpp"
 #include "io/json_reader.hpp"
@@ -54,9 +56,7 @@ std::string obstacles_fingerprint(const std::vector<ObstaclePart>& parts) {
   Fnv1a64 hash;
   hash.word(parts.size());
   for (const ObstaclePart& part : parts) {
-    std::ifstream in(part.path, std::ios::binary);
-    if (!in) throw InputError(part.path, "", "", "cannot open the mesh file for reading");
-    const std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    const std::string content = read_regular_file(part.path, kMaxMeshFileBytes);
     hash.word(content.size());
     hash.bytes(content.data(), content.size());
     for (int i = 0; i < 3; ++i) hash.number(part.pose.translation[i]);
@@ -67,8 +67,8 @@ std::string obstacles_fingerprint(const std::vector<ObstaclePart>& parts) {
 
 nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-/// A JSON value as the message shows it: numbers in their shortest exact form.
-std::string text(const nlohmann::json& value) { return value.dump(); }
+/// A JSON value as the message shows it: numbers in their shortest exact form, long values cut.
+std::string text(const nlohmann::json& value) { return json_excerpt(value); }
 
 nlohmann::json built_for_json(const RoadmapContext& context) {
   return {{"obstacles", context.obstacles},
@@ -179,10 +179,10 @@ class ElementCollector {
     const JsonObjectReader reader(value, file_, key);
     reader.reject_unknown_keys(
         {"grasp", "translation", "rotation", "control_points", "attempts", "failures"});
-    const Eigen::Vector3d grasp = reader.vector3("grasp");
+    const Eigen::Vector3d grasp = reader.grasp("grasp");
     RoadmapNode node;
     node.configuration.grasp = Grasp{grasp[0], grasp[1], grasp[2]};
-    node.configuration.pose = Pose{reader.vector3("translation"), reader.vector3("rotation")};
+    node.configuration.pose = Pose{reader.position("translation"), reader.rotation("rotation")};
     const nlohmann::json& points = reader.member("control_points");
     node.configuration.shape =
         control_points_from_json(points, points.is_array() ? int(points.size()) : 1, file_,
@@ -198,16 +198,7 @@ class ElementCollector {
 };
 
 nlohmann::json parse_roadmap_document(const std::string& file, ElementCollector& collector) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file, "", "", "cannot open the file for reading");
-  const std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  try {
-    return nlohmann::json::parse(content, std::ref(collector));
-  } catch (const nlohmann::json::parse_error& error) {
-    throw InputError(file, "", "", "not valid JSON (at byte " + std::to_string(error.byte) + ")");
-  } catch (const nlohmann::json::out_of_range&) {
-    throw InputError(file, "", "", "holds a number too large for a double");
-  }
+  return parse_json_text(read_regular_file(file, kMaxJsonFileBytes), file, std::ref(collector));
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 #include <filesystem>
 
 #include "geometry/input_error.hpp"
+#include "geometry/input_file.hpp"
+#include "geometry/input_limits.hpp"
+#include "geometry/mesh_reader.hpp"
 #include "io/json_reader.hpp"
 #include "io/plate_file.hpp"
 
@@ -20,7 +23,7 @@ std::string indexed(const std::string& key_path, std::size_t index) {
 }
 
 Pose read_pose(const JsonObjectReader& reader) {
-  return {reader.vector3("translation"), reader.vector3("rotation")};
+  return {reader.position("translation"), reader.rotation("rotation")};
 }
 
 ObstaclePart read_obstacle(const nlohmann::json& object, const std::string& source,
@@ -32,14 +35,18 @@ ObstaclePart read_obstacle(const nlohmann::json& object, const std::string& sour
   std::filesystem::path file(mesh);
   if (file.is_relative()) file = std::filesystem::path(source).parent_path() / file;
   file = file.lexically_normal();
-  if (!std::filesystem::is_regular_file(file))
-    reader.fail("mesh", "no such file: " + file.string() + " (paths are relative to the scene)");
+  try {
+    require_regular_file(file.string(), kMaxMeshFileBytes);
+  } catch (const InputError& error) {
+    reader.fail("mesh",
+                file.string() + " " + error.reason() + " (paths are relative to the scene)");
+  }
   ObstaclePart part{file.string(), Pose{}};
   if (reader.has("transform")) {
     const JsonObjectReader transform = reader.object("transform");
     transform.reject_unknown_keys({"translation", "rotation"});
-    if (transform.has("translation")) part.pose.translation = transform.vector3("translation");
-    if (transform.has("rotation")) part.pose.rotation = transform.vector3("rotation");
+    if (transform.has("translation")) part.pose.translation = transform.position("translation");
+    if (transform.has("rotation")) part.pose.rotation = transform.rotation("rotation");
   }
   return part;
 }
@@ -56,12 +63,13 @@ ControlPoints read_control_points(const JsonObjectReader& reader, const Plate& p
   for (std::size_t i = 0; i < count; ++i) {
     const nlohmann::json& point = array[i];
     const auto fail = [&](const std::string& reason) {
-      throw InputError(reader.source(), indexed(key_path, i), point.dump(), reason);
+      throw InputError(reader.source(), indexed(key_path, i), json_excerpt(point), reason);
     };
     if (!point.is_array() || point.size() != 3) fail("must be a point [x1, 0, x3]");
     for (const nlohmann::json& coordinate : point)
-      if (!coordinate.is_number() || !std::isfinite(coordinate.get<double>()))
-        fail("must hold three finite numbers");
+      if (!coordinate.is_number() ||
+          !(std::abs(coordinate.get<double>()) <= limits::kMaxCoordinate))
+        fail("must hold three finite numbers within +-1e6 m");
     if (point[1].get<double>() != 0.0)
       fail("must lie in the plate's x1-x3 plane: the middle coordinate must be 0");
     points.col(static_cast<Eigen::Index>(i)) << point[0].get<double>(), point[2].get<double>();
@@ -72,7 +80,7 @@ ControlPoints read_control_points(const JsonObjectReader& reader, const Plate& p
   for (int i : {0, 1, n - 1, n})
     if ((fixed.col(i) - points.col(i)).norm() >= kFixedPointTolerance * plate.length)
       throw InputError(reader.source(), indexed(key_path, static_cast<std::size_t>(i)),
-                       array[static_cast<std::size_t>(i)].dump(),
+                       json_excerpt(array[static_cast<std::size_t>(i)]),
                        "disagrees with the point the grasp fixes (" + std::to_string(fixed(0, i)) +
                            ", 0, " + std::to_string(fixed(1, i)) + ")");
   return points;
@@ -82,7 +90,7 @@ ConfigurationSpec read_configuration(const JsonObjectReader& parent, const std::
                                      const Plate& plate) {
   const JsonObjectReader reader = parent.object(key);
   reader.reject_unknown_keys({"grasp", "translation", "rotation", "control_points"});
-  const Eigen::Vector3d grasp = reader.vector3("grasp");
+  const Eigen::Vector3d grasp = reader.grasp("grasp");
   ConfigurationSpec spec{{grasp[0], grasp[1], grasp[2]}, read_pose(reader), std::nullopt};
   if (reader.has("control_points"))
     spec.control_points = read_control_points(reader, plate, spec.grasp);
@@ -112,12 +120,13 @@ Scene read_scene(const std::string& path) {
 
   const JsonObjectReader workspace = reader.object("workspace");
   workspace.reject_unknown_keys({"min", "max"});
-  scene.workspace = Eigen::AlignedBox3d(workspace.vector3("min"), workspace.vector3("max"));
+  scene.workspace = Eigen::AlignedBox3d(workspace.position("min"), workspace.position("max"));
   if ((scene.workspace.min().array() > scene.workspace.max().array()).any())
     workspace.fail("min", "must not exceed workspace.max in any coordinate");
 
   scene.clearance = reader.optional_number("clearance").value_or(0.0);
-  if (scene.clearance < 0.0) reader.fail("clearance", "must be >= 0 m");
+  if (!(scene.clearance >= 0.0 && scene.clearance <= limits::kMaxCoordinate))
+    reader.fail("clearance", "must be from 0 to 1e6 m");
 
   scene.start = read_configuration(reader, "start", scene.plate);
   scene.goal = read_configuration(reader, "goal", scene.plate);
