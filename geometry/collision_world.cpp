@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "geometry/input_limits.hpp"
 #include "geometry/triangle_distance.hpp"
 
 namespace fprm {
@@ -125,13 +126,20 @@ class PosedPlate {
   std::vector<unsigned> node_stamp_;
 };
 
+bool answerable(const PlateCollisionModel& plate, const Pose& pose) {
+  return plate.in_range() && pose_in_range(pose);
+}
+
 }  // namespace
 
 PlateCollisionModel::PlateCollisionModel(TriangleMesh plate_local)
     : mesh_(std::move(plate_local)),
       tree_(build_range_tree(static_cast<int>(mesh_.faces.rows()), kPlateLeafSize)),
       normals_(Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>::Zero(
-          mesh_.vertices.rows(), 3)) {
+          mesh_.vertices.rows(), 3)),
+      in_range_(mesh_.vertices.allFinite() &&
+                (mesh_.vertices.size() == 0 ||
+                 mesh_.vertices.cwiseAbs().maxCoeff() <= limits::kMaxCoordinate)) {
   for (Eigen::Index f = 0; f < mesh_.faces.rows(); ++f) {
     const Eigen::Vector3d a = mesh_.vertices.row(mesh_.faces(f, 0));
     const Eigen::Vector3d b = mesh_.vertices.row(mesh_.faces(f, 1));
@@ -387,6 +395,7 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 bool CollisionWorld::in_collision(const PlateCollisionModel& plate, const Pose& pose) const {
   impl_->in_collision_calls.fetch_add(1, std::memory_order_relaxed);
+  if (!answerable(plate, pose)) return true;
   if (impl_->nodes.empty() || plate.tree_.empty()) return false;
   PosedPlate& posed = Impl::pose_plate(plate, pose);
   return impl_->intersects(plate, posed) || impl_->inside_closed_obstacle(posed.vertex(0));
@@ -399,6 +408,7 @@ bool CollisionWorld::in_collision(const TriangleMesh& plate_local, const Pose& p
 double CollisionWorld::clearance(const PlateCollisionModel& plate, const Pose& pose) const {
   impl_->clearance_calls.fetch_add(1, std::memory_order_relaxed);
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  if (!answerable(plate, pose)) return 0.0;
   if (impl_->nodes.empty() || plate.tree_.empty()) return kInfinity;
   PosedPlate& posed = Impl::pose_plate(plate, pose);
   const double d2 = impl_->min_squared_distance(plate, posed, kInfinity, false);
@@ -412,8 +422,9 @@ double CollisionWorld::clearance(const TriangleMesh& plate_local, const Pose& po
 
 bool CollisionWorld::closer_than(const PlateCollisionModel& plate, const Pose& pose,
                                  double distance) const {
-  if (distance <= 0.0) return in_collision(plate, pose);
+  if (!(distance > 0.0)) return in_collision(plate, pose) || std::isnan(distance);
   impl_->closer_than_calls.fetch_add(1, std::memory_order_relaxed);
+  if (!answerable(plate, pose)) return true;
   if (impl_->nodes.empty() || plate.tree_.empty()) return false;
   PosedPlate& posed = Impl::pose_plate(plate, pose);
   const double cap2 = distance * distance;
@@ -424,6 +435,7 @@ bool CollisionWorld::closer_than(const PlateCollisionModel& plate, const Pose& p
 double CollisionWorld::ray_clearance(const PlateCollisionModel& plate, const Pose& pose) const {
   impl_->ray_calls.fetch_add(1, std::memory_order_relaxed);
   double best2 = std::numeric_limits<double>::infinity();
+  if (!answerable(plate, pose)) return 0.0;
   if (!impl_->scene) return best2;
   const Eigen::Matrix3d rotation = rotation_matrix(pose.rotation);
   RTCIntersectContext context;

@@ -36,7 +36,7 @@ int plate_length_segments(const BezierCurve& midline, double chordal_tolerance, 
     second = std::max(second, (p.col(i + 2) - 2.0 * p.col(i + 1) + p.col(i)).norm());
   const double bound = n * (n - 1) * second;
   const double segments = std::ceil(std::sqrt(bound / (8.0 * chordal_tolerance)));
-  if (segments > max_segments)
+  if (!(segments <= max_segments))
     throw InputError("", "chordal_tolerance", std::to_string(chordal_tolerance),
                      "needs " + std::to_string(segments) + " segments along the plate, more than " +
                          std::to_string(max_segments));

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/input_limits.hpp"
+
 namespace fprm {
 
 namespace {
@@ -22,16 +24,17 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 Eigen::Matrix3d rotation_matrix(const Eigen::Vector3d& rotation_vector) {
   const double angle2 = rotation_vector.squaredNorm();
   const double angle = std::sqrt(angle2);
-  double a, b;  // R = I + a K + b K^2 with K = skew(r): a = sin(t)/t, b = (1 - cos t)/t^2
   if (angle < kSeriesAngle) {
-    a = 1.0 - angle2 / 6.0 + angle2 * angle2 / 120.0;
-    b = 0.5 - angle2 / 24.0 + angle2 * angle2 / 720.0;
-  } else {
-    a = std::sin(angle) / angle;
-    b = (1.0 - std::cos(angle)) / angle2;
+    // R = I + a K + b K^2 with K = skew(r): a = sin(t)/t, b = (1 - cos t)/t^2 by their series.
+    const double a = 1.0 - angle2 / 6.0 + angle2 * angle2 / 120.0;
+    const double b = 0.5 - angle2 / 24.0 + angle2 * angle2 / 720.0;
+    const Eigen::Matrix3d k = skew(rotation_vector);
+    return Eigen::Matrix3d::Identity() + a * k + b * (k * k);
   }
-  const Eigen::Matrix3d k = skew(rotation_vector);
-  return Eigen::Matrix3d::Identity() + a * k + b * (k * k);
+  // The unit axis keeps every product finite for any finite r: skew(r)^2 itself overflows
+  // once |r| passes 1e154 (and r / |r| does not; |r| = inf gives NaN, which callers refuse).
+  const Eigen::Matrix3d k = skew(rotation_vector / angle);
+  return Eigen::Matrix3d::Identity() + std::sin(angle) * k + (1.0 - std::cos(angle)) * (k * k);
 }
 
 Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& rotation) {
@@ -59,6 +62,12 @@ Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& rotation) {
   Eigen::Vector3d axis = outer.col(column).normalized();
   if (axis.dot(skew_part) < 0.0) axis = -axis;
   return angle * axis;
+}
+
+bool pose_in_range(const Pose& pose) {
+  return pose.translation.allFinite() && pose.rotation.allFinite() &&
+         pose.translation.cwiseAbs().maxCoeff() <= limits::kMaxCoordinate &&
+         pose.rotation.norm() <= limits::kMaxAngle;
 }
 
 Eigen::Isometry3d isometry(const Pose& pose) {

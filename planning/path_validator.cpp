@@ -83,7 +83,7 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
       const double step = displacement_bound(plate, waypoint, waypoints[i + 1]);
       report.largest_step = std::max(report.largest_step, step);
       report.length += step;
-      if (step > rules.resolution * (1.0 + 1e-9))
+      if (!(step <= rules.resolution * (1.0 + 1e-9)))  // a NaN step fails too
         problem(i, "the step to the next waypoint moves the plate up to " + metres(step) +
                        ", more than the resolution " + metres(rules.resolution));
     }
