@@ -1,6 +1,7 @@
 add_executable(fprm
   bench_command.cpp
   benchmark_log.cpp
+  cancellation.cpp
   check_command.cpp
   child_process.cpp
   flag_values.cpp

@@ -9,4 +9,8 @@ inline constexpr int no_path = 3;
 inline constexpr int not_admissible = 4;
 inline constexpr int not_valid = 5;
 inline constexpr int no_equilibrium = 6;
+
+// plan, sweep: stopped by a signal; 128 + its number, the shell's convention.
+inline constexpr int cancelled_by_sigint = 130;
+inline constexpr int cancelled_by_sigterm = 143;
 }  // namespace fprm::exit_code

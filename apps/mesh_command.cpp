@@ -12,6 +12,7 @@
 #include "geometry/obstacle_assembly.hpp"
 #include "geometry/plate_surface.hpp"
 #include "io/mesh_file.hpp"
+#include "io/output_file.hpp"
 #include "io/plate_file.hpp"
 
 namespace fprm::cli {
@@ -32,6 +33,7 @@ int write_plate_mesh(const MeshFlags& flags) {
     throw InputError("", "--plate/--grasp/--out", "",
                      "meshing a plate needs --plate, --grasp and --out (or use --inspect)");
   const PlateSpec spec = read_plate_file(flags.plate_file);
+  require_safe_output(flags.out, "--out", {flags.plate_file});
   const Grasp grasp = grasp_flag(flags.grasp);
   const Pose pose = pose_flags(flags.translation, flags.rotation);
   const auto [shape, check] = solve_shape(spec.plate, grasp);

@@ -11,11 +11,14 @@
 #include <iostream>
 #include <memory>
 
+#include "apps/cancellation.hpp"
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/ompl_plan.hpp"
+#include "apps/flag_values.hpp"
 #include "apps/scene_setup.hpp"
 #include "geometry/input_error.hpp"
+#include "io/output_file.hpp"
 #include "io/path_file.hpp"
 #include "io/planner_settings.hpp"
 #include "io/roadmap_file.hpp"
@@ -32,7 +35,7 @@ struct PlanFlags {
   std::string out = "path.json";
   std::string roadmap;           ///< empty: plan from scratch and save nothing
   std::string planner = "fprm";  ///< or "ompl:NAME" (apps/ompl_plan.hpp)
-  std::optional<std::uint64_t> seed;
+  std::string seed;              ///< empty: the scene's planner.seed
   std::optional<double> max_time;
   int threads = 0;
   bool rigid = false;
@@ -40,6 +43,11 @@ struct PlanFlags {
   bool smooth = true;
   bool json_stats = false;
 };
+
+/// Bounds of --max-time (about 116 days, as planner.max_time) and --threads (far more than any
+/// machine fprm runs on has cores; each thread costs a stack).
+constexpr double kMaxTimeFlag = 1e7;
+constexpr int kMaxThreads = 1024;
 
 /// The progress line is redrawn at most this often (s): ten updates per second read as live
 /// without flooding a slow terminal.
@@ -177,18 +185,25 @@ void print_smoothing(std::ostream& out, const SmoothingResult& result) {
 
 int run_plan(const PlanFlags& flags) {
   const auto started = std::chrono::steady_clock::now();
+  // A signal stops the planner at its next budget check; the roadmap is still saved.
+  const Cancellation cancellation(Cancellation::Mode::cooperative);
   const Scene scene = read_scene(flags.scene);
   PlannerSettings settings =
       parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace);
-  if (flags.seed) settings.options.seed = *flags.seed;
+  if (!flags.seed.empty()) settings.options.seed = seed_flag(flags.seed);
   if (flags.max_time) {
-    if (!(*flags.max_time > 0))
-      throw InputError("", "--max-time", std::to_string(*flags.max_time), "must be positive");
+    if (!(*flags.max_time > 0 && *flags.max_time <= kMaxTimeFlag))
+      throw InputError("", "--max-time", std::to_string(*flags.max_time),
+                       "must be a positive number of seconds, at most 1e7");
     settings.max_time = *flags.max_time;
   }
   if (flags.rigid) settings.options.rigid = true;
-  if (flags.threads < 0)
-    throw InputError("", "--threads", std::to_string(flags.threads), "must be positive");
+  require_count("--threads", flags.threads, 0, kMaxThreads);
+  std::vector<std::string> inputs = {flags.scene};
+  for (const ObstaclePart& part : scene.obstacles) inputs.push_back(part.path);
+  if (!flags.roadmap.empty()) require_safe_output(flags.roadmap, "--roadmap", inputs);
+  inputs.push_back(flags.roadmap);
+  require_safe_output(flags.out, "--out", inputs);
   const int threads =
       flags.threads > 0
           ? flags.threads
@@ -205,9 +220,14 @@ int run_plan(const PlanFlags& flags) {
   FlexiblePrm planner(scene.plate, solver, setup.validator, settings.options);
   std::optional<SavedRoadmap> roadmap;
   if (!flags.roadmap.empty()) roadmap.emplace(flags.roadmap, scene, planner, solve_options);
-  planner.set_query(setup.start, setup.goal);
+  try {
+    planner.set_query(setup.start, setup.goal);
+  } catch (const InputError& error) {
+    throw error.with_source(scene.path);  // the start or goal the scene file gives
+  }
   TerminationCondition budget = TerminationCondition::after_seconds(settings.max_time);
   if (settings.max_nodes > 0) budget.with_max_nodes(settings.max_nodes);
+  budget.with_cancel_flag(cancellation.flag());
   ProgressLine progress(!flags.quiet, started);
   const PlannerStatus status =
       planner.solve(budget, [&progress](const PlannerStats& now) { progress.update(now); });
@@ -224,6 +244,11 @@ int run_plan(const PlanFlags& flags) {
       std::cerr << "fprm plan: roadmap " << roadmap->file << ": loaded " << roadmap->loaded_nodes
                 << " nodes, saved " << planner.roadmap().node_count() << " nodes and "
                 << planner.roadmap().edge_count() << " edges\n";
+  }
+  if (cancellation.cancelled()) {
+    std::cerr << "fprm: cancelled by a signal; no path written"
+              << (roadmap ? ", roadmap saved to " + roadmap->file : std::string()) << "\n";
+    return cancellation.exit_code();
   }
   if (!flags.quiet) print_summary(std::cerr, stats);
   if (flags.json_stats) std::cout << stats.dump(2) << "\n";
@@ -242,6 +267,10 @@ int run_plan(const PlanFlags& flags) {
     path = std::move(smoothed.path);
     path_stats["smoothing"] = smoothing_json(smoothed, smoothing_started);
     if (!flags.quiet) print_smoothing(std::cerr, smoothed);
+  }
+  if (cancellation.cancelled()) {
+    std::cerr << "fprm: cancelled by a signal while smoothing; no path written\n";
+    return cancellation.exit_code();
   }
   path_stats["waypoints"] = path.size();
   write_path_file(flags.out, PathFile{scene.plate, path, path_stats});

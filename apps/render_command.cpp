@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <regex>
 
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/plate_surface.hpp"
+#include "io/output_file.hpp"
 #include "io/path_file.hpp"
 #include "io/png_file.hpp"
 #include "io/render_camera.hpp"
@@ -55,14 +57,6 @@ ImageSize size_flag(const std::string& text) {
   return size;
 }
 
-// Fails before any rendering, so a bad output leaves no frame files behind either.
-void check_writable_directory(const fs::path& directory, const std::string& flag,
-                              const std::string& value) {
-  std::error_code error;
-  if (!fs::is_directory(directory.empty() ? fs::path(".") : directory, error))
-    throw InputError("", flag, value, "the directory " + directory.string() + " does not exist");
-}
-
 struct Snapshot {
   Pose pose;
   ControlPoints shape;
@@ -82,9 +76,12 @@ int run_render(const RenderFlags& flags) {
   const ImageSize size = size_flag(flags.size);
   if (flags.frames < 0 || flags.frames > 1000)
     throw InputError("", "--frames", std::to_string(flags.frames), "must be 0 to 1000");
-  check_writable_directory(fs::path(flags.out).parent_path(), "--out", flags.out);
-  if (fs::is_directory(flags.out))
-    throw InputError("", "--out", flags.out, "is a directory; name the PNG file to write");
+  const Scene scene = read_scene(flags.scene);
+  const std::optional<PathFile> path =
+      flags.path.empty() ? std::nullopt : std::optional<PathFile>(read_path_file(flags.path));
+  std::vector<std::string> inputs = {flags.scene, flags.path};
+  for (const ObstaclePart& part : scene.obstacles) inputs.push_back(part.path);
+  require_safe_output(flags.out, "--out", inputs);
   if (!flags.each_frame.empty()) {
     std::error_code error;
     fs::create_directories(flags.each_frame, error);
@@ -92,15 +89,13 @@ int run_render(const RenderFlags& flags) {
       throw InputError("", "--each-frame", flags.each_frame,
                        "cannot create the directory: " + error.message());
   }
-  const Scene scene = read_scene(flags.scene);
 
   double width = scene.plate.width;
   std::vector<Snapshot> snapshots;
-  if (!flags.path.empty()) {
-    const PathFile path = read_path_file(flags.path);
-    width = path.plate.width;
-    for (std::size_t index : frame_indices(path.waypoints.size(), flags.frames))
-      snapshots.push_back({path.waypoints[index].pose, path.waypoints[index].shape});
+  if (path) {
+    width = path->plate.width;
+    for (std::size_t index : frame_indices(path->waypoints.size(), flags.frames))
+      snapshots.push_back({path->waypoints[index].pose, path->waypoints[index].shape});
   } else {
     const EquilibriumSolver solver(scene.plate);
     snapshots = {solved(solver, scene.start, "start"), solved(solver, scene.goal, "goal")};

@@ -20,6 +20,9 @@ namespace fprm::cli {
 
 namespace {
 
+// A million midline points is a 50 MB JSON curve, far finer than any plot needs.
+constexpr int kMaxSamples = 1'000'000;
+
 struct SolveFlags {
   std::string plate_file;
   std::vector<double> grasp;
@@ -119,14 +122,11 @@ void print_summary(std::ostream& out, const PlateSpec& spec, const Equilibrium& 
 int run_solve(const SolveFlags& flags) {
   PlateSpec spec = read_plate_file(flags.plate_file);
   if (flags.control_points != 0) {
-    if (flags.control_points < 5)
-      throw InputError("", "--control-points", std::to_string(flags.control_points),
-                       "must be at least 5");
+    require_count("--control-points", flags.control_points, 5, kMaxControlPoints);
     spec.plate.control_points = flags.control_points;
     spec.control_points_given = true;
   }
-  if (flags.samples < 2)
-    throw InputError("", "--samples", std::to_string(flags.samples), "must be at least 2");
+  require_count("--samples", flags.samples, 2, kMaxSamples);
   const Grasp grasp = grasp_flag(flags.grasp);
 
   SolveOptions options;

@@ -15,12 +15,16 @@
 #include <system_error>
 #include <vector>
 
+#include "apps/cancellation.hpp"
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/flag_values.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/input_limits.hpp"
 #include "geometry/plate_surface.hpp"
 #include "geometry/swept_volume.hpp"
 #include "io/mesh_file.hpp"
+#include "io/output_file.hpp"
 #include "io/path_file.hpp"
 #include "io/planner_settings.hpp"
 #include "io/scene_file.hpp"
@@ -34,6 +38,14 @@ namespace {
 // resolution to a margin that already holds half of it (plate_sweep_margin), while a curved
 // plate needs about sqrt(10) times fewer segments than at the 0.1 mm of collision meshes.
 constexpr double kSheetTolerancePerResolution = 0.1;
+
+// The wrap's faces are about alpha across, so its size and time grow like 1/alpha^2: 0.3 of the
+// margin is nine times the default's triangles (0.9 margin, docs/sweep.md), and the lower
+// alphas a user may mistype (1e-7 m) would take gigabytes.
+constexpr double kMinAlphaPerMargin = 0.3;
+
+// One frame per output file: more than a thousand is a typo, not an animation (render's bound).
+constexpr int kMaxFrames = 1000;
 
 struct SweepFlags {
   std::string scene, path, out, frames_dir;
@@ -106,30 +118,38 @@ void write_frames(const PathFile& path, const SweepFlags& flags) {
 }
 
 int run_sweep(const SweepFlags& flags) {
-  if (!std::isfinite(flags.offset) || flags.offset < 0.0)
-    throw InputError("", "--offset", std::to_string(flags.offset), "must be finite and >= 0");
-  if (!std::isfinite(flags.alpha) || flags.alpha < 0.0)
-    throw InputError("", "--alpha", std::to_string(flags.alpha), "must be finite and >= 0");
-  if (!flags.frames_dir.empty() && flags.frame_count < 2)
-    throw InputError("", "--frame-count", std::to_string(flags.frame_count),
-                     "must be at least 2 (start and goal)");
+  // The wrap cannot be interrupted, and nothing is worth keeping: a signal ends the run at once.
+  const Cancellation cancellation(Cancellation::Mode::immediate);
+  if (!(flags.offset >= 0.0 && flags.offset <= limits::kMaxCoordinate))
+    throw InputError("", "--offset", std::to_string(flags.offset), "must be from 0 to 1e6 m");
+  if (!(flags.alpha >= 0.0 && flags.alpha <= limits::kMaxCoordinate))
+    throw InputError("", "--alpha", std::to_string(flags.alpha), "must be from 0 to 1e6 m");
+  if (!flags.frames_dir.empty()) require_count("--frame-count", flags.frame_count, 2, kMaxFrames);
   const Scene scene = read_scene(flags.scene);
   const PathFile path = read_path_file(flags.path);
+  std::vector<std::string> inputs = {flags.scene, flags.path};
+  for (const ObstaclePart& part : scene.obstacles) inputs.push_back(part.path);
+  require_safe_output(flags.out, "--out", inputs);
   const double resolution =
       parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace)
           .options.resolution;
   require_steps_within(path, resolution, flags.path);
   require_mesh_extension(flags.out);
+  const double tolerance = kSheetTolerancePerResolution * resolution;
+  SweepOptions options;
+  options.margin = plate_sweep_margin(flags.offset, path.plate.thickness, resolution, tolerance);
+  options.alpha = flags.alpha;
+  if (options.alpha > 0.0 && options.alpha < kMinAlphaPerMargin * options.margin)
+    throw InputError("", "--alpha", std::to_string(flags.alpha),
+                     "must be 0 (automatic) or at least " +
+                         std::to_string(kMinAlphaPerMargin * options.margin) +
+                         " m, 0.3 of the margin " + std::to_string(options.margin) + " m");
   if (!flags.frames_dir.empty()) create_frames_directory(flags.frames_dir);
 
   const auto started = std::chrono::steady_clock::now();
   std::vector<PlateState> states;
   states.reserve(path.waypoints.size());
   for (const Configuration& c : path.waypoints) states.push_back({c.shape, c.pose});
-  const double tolerance = kSheetTolerancePerResolution * resolution;
-  SweepOptions options;
-  options.margin = plate_sweep_margin(flags.offset, path.plate.thickness, resolution, tolerance);
-  options.alpha = flags.alpha;
   const SweptVolume swept =
       swept_volume(plate_sheets(states, path.plate.width, tolerance), options);
   const double seconds =

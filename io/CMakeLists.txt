@@ -4,6 +4,7 @@ fprm_add_module(io
     equilibrium_json.cpp
     json_reader.cpp
     mesh_file.cpp
+    output_file.cpp
     path_file.cpp
     planner_settings.cpp
     plate_file.cpp
@@ -18,6 +19,7 @@ fprm_add_module(io
     equilibrium_json.hpp
     json_reader.hpp
     mesh_file.hpp
+    output_file.hpp
     path_file.hpp
     planner_settings.hpp
     plate_file.hpp

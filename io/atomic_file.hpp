@@ -14,6 +14,10 @@ namespace fprm {
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
                            bool binary = false);
 
+/// Removes the temporary of the atomic write in progress, if any: for a signal handler that
+/// ends the process (async-signal-safe; only unlink() is called).
+void remove_unfinished_temporary() noexcept;
+
 /// Convenience for text already in memory.
 void write_text_file_atomically(const std::string& path, const std::string& text);
 

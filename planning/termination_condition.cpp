@@ -22,10 +22,17 @@ TerminationCondition& TerminationCondition::with_max_steps(std::size_t steps) {
   return *this;
 }
 
+TerminationCondition& TerminationCondition::with_cancel_flag(const std::atomic<bool>& cancelled) {
+  cancelled_ = &cancelled;
+  return *this;
+}
+
 bool TerminationCondition::reached(std::size_t nodes, std::size_t steps) const {
   return nodes >= max_nodes_ || steps >= max_steps_ || out_of_time();
 }
 
-bool TerminationCondition::out_of_time() const { return Clock::now() >= deadline_; }
+bool TerminationCondition::out_of_time() const {
+  return (cancelled_ && cancelled_->load(std::memory_order_relaxed)) || Clock::now() >= deadline_;
+}
 
 }  // namespace fprm
