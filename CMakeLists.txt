@@ -13,6 +13,22 @@ option(FPRM_WERROR "Treat compiler warnings as errors" OFF)
 option(FPRM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FPRM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FPRM_WITH_OMPL "Build the OMPL bridge fprm::ompl when OMPL is found" ON)
+option(FPRM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FPRM_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
+
+# scripts/test --sanitize: every error is fatal, so that a test run with one fails.
+if(FPRM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# Coverage feedback for libFuzzer in every library the targets reach.
+if(FPRM_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FPRM_BUILD_FUZZ needs clang (scripts/fuzz configures clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -49,6 +65,9 @@ if(FPRM_BUILD_TESTS)
 endif()
 if(FPRM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FPRM_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 install(EXPORT fprmTargets NAMESPACE fprm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fprm)

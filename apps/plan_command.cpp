@@ -193,7 +193,7 @@ int run_plan(const PlanFlags& flags) {
   if (!flags.seed.empty()) settings.options.seed = seed_flag(flags.seed);
   if (flags.max_time) {
     if (!(*flags.max_time > 0 && *flags.max_time <= kMaxTimeFlag))
-      throw InputError("", "--max-time", std::to_string(*flags.max_time),
+      throw InputError("", "--max-time", number_text(*flags.max_time),
                        "must be a positive number of seconds, at most 1e7");
     settings.max_time = *flags.max_time;
   }

@@ -121,9 +121,9 @@ int run_sweep(const SweepFlags& flags) {
   // The wrap cannot be interrupted, and nothing is worth keeping: a signal ends the run at once.
   const Cancellation cancellation(Cancellation::Mode::immediate);
   if (!(flags.offset >= 0.0 && flags.offset <= limits::kMaxCoordinate))
-    throw InputError("", "--offset", std::to_string(flags.offset), "must be from 0 to 1e6 m");
+    throw InputError("", "--offset", number_text(flags.offset), "must be from 0 to 1e6 m");
   if (!(flags.alpha >= 0.0 && flags.alpha <= limits::kMaxCoordinate))
-    throw InputError("", "--alpha", std::to_string(flags.alpha), "must be from 0 to 1e6 m");
+    throw InputError("", "--alpha", number_text(flags.alpha), "must be from 0 to 1e6 m");
   if (!flags.frames_dir.empty()) require_count("--frame-count", flags.frame_count, 2, kMaxFrames);
   const Scene scene = read_scene(flags.scene);
   const PathFile path = read_path_file(flags.path);
@@ -140,10 +140,10 @@ int run_sweep(const SweepFlags& flags) {
   options.margin = plate_sweep_margin(flags.offset, path.plate.thickness, resolution, tolerance);
   options.alpha = flags.alpha;
   if (options.alpha > 0.0 && options.alpha < kMinAlphaPerMargin * options.margin)
-    throw InputError("", "--alpha", std::to_string(flags.alpha),
+    throw InputError("", "--alpha", number_text(flags.alpha),
                      "must be 0 (automatic) or at least " +
-                         std::to_string(kMinAlphaPerMargin * options.margin) +
-                         " m, 0.3 of the margin " + std::to_string(options.margin) + " m");
+                         number_text(kMinAlphaPerMargin * options.margin) +
+                         " m, 0.3 of the margin " + number_text(options.margin) + " m");
   if (!flags.frames_dir.empty()) create_frames_directory(flags.frames_dir);
 
   const auto started = std::chrono::steady_clock::now();

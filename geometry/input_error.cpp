@@ -1,5 +1,7 @@
 #include "geometry/input_error.hpp"
 
+#include <sstream>
+
 #include "geometry/input_limits.hpp"
 
 namespace fprm {
@@ -15,6 +17,12 @@ std::string compose(const std::string& source, const std::string& field, const s
   return message + reason;
 }
 }  // namespace
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
 
 std::string excerpt(const std::string& text) {
   std::string shown;

@@ -76,7 +76,7 @@ TriangleMesh read_mesh(const std::string& path) {
   for (std::size_t i = 0; i < cgal_points.size(); ++i) {
     for (int k = 0; k < 3; ++k)
       if (!(std::abs(cgal_points[i][k]) <= limits::kMaxCoordinate))
-        throw InputError(path, "vertex " + std::to_string(i), std::to_string(cgal_points[i][k]),
+        throw InputError(path, "vertex " + std::to_string(i), number_text(cgal_points[i][k]),
                          "coordinate is not a finite number within +-1e6 m");
     const std::array<double, 3> key = {cgal_points[i].x(), cgal_points[i].y(), cgal_points[i].z()};
     const auto [it, inserted] = seen.emplace(key, points.size());

@@ -27,7 +27,7 @@ void evaluate_with_tangent(const ControlPoints& p, double u, std::vector<Eigen::
 
 int plate_length_segments(const BezierCurve& midline, double chordal_tolerance, int max_segments) {
   if (!(chordal_tolerance > 0.0))
-    throw InputError("", "chordal_tolerance", std::to_string(chordal_tolerance),
+    throw InputError("", "chordal_tolerance", number_text(chordal_tolerance),
                      "must be a positive length in metres");
   const ControlPoints& p = midline.control_points();
   const int n = midline.degree();
@@ -37,8 +37,8 @@ int plate_length_segments(const BezierCurve& midline, double chordal_tolerance, 
   const double bound = n * (n - 1) * second;
   const double segments = std::ceil(std::sqrt(bound / (8.0 * chordal_tolerance)));
   if (!(segments <= max_segments))
-    throw InputError("", "chordal_tolerance", std::to_string(chordal_tolerance),
-                     "needs " + std::to_string(segments) + " segments along the plate, more than " +
+    throw InputError("", "chordal_tolerance", number_text(chordal_tolerance),
+                     "needs " + number_text(segments) + " segments along the plate, more than " +
                          std::to_string(max_segments));
   return std::max(1, static_cast<int>(segments));
 }

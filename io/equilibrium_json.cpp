@@ -25,14 +25,18 @@ ControlPoints control_points_from_json(const nlohmann::json& value, int count,
   ControlPoints points(2, count);
   for (int i = 0; i < count; ++i) {
     const nlohmann::json& point = value[i];
+    // A point's error names the point itself, so that the message shows the offending value.
+    const auto fail = [&](const std::string& reason) {
+      throw InputError(source, key + "[" + std::to_string(i) + "]", json_excerpt(point), reason);
+    };
     if (!point.is_array() || point.size() != 3 || !point[0].is_number() || !point[1].is_number() ||
         !point[2].is_number())
-      fail("point " + std::to_string(i) + " must be three numbers [x1, 0, x3]");
+      fail("must be three numbers [x1, 0, x3]");
     const double x1 = point[0].get<double>(), x2 = point[1].get<double>(),
                  x3 = point[2].get<double>();
     if (!(std::abs(x1) <= limits::kMaxCoordinate && std::abs(x3) <= limits::kMaxCoordinate))
-      fail("point " + std::to_string(i) + " must be finite and within +-1e6 m");
-    if (x2 != 0.0) fail("point " + std::to_string(i) + " must lie in the x1-x3 plane (x2 = 0)");
+      fail("must be finite and within +-1e6 m");
+    if (x2 != 0.0) fail("must lie in the x1-x3 plane (x2 = 0)");
     points.col(i) << x1, x3;
   }
   return points;

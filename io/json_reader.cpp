@@ -126,6 +126,9 @@ void append_excerpt(const nlohmann::json& value, std::string& out) {
 }  // namespace
 
 std::string json_excerpt(const nlohmann::json& value) {
+  // A long string says how long it was: the one case where the size is the news.
+  if (value.is_string() && value.get_ref<const std::string&>().size() > limits::kMaxExcerpt)
+    return excerpt(value.get<std::string>());
   std::string out;
   append_excerpt(value, out);
   if (out.size() > limits::kMaxExcerpt) out = out.substr(0, limits::kMaxExcerpt - 3) + "...";

@@ -2,6 +2,7 @@ find_program(FPRM_ASSIMP_EXECUTABLE assimp REQUIRED)
 fprm_add_test_suite(fprm_apps_tests
   SOURCES
     bundled_plans_test.cpp
+    cancellation_test.cpp
     check_command_test.cpp
     mesh_command_test.cpp
     plan_command_test.cpp

@@ -25,14 +25,18 @@ inline std::string slurp(const std::filesystem::path& path) {
   return text.str();
 }
 
-/// `arguments` is appended to the executable path as shell words (quote them yourself).
-inline CommandOutput run_fprm(const std::string& arguments) {
+/// `arguments` is appended to the executable path as shell words (quote them yourself); the
+/// command runs in `working_directory` when one is given.
+inline CommandOutput run_fprm(const std::string& arguments,
+                              const std::string& working_directory = "") {
   namespace fs = std::filesystem;
   static int counter = 0;
   const fs::path base = fs::temp_directory_path() / ("fprm_cli_" + std::to_string(::getpid()) +
                                                      "_" + std::to_string(counter++));
-  const std::string command = std::string(FPRM_EXECUTABLE) + " " + arguments + " >" +
-                              base.string() + ".out 2>" + base.string() + ".err </dev/null";
+  const std::string command =
+      (working_directory.empty() ? "" : "cd " + working_directory + " && ") +
+      std::string(FPRM_EXECUTABLE) + " " + arguments + " >" + base.string() + ".out 2>" +
+      base.string() + ".err </dev/null";
   const int status = std::system(command.c_str());
   CommandOutput output;
   output.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

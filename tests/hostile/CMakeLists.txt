@@ -1,0 +1,7 @@
+fprm_add_test_suite(fprm_hostile_input_tests
+  SOURCES
+    hostile_input_test.cpp
+    hostile_workspace.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(fprm_hostile_input_tests PRIVATE FPRM_EXECUTABLE="$<TARGET_FILE:fprm>")
+add_dependencies(fprm_hostile_input_tests fprm)
