@@ -21,6 +21,7 @@
 #include "apps/flag_values.hpp"
 #include "geometry/input_error.hpp"
 #include "geometry/input_limits.hpp"
+#include "geometry/input_text.hpp"
 #include "geometry/plate_surface.hpp"
 #include "geometry/swept_volume.hpp"
 #include "io/mesh_file.hpp"

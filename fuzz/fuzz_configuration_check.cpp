@@ -1,8 +1,8 @@
 // What fprm check and fprm validate do with one configuration, on arbitrary numbers: the bytes
 // are read as doubles (NaN, infinities and 1e300 included) for a grasp, a pose and control
 // points, in the open test scene. Invariants, checked against the slow obvious answer:
-//   - a pose or plate outside the documented ranges (docs/input-limits.md) is a collision for
-//     every collision query, never free space;
+//   - a pose outside the documented ranges (docs/input-limits.md) is a collision for every
+//     collision query, never free space;
 //   - a three-waypoint path start -> configuration -> goal that validate_path calls valid has
 //     a configuration that is finite, in range, inside the workspace and, by the exact
 //     clearance, at least the scene's clearance from the cube.
@@ -16,6 +16,7 @@
 #include "geometry/collision_world.hpp"
 #include "geometry/input_limits.hpp"
 #include "geometry/plate_surface.hpp"
+#include "geometry/pose_range.hpp"
 #include "io/planner_settings.hpp"
 #include "io/scene_file.hpp"
 #include "planning/collision_validator.hpp"
@@ -98,7 +99,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (report.valid()) {
     const PlateCollisionModel model(
         triangulate_plate(BezierCurve(c.shape), world.scene.plate.width));
-    require(model.in_range());
+    require(mesh_in_range(model.mesh()));
     require(world.scene.workspace.contains(c.pose.translation));
     require(world.world.clearance(model, c.pose) >= world.scene.clearance);
     require(std::isfinite(report.largest_step) && report.largest_step <= world.rules.resolution);

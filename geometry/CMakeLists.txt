@@ -4,9 +4,11 @@ fprm_add_module(geometry
     collision_world.cpp
     input_error.cpp
     input_file.cpp
+    input_text.cpp
     mesh_header_check.cpp
     mesh_reader.cpp
     obstacle_assembly.cpp
+    pose_range.cpp
     plate_surface.cpp
     rigid_transform.cpp
     swept_volume.cpp
@@ -19,9 +21,11 @@ fprm_add_module(geometry
     input_error.hpp
     input_file.hpp
     input_limits.hpp
+    input_text.hpp
     mesh_header_check.hpp
     mesh_reader.hpp
     obstacle_assembly.hpp
+    pose_range.hpp
     plate_surface.hpp
     rigid_transform.hpp
     swept_volume.hpp

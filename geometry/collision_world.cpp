@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "geometry/input_limits.hpp"
+#include "geometry/pose_range.hpp"
 #include "geometry/triangle_distance.hpp"
 
 namespace fprm {
@@ -126,8 +126,10 @@ class PosedPlate {
   std::vector<unsigned> node_stamp_;
 };
 
+// Queries on a pose or plate outside the documented ranges answer as for a collision
+// (docs/input-limits.md): O(vertices), small beside any query.
 bool answerable(const PlateCollisionModel& plate, const Pose& pose) {
-  return plate.in_range() && pose_in_range(pose);
+  return pose_in_range(pose) && mesh_in_range(plate.mesh());
 }
 
 }  // namespace
@@ -136,10 +138,7 @@ PlateCollisionModel::PlateCollisionModel(TriangleMesh plate_local)
     : mesh_(std::move(plate_local)),
       tree_(build_range_tree(static_cast<int>(mesh_.faces.rows()), kPlateLeafSize)),
       normals_(Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>::Zero(
-          mesh_.vertices.rows(), 3)),
-      in_range_(mesh_.vertices.allFinite() &&
-                (mesh_.vertices.size() == 0 ||
-                 mesh_.vertices.cwiseAbs().maxCoeff() <= limits::kMaxCoordinate)) {
+          mesh_.vertices.rows(), 3)) {
   for (Eigen::Index f = 0; f < mesh_.faces.rows(); ++f) {
     const Eigen::Vector3d a = mesh_.vertices.row(mesh_.faces(f, 0));
     const Eigen::Vector3d b = mesh_.vertices.row(mesh_.faces(f, 1));

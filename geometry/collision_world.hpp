@@ -24,16 +24,12 @@ class PlateCollisionModel {
   explicit PlateCollisionModel(TriangleMesh plate_local);
 
   const TriangleMesh& mesh() const { return mesh_; }
-  /// Every vertex finite and within +-limits::kMaxCoordinate; queries on another plate report a
-  /// collision (a diverged shape must never pass for free space).
-  bool in_range() const { return in_range_; }
 
  private:
   friend class CollisionWorld;
   TriangleMesh mesh_;
   std::vector<TreeNode> tree_;                                         // boxes in the plate frame
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> normals_;  // unit, per vertex
-  bool in_range_ = true;
 };
 
 /// How many queries a CollisionWorld has answered since construction or reset_counters().
@@ -64,9 +60,7 @@ class CollisionWorld {
   CollisionWorld& operator=(CollisionWorld&&) noexcept;
 
   /// True when the plate under `pose` touches or crosses an obstacle face, or lies entirely
-  /// inside a closed obstacle. Exits at the first contact found. Every query below answers as
-  /// for a collision (true, clearance 0) when the pose is not pose_in_range() or the plate not
-  /// in_range(), with or without obstacles.
+  /// inside a closed obstacle. Exits at the first contact found.
   bool in_collision(const PlateCollisionModel& plate, const Pose& pose) const;
   /// The same for a shape used once (prepares a PlateCollisionModel on the fly).
   bool in_collision(const TriangleMesh& plate_local, const Pose& pose) const;

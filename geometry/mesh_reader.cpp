@@ -15,6 +15,7 @@
 #include "geometry/input_error.hpp"
 #include "geometry/input_file.hpp"
 #include "geometry/input_limits.hpp"
+#include "geometry/input_text.hpp"
 #include "geometry/mesh_header_check.hpp"
 
 namespace fprm {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "geometry/input_error.hpp"
+#include "geometry/input_text.hpp"
 
 namespace fprm {
 

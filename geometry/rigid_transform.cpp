@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/input_limits.hpp"
-
 namespace fprm {
 
 namespace {
@@ -62,12 +60,6 @@ Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& rotation) {
   Eigen::Vector3d axis = outer.col(column).normalized();
   if (axis.dot(skew_part) < 0.0) axis = -axis;
   return angle * axis;
-}
-
-bool pose_in_range(const Pose& pose) {
-  return pose.translation.allFinite() && pose.rotation.allFinite() &&
-         pose.translation.cwiseAbs().maxCoeff() <= limits::kMaxCoordinate &&
-         pose.rotation.norm() <= limits::kMaxAngle;
 }
 
 Eigen::Isometry3d isometry(const Pose& pose) {

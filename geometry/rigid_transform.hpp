@@ -13,11 +13,6 @@ struct Pose {
   Eigen::Vector3d rotation = Eigen::Vector3d::Zero();
 };
 
-/// True when the pose is one the geometry answers for (docs/input-limits.md): every component
-/// finite, |t_i| <= limits::kMaxCoordinate and |r| <= limits::kMaxAngle. Collision queries treat
-/// any other pose as a collision, so that an overflow can never pass for free space.
-bool pose_in_range(const Pose& pose);
-
 /// R(r) by Rodrigues' formula. Uses the Taylor series of sin(a)/a and (1 - cos a)/a^2 for
 /// angles below 1e-4 rad, so it is accurate to rounding for any r, including r = 0.
 Eigen::Matrix3d rotation_matrix(const Eigen::Vector3d& rotation_vector);

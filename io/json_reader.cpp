@@ -7,6 +7,7 @@
 #include "geometry/input_error.hpp"
 #include "geometry/input_file.hpp"
 #include "geometry/input_limits.hpp"
+#include "geometry/input_text.hpp"
 
 namespace fprm {
 
