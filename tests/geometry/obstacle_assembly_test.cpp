@@ -186,7 +186,10 @@ TEST_F(ObstacleAssemblyFiles, RejectsBadFilesNamingThem) {
   load_error(write("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"));
   load_error(write("garbage.off", "this is not a mesh\n"));
   EXPECT_NE(load_error(write("cube.step", "ISO-10303-21;")).find("unsupported"), std::string::npos);
-  EXPECT_NE(load_error((dir_ / "missing.off").string()).find("cannot open"), std::string::npos);
+  EXPECT_NE(load_error((dir_ / "missing.off").string()).find("no such file"), std::string::npos);
+  EXPECT_NE(load_error(write("faces.off", "OFF\n3 300000000 0\n0 0 0\n1 0 0\n0 1 0\n"))
+                .find("face count"),
+            std::string::npos);
 }
 
 TEST(ObstacleAssembly, ValidatesInMemoryMeshes) {

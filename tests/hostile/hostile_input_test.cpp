@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,9 @@ struct Case {
   int exit_code;
   std::function<Invocation(const HostileWorkspace&)> make;
 };
+
+/// gtest shows a case by its name (not its bytes) in test lists and failures.
+void PrintTo(const Case& hostile, std::ostream* out) { *out << hostile.name; }
 
 using W = const HostileWorkspace&;
 

@@ -205,7 +205,8 @@ TEST_F(SceneFileTest, NonFiniteNumbersAndBadJsonAreInputErrors) {
     ADD_FAILURE() << "no InputError for 1e999";
   } catch (const InputError& error) {
     EXPECT_EQ(error.source(), path);
-    EXPECT_TRUE(error.field() == "workspace.max" || error.field().empty()) << error.field();
+    EXPECT_EQ(error.field(), "workspace.max[0]");
+    EXPECT_EQ(error.value(), "1e999");
   }
   EXPECT_THROW(read_scene(write_text("{\"format\": \"fprm-scene\", NaN}")), InputError);
   EXPECT_THROW(read_scene((dir_ / "absent.json").string()), InputError);
