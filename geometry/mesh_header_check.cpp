@@ -92,7 +92,10 @@ void check_off_faces(const std::string& path, std::uintmax_t size, std::size_t b
     if (!(words >> first)) continue;
     if (lines++ < vertices) continue;
     std::uintmax_t count = 0;
-    if (!parse_count(first, count)) return;
+    // CGAL would read "-3" as a count of 2^64 - 3 and fail to size the face.
+    if (!parse_count(first, count))
+      throw InputError(path, "face " + std::to_string(face), first,
+                       "must start with its vertex count, a whole number");
     const std::streamoff at = in.tellg();
     const std::uintmax_t left = at < 0 ? 0 : size - static_cast<std::uintmax_t>(at) + line.size();
     if (count > left / kAsciiBytesPerNumber + 1)
@@ -253,7 +256,10 @@ void check_ply(const std::string& path, std::uintmax_t size) {
         throw InputError(path, "element " + element.name, count,
                          "the element count must be a whole number below 1e19");
       elements.push_back(element);
-    } else if (word == "property" && !elements.empty()) {
+    } else if (word == "property" && elements.empty()) {
+      // CGAL's reader would attach it to an element that does not exist.
+      throw InputError(path, "header", line, "a property comes before any element");
+    } else if (word == "property") {
       PlyProperty property;
       std::string type;
       words >> type;

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <new>
+#include <stdexcept>
 #include <vector>
 
 #include "geometry/input_error.hpp"
@@ -67,8 +69,15 @@ TriangleMesh read_mesh(const std::string& path) {
 
   std::vector<Point> cgal_points;
   std::vector<Polygon> polygons;
-  if (!CGAL::IO::read_polygon_soup(path, cgal_points, polygons, CGAL::parameters::verbose(false)))
-    throw InputError(path, "", "", "cannot parse the mesh file");
+  try {
+    if (!CGAL::IO::read_polygon_soup(path, cgal_points, polygons, CGAL::parameters::verbose(false)))
+      throw InputError(path, "", "", "cannot parse the mesh file");
+  } catch (const std::length_error&) {
+    // A count the checks above could not see (CGAL sizes vectors by what the file says).
+    throw InputError(path, "", "", "cannot parse the mesh file: it declares an impossible size");
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, "", "", "cannot parse the mesh file: it declares an impossible size");
+  }
 
   // Merge vertices with identical coordinates, keeping the first index of each.
   std::vector<Eigen::Vector3d> points;

@@ -540,6 +540,16 @@ std::vector<Case> catalogue() {
        "OFF BINARY\n\x7f\xff\xff\xff\x7f\xff\xff\xff\0\0\0\0",
        {"format", "binary OFF"}},
       {"OffEmpty", "m.off", "", {"m.off"}},
+      // Found by fuzz_off_mesh: CGAL read "-3" as a face of 2^64 - 3 vertices (std::length_error).
+      {"OffNegativeFaceCount",
+       "m.off",
+       "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n",
+       {"face 0", "-3", "vertex count"}},
+      // Found by fuzz_ply_mesh: a property before any element crashed CGAL's PLY reader.
+      {"PlyPropertyBeforeElement",
+       "m.ply",
+       "ply\nformat ascii 1.0\nplyelement vertex 3\nproperty float x\nend_header\n0\n",
+       {"header", "property float x", "before any element"}},
       {"OffGarbage", "m.off", "this is not a mesh\n", {"m.off"}},
       {"PlyIntCoordinates",
        "m.ply",
