@@ -15,12 +15,17 @@
 #include <system_error>
 #include <vector>
 
+#include "apps/cancellation.hpp"
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/flag_values.hpp"
 #include "geometry/input_error.hpp"
+#include "geometry/input_limits.hpp"
+#include "geometry/input_text.hpp"
 #include "geometry/plate_surface.hpp"
 #include "geometry/swept_volume.hpp"
 #include "io/mesh_file.hpp"
+#include "io/output_file.hpp"
 #include "io/path_file.hpp"
 #include "io/planner_settings.hpp"
 #include "io/scene_file.hpp"
@@ -35,6 +40,14 @@ namespace {
 // resolution to a margin that already holds half of it (plate_sweep_margin), while a curved
 // plate needs about sqrt(10) times fewer segments than at the 0.1 mm of collision meshes.
 constexpr double kSheetTolerancePerResolution = 0.1;
+
+// The wrap's faces are about alpha across, so its size and time grow like 1/alpha^2: 0.3 of the
+// margin is nine times the default's triangles (0.9 margin, docs/sweep.md), and the lower
+// alphas a user may mistype (1e-7 m) would take gigabytes.
+constexpr double kMinAlphaPerMargin = 0.3;
+
+// One frame per output file: more than a thousand is a typo, not an animation (render's bound).
+constexpr int kMaxFrames = 1000;
 
 struct SweepFlags {
   std::string scene, path, out, frames_dir;
@@ -114,30 +127,38 @@ void write_frames(const PathFile& path, const SweepFlags& flags) {
 }
 
 int run_sweep(const SweepFlags& flags) {
-  if (!std::isfinite(flags.offset) || flags.offset < 0.0)
-    throw InputError("", "--offset", std::to_string(flags.offset), "must be finite and >= 0");
-  if (!std::isfinite(flags.alpha) || flags.alpha < 0.0)
-    throw InputError("", "--alpha", std::to_string(flags.alpha), "must be finite and >= 0");
-  if (!flags.frames_dir.empty() && flags.frame_count < 2)
-    throw InputError("", "--frame-count", std::to_string(flags.frame_count),
-                     "must be at least 2 (start and goal)");
+  // The wrap cannot be interrupted, and nothing is worth keeping: a signal ends the run at once.
+  const Cancellation cancellation(Cancellation::Mode::immediate);
+  if (!(flags.offset >= 0.0 && flags.offset <= limits::kMaxCoordinate))
+    throw InputError("", "--offset", number_text(flags.offset), "must be from 0 to 1e6 m");
+  if (!(flags.alpha >= 0.0 && flags.alpha <= limits::kMaxCoordinate))
+    throw InputError("", "--alpha", number_text(flags.alpha), "must be from 0 to 1e6 m");
+  if (!flags.frames_dir.empty()) require_count("--frame-count", flags.frame_count, 2, kMaxFrames);
   const Scene scene = read_scene(flags.scene);
   const PathFile path = read_path_file(flags.path);
+  std::vector<std::string> inputs = {flags.scene, flags.path};
+  for (const ObstaclePart& part : scene.obstacles) inputs.push_back(part.path);
+  require_safe_output(flags.out, "--out", inputs);
   const double resolution =
       parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace)
           .options.resolution;
   const double step_travel = longest_step_travel(path, resolution, flags.path);
   require_mesh_extension(flags.out);
+  const double tolerance = kSheetTolerancePerResolution * resolution;
+  SweepOptions options;
+  options.margin = plate_sweep_margin(flags.offset, path.plate.thickness, step_travel, tolerance);
+  options.alpha = flags.alpha;
+  if (options.alpha > 0.0 && options.alpha < kMinAlphaPerMargin * options.margin)
+    throw InputError("", "--alpha", number_text(flags.alpha),
+                     "must be 0 (automatic) or at least " +
+                         number_text(kMinAlphaPerMargin * options.margin) +
+                         " m, 0.3 of the margin " + number_text(options.margin) + " m");
   if (!flags.frames_dir.empty()) create_frames_directory(flags.frames_dir);
 
   const auto started = std::chrono::steady_clock::now();
   std::vector<PlateState> states;
   states.reserve(path.waypoints.size());
   for (const Configuration& c : path.waypoints) states.push_back({c.shape, c.pose});
-  const double tolerance = kSheetTolerancePerResolution * resolution;
-  SweepOptions options;
-  options.margin = plate_sweep_margin(flags.offset, path.plate.thickness, step_travel, tolerance);
-  options.alpha = flags.alpha;
   const SweptVolume swept =
       swept_volume(plate_sheets(states, path.plate.width, tolerance), options);
   const double seconds =

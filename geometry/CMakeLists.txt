@@ -3,9 +3,13 @@ fprm_add_module(geometry
     bezier_curve.cpp
     collision_world.cpp
     input_error.cpp
+    input_file.cpp
+    input_text.cpp
+    mesh_header_check.cpp
     mesh_reader.cpp
     midline_self_contact.cpp
     obstacle_assembly.cpp
+    pose_range.cpp
     plate_surface.cpp
     rigid_transform.cpp
     swept_volume.cpp
@@ -16,9 +20,14 @@ fprm_add_module(geometry
     bezier_curve.hpp
     collision_world.hpp
     input_error.hpp
+    input_file.hpp
+    input_limits.hpp
+    input_text.hpp
+    mesh_header_check.hpp
     mesh_reader.hpp
     midline_self_contact.hpp
     obstacle_assembly.hpp
+    pose_range.hpp
     plate_surface.hpp
     rigid_transform.hpp
     swept_volume.hpp

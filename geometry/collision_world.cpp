@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "geometry/pose_range.hpp"
 #include "geometry/triangle_distance.hpp"
 
 namespace fprm {
@@ -124,6 +125,12 @@ class PosedPlate {
   std::vector<Eigen::AlignedBox3d> node_boxes_;
   std::vector<unsigned> node_stamp_;
 };
+
+// Queries on a pose or plate outside the documented ranges answer as for a collision
+// (docs/input-limits.md): O(vertices), small beside any query.
+bool answerable(const PlateCollisionModel& plate, const Pose& pose) {
+  return pose_in_range(pose) && mesh_in_range(plate.mesh());
+}
 
 }  // namespace
 
@@ -387,6 +394,7 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 bool CollisionWorld::in_collision(const PlateCollisionModel& plate, const Pose& pose) const {
   impl_->in_collision_calls.fetch_add(1, std::memory_order_relaxed);
+  if (!answerable(plate, pose)) return true;
   if (impl_->nodes.empty() || plate.tree_.empty()) return false;
   PosedPlate& posed = Impl::pose_plate(plate, pose);
   return impl_->intersects(plate, posed) || impl_->inside_closed_obstacle(posed.vertex(0));
@@ -399,6 +407,7 @@ bool CollisionWorld::in_collision(const TriangleMesh& plate_local, const Pose& p
 double CollisionWorld::clearance(const PlateCollisionModel& plate, const Pose& pose) const {
   impl_->clearance_calls.fetch_add(1, std::memory_order_relaxed);
   constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  if (!answerable(plate, pose)) return 0.0;
   if (impl_->nodes.empty() || plate.tree_.empty()) return kInfinity;
   PosedPlate& posed = Impl::pose_plate(plate, pose);
   const double d2 = impl_->min_squared_distance(plate, posed, kInfinity, false);
@@ -423,8 +432,9 @@ double CollisionWorld::clearance(const TriangleMesh& plate_local, const Pose& po
 
 bool CollisionWorld::closer_than(const PlateCollisionModel& plate, const Pose& pose,
                                  double distance) const {
-  if (distance <= 0.0) return in_collision(plate, pose);
+  if (!(distance > 0.0)) return in_collision(plate, pose) || std::isnan(distance);
   impl_->closer_than_calls.fetch_add(1, std::memory_order_relaxed);
+  if (!answerable(plate, pose)) return true;
   if (impl_->nodes.empty() || plate.tree_.empty()) return false;
   PosedPlate& posed = Impl::pose_plate(plate, pose);
   const double cap2 = distance * distance;
@@ -435,6 +445,7 @@ bool CollisionWorld::closer_than(const PlateCollisionModel& plate, const Pose& p
 double CollisionWorld::ray_clearance(const PlateCollisionModel& plate, const Pose& pose) const {
   impl_->ray_calls.fetch_add(1, std::memory_order_relaxed);
   double best2 = std::numeric_limits<double>::infinity();
+  if (!answerable(plate, pose)) return 0.0;
   if (!impl_->scene) return best2;
   const Eigen::Matrix3d rotation = rotation_matrix(pose.rotation);
   RTCIntersectContext context;

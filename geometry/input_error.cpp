@@ -1,5 +1,7 @@
 #include "geometry/input_error.hpp"
 
+#include "geometry/input_text.hpp"
+
 namespace fprm {
 
 namespace {
@@ -15,10 +17,10 @@ std::string compose(const std::string& source, const std::string& field, const s
 }  // namespace
 
 InputError::InputError(std::string source, std::string field, std::string value, std::string reason)
-    : std::runtime_error(compose(source, field, value, reason)),
+    : std::runtime_error(compose(source, excerpt(field), excerpt(value), reason)),
       source_(std::move(source)),
-      field_(std::move(field)),
-      value_(std::move(value)),
+      field_(excerpt(field)),
+      value_(excerpt(value)),
       reason_(std::move(reason)) {}
 
 InputError InputError::with_source(std::string source) const {
