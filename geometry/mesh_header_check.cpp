@@ -217,7 +217,12 @@ void check_ply_lists(const std::string& path, std::uintmax_t size, std::size_t b
 void check_ply(const std::string& path, std::uintmax_t size) {
   const std::string head = head_of(path);
   const std::size_t end = head.find("end_header");
-  if (head.rfind("ply", 0) != 0 || end == std::string::npos) return;  // the reader says why
+  if (head.rfind("ply", 0) != 0) return;  // not a PLY: the reader says why
+  // CGAL's reader crashes on a header it cannot close, so one is refused here.
+  if (end == std::string::npos)
+    throw InputError(path, "header", "",
+                     "has no end_header line within its first " + std::to_string(kHeaderBytes) +
+                         " bytes (a truncated or corrupt PLY file)");
   std::size_t body = head.find('\n', end);
   body = body == std::string::npos ? head.size() : body + 1;
   std::istringstream lines(head.substr(0, end));

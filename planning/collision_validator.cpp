@@ -1,6 +1,10 @@
 #include "planning/collision_validator.hpp"
 
+#include <algorithm>
+#include <optional>
 #include <sstream>
+
+#include "geometry/input_error.hpp"
 
 namespace fprm {
 
@@ -23,7 +27,14 @@ PlateCollisionModel CollisionValidator::model(const ControlPoints& shape) const 
 std::size_t CollisionValidator::evaluate(const ControlPoints& shape, std::span<const Pose> poses,
                                          double cap, bool stop_at_invalid,
                                          std::vector<double>& margin) const {
-  const PlateCollisionModel plate = model(shape);
+  // A shape too wild to be meshed within the tolerance is no configuration of a real plate.
+  std::optional<PlateCollisionModel> meshed;
+  try {
+    meshed.emplace(model(shape));
+  } catch (const InputError&) {
+    return stop_at_invalid ? std::min<std::size_t>(1, poses.size()) : poses.size();
+  }
+  const PlateCollisionModel& plate = *meshed;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (rules_.workspace.contains(poses[i].translation)) {
       if (cap > 0.0) {
@@ -46,7 +57,13 @@ std::string CollisionValidator::explain(const Configuration& configuration) cons
         << "] is outside the workspace";
     return out.str();
   }
-  const PlateCollisionModel plate = model(configuration.shape);
+  std::optional<PlateCollisionModel> meshed;
+  try {
+    meshed.emplace(model(configuration.shape));
+  } catch (const InputError& error) {
+    return std::string("the plate's shape cannot be meshed: ") + error.what();
+  }
+  const PlateCollisionModel& plate = *meshed;
   if (world_.in_collision(plate, configuration.pose)) return "the plate is in collision";
   if (world_.closer_than(plate, configuration.pose, required_)) {
     const double midsurface = world_.clearance(plate, configuration.pose);

@@ -550,6 +550,11 @@ std::vector<Case> catalogue() {
        "m.ply",
        "ply\nformat ascii 1.0\nplyelement vertex 3\nproperty float x\nend_header\n0\n",
        {"header", "property float x", "before any element"}},
+      // Found by fuzz_ply_mesh: a header that never ends crashed CGAL's PLY reader.
+      {"PlyHeaderWithoutEnd",
+       "m.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n0 0 0\n",
+       {"header", "end_header"}},
       {"OffGarbage", "m.off", "this is not a mesh\n", {"m.off"}},
       {"PlyIntCoordinates",
        "m.ply",

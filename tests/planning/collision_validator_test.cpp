@@ -97,3 +97,30 @@ TEST(CollisionValidator, ClearanceIsEnforced) {
 
 }  // namespace
 }  // namespace fprm
+
+namespace fprm {
+namespace {
+
+// A shape too wild to triangulate within the chordal tolerance (a control point 8 km away) is
+// invalid, and the explanation says why, instead of an error escaping the check.
+TEST(CollisionValidator, AShapeThatCannotBeMeshedIsInvalid) {
+  const Plate plate = test::test_plate();
+  const test::ToyShapeSolver solver(plate);
+  const CollisionWorld world(ObstacleAssembly::from_meshes({}));
+  ValidityRules rules;
+  rules.workspace =
+      Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-0.5), Eigen::Vector3d::Constant(0.5));
+  const CollisionValidator validator(plate, world, rules);
+  Configuration c;
+  c.grasp = Grasp{0.39, 0.0, 0.0};
+  c.shape = solver.solve(c.grasp).shape;
+  ASSERT_TRUE(validator.is_valid(c));
+  c.shape(1, 3) = 8000.0;
+  EXPECT_FALSE(validator.is_valid(c));
+  EXPECT_EQ(validator.margin(c, 0.01), ConfigurationValidator::kInvalid);
+  EXPECT_NE(validator.explain(c).find("cannot be meshed"), std::string::npos)
+      << validator.explain(c);
+}
+
+}  // namespace
+}  // namespace fprm
