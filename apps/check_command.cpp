@@ -27,11 +27,6 @@ struct CheckFlags {
   bool json = false;
 };
 
-// JSON has no infinity: an empty scene's clearance is written as null.
-nlohmann::json distance_json(double distance) {
-  return std::isfinite(distance) ? nlohmann::json(distance) : nlohmann::json(nullptr);
-}
-
 int run_check(const CheckFlags& flags) {
   const Scene scene = read_scene(flags.scene);
   const Grasp grasp = grasp_flag(flags.grasp);
@@ -70,9 +65,9 @@ int run_check(const CheckFlags& flags) {
         {"stable", shape.stable},
         {"in_collision", in_collision},
         {"in_workspace", in_workspace},
-        {"clearance", distance_json(clearance)},
-        {"midsurface_clearance", distance_json(midsurface_clearance)},
-        {"ray_clearance_upper_bound", distance_json(ray_clearance)},
+        {"clearance", finite_or_null(clearance)},
+        {"midsurface_clearance", finite_or_null(midsurface_clearance)},
+        {"ray_clearance_upper_bound", finite_or_null(ray_clearance)},
         {"required_clearance", scene.clearance},
         {"valid", valid}};
     std::cout << report.dump(2) << "\n";

@@ -10,6 +10,7 @@
 #include "apps/exit_codes.hpp"
 #include "apps/scene_setup.hpp"
 #include "geometry/input_error.hpp"
+#include "io/equilibrium_json.hpp"
 #include "io/path_file.hpp"
 #include "io/planner_settings.hpp"
 #include "mechanics/equilibrium.hpp"
@@ -23,11 +24,6 @@ struct ValidateFlags {
   std::string scene, path;
   bool json = false;
 };
-
-// JSON has no infinity.
-nlohmann::json finite_or_null(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
-}
 
 void require_same_plate(const Plate& scene, const Plate& path, const std::string& file) {
   const bool same = scene.length == path.length && scene.width == path.width &&

@@ -44,4 +44,8 @@ ControlPoints control_points_from_json(const nlohmann::json& value, int count,
 
 nlohmann::json grasp_to_json(const Grasp& grasp) { return {grasp.x1, grasp.x3, grasp.theta}; }
 
+nlohmann::json finite_or_null(double value) {
+  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
 }  // namespace fprm

@@ -19,4 +19,7 @@ ControlPoints control_points_from_json(const nlohmann::json& value, int count,
 
 nlohmann::json grasp_to_json(const Grasp& grasp);
 
+/// `value`, or null where it is not finite (JSON has no infinity: an unbounded clearance).
+nlohmann::json finite_or_null(double value);
+
 }  // namespace fprm
