@@ -38,6 +38,14 @@ include(cmake/FprmModule.cmake)
 
 # Modules in dependency order: each may use only those before it.
 set(FPRM_MODULES geometry mechanics planning io)
+# Library headers are included as <fprm/MODULE/file.hpp>, in the tree as when installed, so their
+# names cannot collide with another library's. The build tree's include/fprm links each module's
+# directory; the installed tree copies the headers there.
+set(FPRM_BUILD_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${FPRM_BUILD_INCLUDE_DIR}/fprm)
+foreach(module ${FPRM_MODULES} bridges)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${module} ${FPRM_BUILD_INCLUDE_DIR}/fprm/${module} SYMBOLIC)
+endforeach()
 # Optional bridges to other libraries (bridges/*), each its own target; the core never needs them.
 foreach(module ${FPRM_MODULES} bridges apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

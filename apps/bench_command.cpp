@@ -22,10 +22,10 @@
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/ompl_plan.hpp"
-#include "geometry/input_error.hpp"
-#include "io/atomic_file.hpp"
-#include "io/planner_settings.hpp"
-#include "io/scene_file.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/io/atomic_file.hpp"
+#include "fprm/io/planner_settings.hpp"
+#include "fprm/io/scene_file.hpp"
 
 namespace fprm::cli {
 

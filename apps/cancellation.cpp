@@ -5,7 +5,7 @@
 #include <csignal>
 
 #include "apps/exit_codes.hpp"
-#include "io/atomic_file.hpp"
+#include "fprm/io/atomic_file.hpp"
 
 namespace fprm::cli {
 

@@ -9,12 +9,12 @@
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/flag_values.hpp"
-#include "geometry/collision_world.hpp"
-#include "geometry/input_error.hpp"
-#include "geometry/plate_surface.hpp"
-#include "io/equilibrium_json.hpp"
-#include "io/scene_file.hpp"
-#include "planning/collision_validator.hpp"
+#include "fprm/geometry/collision_world.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/plate_surface.hpp"
+#include "fprm/io/equilibrium_json.hpp"
+#include "fprm/io/scene_file.hpp"
+#include "fprm/planning/collision_validator.hpp"
 
 namespace fprm::cli {
 

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "geometry/input_error.hpp"
-#include "geometry/input_limits.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/input_limits.hpp"
 
 namespace fprm::cli {
 

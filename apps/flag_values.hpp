@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "geometry/rigid_transform.hpp"
-#include "mechanics/elastic_limits.hpp"
-#include "mechanics/equilibrium.hpp"
+#include "fprm/geometry/rigid_transform.hpp"
+#include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
 
 namespace fprm::cli {
 

@@ -7,7 +7,7 @@
 
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 
 int main(int argc, char** argv) {
   using namespace fprm;

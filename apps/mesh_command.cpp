@@ -8,12 +8,12 @@
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/flag_values.hpp"
-#include "geometry/input_error.hpp"
-#include "geometry/obstacle_assembly.hpp"
-#include "geometry/plate_surface.hpp"
-#include "io/mesh_file.hpp"
-#include "io/output_file.hpp"
-#include "io/plate_file.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/obstacle_assembly.hpp"
+#include "fprm/geometry/plate_surface.hpp"
+#include "fprm/io/mesh_file.hpp"
+#include "fprm/io/output_file.hpp"
+#include "fprm/io/plate_file.hpp"
 
 namespace fprm::cli {
 

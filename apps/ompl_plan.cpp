@@ -8,11 +8,11 @@
 #include <iostream>
 
 #include "apps/exit_codes.hpp"
-#include "bridges/ompl/ompl_planner.hpp"
-#include "bridges/ompl/planner_names.hpp"
-#include "geometry/input_error.hpp"
-#include "io/path_file.hpp"
-#include "planning/path_smoother.hpp"
+#include "fprm/bridges/ompl/ompl_planner.hpp"
+#include "fprm/bridges/ompl/planner_names.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/io/path_file.hpp"
+#include "fprm/planning/path_smoother.hpp"
 
 namespace fprm::cli {
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "apps/scene_setup.hpp"
-#include "io/planner_settings.hpp"
-#include "io/scene_file.hpp"
-#include "planning/equilibrium_shape_solver.hpp"
+#include "fprm/io/planner_settings.hpp"
+#include "fprm/io/scene_file.hpp"
+#include "fprm/planning/equilibrium_shape_solver.hpp"
 
 namespace fprm::cli {
 

@@ -1,7 +1,7 @@
 // fprm built without OMPL: no ompl: planner exists.
 
 #include "apps/ompl_plan.hpp"
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 
 namespace fprm::cli {
 

@@ -10,16 +10,16 @@
 
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
-#include "geometry/input_error.hpp"
-#include "geometry/plate_surface.hpp"
-#include "io/output_file.hpp"
-#include "io/path_file.hpp"
-#include "io/png_file.hpp"
-#include "io/render_camera.hpp"
-#include "io/render_frames.hpp"
-#include "io/scene_file.hpp"
-#include "io/scene_renderer.hpp"
-#include "mechanics/equilibrium.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/plate_surface.hpp"
+#include "fprm/io/output_file.hpp"
+#include "fprm/io/path_file.hpp"
+#include "fprm/io/png_file.hpp"
+#include "fprm/io/render_camera.hpp"
+#include "fprm/io/render_frames.hpp"
+#include "fprm/io/scene_file.hpp"
+#include "fprm/io/scene_renderer.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
 
 namespace fprm::cli {
 

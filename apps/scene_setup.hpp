@@ -4,10 +4,10 @@
 
 #include <memory>
 
-#include "geometry/collision_world.hpp"
-#include "io/scene_file.hpp"
-#include "planning/collision_validator.hpp"
-#include "planning/configuration.hpp"
+#include "fprm/geometry/collision_world.hpp"
+#include "fprm/io/scene_file.hpp"
+#include "fprm/planning/collision_validator.hpp"
+#include "fprm/planning/configuration.hpp"
 
 namespace fprm::cli {
 

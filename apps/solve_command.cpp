@@ -10,11 +10,11 @@
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/flag_values.hpp"
-#include "geometry/input_error.hpp"
-#include "io/equilibrium_json.hpp"
-#include "io/plate_file.hpp"
-#include "mechanics/elastic_limits.hpp"
-#include "mechanics/equilibrium.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/io/equilibrium_json.hpp"
+#include "fprm/io/plate_file.hpp"
+#include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
 
 namespace fprm::cli {
 

@@ -9,12 +9,12 @@
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/scene_setup.hpp"
-#include "geometry/input_error.hpp"
-#include "io/equilibrium_json.hpp"
-#include "io/path_file.hpp"
-#include "io/planner_settings.hpp"
-#include "mechanics/equilibrium.hpp"
-#include "planning/path_validator.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/io/equilibrium_json.hpp"
+#include "fprm/io/path_file.hpp"
+#include "fprm/io/planner_settings.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/planning/path_validator.hpp"
 
 namespace fprm::cli {
 

@@ -1,7 +1,7 @@
 # fprm_add_module(NAME SOURCES ... HEADERS ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Creates the library fprm_NAME with alias fprm::NAME, exported as fprm::NAME. Headers are
-# included as "NAME/file.hpp" from the repository root in-tree and from include/fprm when
-# installed.
+# included as <fprm/NAME/file.hpp>, in the tree (through the build tree's include/fprm links)
+# and when installed.
 function(fprm_add_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   set(target fprm_${name})
@@ -10,8 +10,8 @@ function(fprm_add_module name)
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME fprm_${name}
     POSITION_INDEPENDENT_CODE ON)
   target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fprm>)
+    $<BUILD_INTERFACE:${FPRM_BUILD_INCLUDE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   fprm_set_warnings(${target})
   install(TARGETS ${target} EXPORT fprmTargets

@@ -12,15 +12,15 @@
 #include <cstring>
 #include <vector>
 
+#include "fprm/geometry/collision_world.hpp"
+#include "fprm/geometry/input_limits.hpp"
+#include "fprm/geometry/plate_surface.hpp"
+#include "fprm/geometry/pose_range.hpp"
+#include "fprm/io/planner_settings.hpp"
+#include "fprm/io/scene_file.hpp"
+#include "fprm/planning/collision_validator.hpp"
+#include "fprm/planning/path_validator.hpp"
 #include "fuzz/fuzz_input.hpp"
-#include "geometry/collision_world.hpp"
-#include "geometry/input_limits.hpp"
-#include "geometry/plate_surface.hpp"
-#include "geometry/pose_range.hpp"
-#include "io/planner_settings.hpp"
-#include "io/scene_file.hpp"
-#include "planning/collision_validator.hpp"
-#include "planning/path_validator.hpp"
 
 namespace {
 

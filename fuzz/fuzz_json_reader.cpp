@@ -4,13 +4,13 @@
 
 #include <string>
 
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/io/path_file.hpp"
+#include "fprm/io/planner_settings.hpp"
+#include "fprm/io/plate_file.hpp"
+#include "fprm/io/roadmap_file.hpp"
+#include "fprm/io/scene_file.hpp"
 #include "fuzz/fuzz_input.hpp"
-#include "geometry/input_error.hpp"
-#include "io/path_file.hpp"
-#include "io/planner_settings.hpp"
-#include "io/plate_file.hpp"
-#include "io/roadmap_file.hpp"
-#include "io/scene_file.hpp"
 
 namespace {
 

@@ -1,9 +1,9 @@
 // read_mesh on arbitrary bytes as a file of one format (FPRM_FUZZ_EXTENSION: .off, .ply, .obj
 // or .stl). Bad input must end as an InputError; anything else is a bug.
 
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/mesh_reader.hpp"
 #include "fuzz/fuzz_input.hpp"
-#include "geometry/input_error.hpp"
-#include "geometry/mesh_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

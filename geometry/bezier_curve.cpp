@@ -1,4 +1,4 @@
-#include "geometry/bezier_curve.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
 
 #include <stdexcept>
 

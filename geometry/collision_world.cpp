@@ -1,4 +1,4 @@
-#include "geometry/collision_world.hpp"
+#include "fprm/geometry/collision_world.hpp"
 
 #include <embree3/rtcore.h>
 
@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "geometry/pose_range.hpp"
-#include "geometry/triangle_distance.hpp"
+#include "fprm/geometry/pose_range.hpp"
+#include "fprm/geometry/triangle_distance.hpp"
 
 namespace fprm {
 

@@ -5,10 +5,10 @@
 #include <memory>
 #include <vector>
 
-#include "geometry/obstacle_assembly.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/triangle_mesh.hpp"
-#include "geometry/triangle_tree.hpp"
+#include "fprm/geometry/obstacle_assembly.hpp"
+#include "fprm/geometry/rigid_transform.hpp"
+#include "fprm/geometry/triangle_mesh.hpp"
+#include "fprm/geometry/triangle_tree.hpp"
 
 namespace fprm {
 

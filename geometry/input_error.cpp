@@ -1,6 +1,6 @@
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 
-#include "geometry/input_text.hpp"
+#include "fprm/geometry/input_text.hpp"
 
 namespace fprm {
 

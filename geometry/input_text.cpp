@@ -1,8 +1,8 @@
-#include "geometry/input_text.hpp"
+#include "fprm/geometry/input_text.hpp"
 
 #include <sstream>
 
-#include "geometry/input_limits.hpp"
+#include "fprm/geometry/input_limits.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "geometry/mesh_header_check.hpp"
+#include "fprm/geometry/mesh_header_check.hpp"
 
 #include <algorithm>
 #include <array>
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <vector>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 
 namespace fprm {
 

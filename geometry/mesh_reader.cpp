@@ -1,4 +1,4 @@
-#include "geometry/mesh_reader.hpp"
+#include "fprm/geometry/mesh_reader.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -14,11 +14,11 @@
 #include <stdexcept>
 #include <vector>
 
-#include "geometry/input_error.hpp"
-#include "geometry/input_file.hpp"
-#include "geometry/input_limits.hpp"
-#include "geometry/input_text.hpp"
-#include "geometry/mesh_header_check.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/input_file.hpp"
+#include "fprm/geometry/input_limits.hpp"
+#include "fprm/geometry/input_text.hpp"
+#include "fprm/geometry/mesh_header_check.hpp"
 
 namespace fprm {
 

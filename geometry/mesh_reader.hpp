@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "geometry/triangle_mesh.hpp"
+#include "fprm/geometry/triangle_mesh.hpp"
 
 namespace fprm {
 

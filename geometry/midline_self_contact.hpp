@@ -3,7 +3,7 @@
 /// its midline, so its solid touches itself exactly when two parts of the midline that are not
 /// neighbours come closer than the thickness.
 
-#include "geometry/bezier_curve.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
 
 namespace fprm {
 

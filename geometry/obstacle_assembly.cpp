@@ -1,4 +1,4 @@
-#include "geometry/obstacle_assembly.hpp"
+#include "fprm/geometry/obstacle_assembly.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <numeric>
 #include <utility>
 
-#include "geometry/input_error.hpp"
-#include "geometry/mesh_reader.hpp"
-#include "geometry/triangle_distance.hpp"
-#include "geometry/triangle_tree.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/mesh_reader.hpp"
+#include "fprm/geometry/triangle_distance.hpp"
+#include "fprm/geometry/triangle_tree.hpp"
 
 namespace fprm {
 

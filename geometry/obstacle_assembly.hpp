@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/rigid_transform.hpp"
-#include "geometry/triangle_mesh.hpp"
+#include "fprm/geometry/rigid_transform.hpp"
+#include "fprm/geometry/triangle_mesh.hpp"
 
 namespace fprm {
 

@@ -1,11 +1,11 @@
-#include "geometry/plate_surface.hpp"
+#include "fprm/geometry/plate_surface.hpp"
 
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "geometry/input_error.hpp"
-#include "geometry/input_text.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/input_text.hpp"
 
 namespace fprm {
 

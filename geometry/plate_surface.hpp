@@ -2,8 +2,8 @@
 /// The triangulated plate surface (paper section 2.2): the Bézier cylinder swept by the midline
 /// (x1, x3) = B(u) along x2 in [-W/2, W/2], in the plate frame.
 
-#include "geometry/bezier_curve.hpp"
-#include "geometry/triangle_mesh.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/geometry/triangle_mesh.hpp"
 
 namespace fprm {
 

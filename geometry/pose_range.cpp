@@ -1,6 +1,6 @@
-#include "geometry/pose_range.hpp"
+#include "fprm/geometry/pose_range.hpp"
 
-#include "geometry/input_limits.hpp"
+#include "fprm/geometry/input_limits.hpp"
 
 namespace fprm {
 

@@ -3,8 +3,8 @@
 /// (geometry/collision_world.hpp) answer "in collision", clearance 0, for anything else, so
 /// that an overflow can never pass for free space.
 
-#include "geometry/rigid_transform.hpp"
-#include "geometry/triangle_mesh.hpp"
+#include "fprm/geometry/rigid_transform.hpp"
+#include "fprm/geometry/triangle_mesh.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "geometry/rigid_transform.hpp"
+#include "fprm/geometry/rigid_transform.hpp"
 
 #include <algorithm>
 #include <cmath>

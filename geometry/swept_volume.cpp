@@ -1,4 +1,4 @@
-#include "geometry/swept_volume.hpp"
+#include "fprm/geometry/swept_volume.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -14,10 +14,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "geometry/input_error.hpp"
-#include "geometry/plate_surface.hpp"
-#include "geometry/triangle_distance.hpp"
-#include "geometry/triangle_tree.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/plate_surface.hpp"
+#include "fprm/geometry/triangle_distance.hpp"
+#include "fprm/geometry/triangle_tree.hpp"
 
 namespace fprm {
 

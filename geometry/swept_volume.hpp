@@ -4,9 +4,9 @@
 
 #include <vector>
 
-#include "geometry/bezier_curve.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/triangle_mesh.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/geometry/rigid_transform.hpp"
+#include "fprm/geometry/triangle_mesh.hpp"
 
 namespace fprm {
 

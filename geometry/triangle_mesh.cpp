@@ -1,4 +1,4 @@
-#include "geometry/triangle_mesh.hpp"
+#include "fprm/geometry/triangle_mesh.hpp"
 
 #include <algorithm>
 #include <cstdint>

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "geometry/rigid_transform.hpp"
+#include "fprm/geometry/rigid_transform.hpp"
 
 namespace fprm {
 

@@ -1,10 +1,10 @@
-#include "io/equilibrium_json.hpp"
+#include "fprm/io/equilibrium_json.hpp"
 
 #include <cmath>
 
-#include "geometry/input_error.hpp"
-#include "geometry/input_limits.hpp"
-#include "io/json_reader.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/input_limits.hpp"
+#include "fprm/io/json_reader.hpp"
 
 namespace fprm {
 

@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "geometry/bezier_curve.hpp"
-#include "mechanics/grasp.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/grasp.hpp"
 
 namespace fprm {
 

@@ -1,13 +1,13 @@
-#include "io/json_reader.hpp"
+#include "fprm/io/json_reader.hpp"
 
 #include <cmath>
 #include <limits>
 #include <vector>
 
-#include "geometry/input_error.hpp"
-#include "geometry/input_file.hpp"
-#include "geometry/input_limits.hpp"
-#include "geometry/input_text.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/input_file.hpp"
+#include "fprm/geometry/input_limits.hpp"
+#include "fprm/geometry/input_text.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "io/mesh_file.hpp"
+#include "fprm/io/mesh_file.hpp"
 
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "geometry/input_error.hpp"
-#include "io/atomic_file.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/io/atomic_file.hpp"
 
 namespace fprm {
 

@@ -1,10 +1,10 @@
-#include "io/output_file.hpp"
+#include "fprm/io/output_file.hpp"
 
 #include <sys/stat.h>
 
 #include <filesystem>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 
 namespace fprm {
 

@@ -1,10 +1,10 @@
-#include "io/path_file.hpp"
+#include "fprm/io/path_file.hpp"
 
-#include "geometry/input_error.hpp"
-#include "io/atomic_file.hpp"
-#include "io/equilibrium_json.hpp"
-#include "io/json_reader.hpp"
-#include "io/plate_file.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/io/atomic_file.hpp"
+#include "fprm/io/equilibrium_json.hpp"
+#include "fprm/io/json_reader.hpp"
+#include "fprm/io/plate_file.hpp"
 
 namespace fprm {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "planning/configuration.hpp"
+#include "fprm/planning/configuration.hpp"
 
 namespace fprm {
 

@@ -1,7 +1,7 @@
-#include "io/planner_settings.hpp"
+#include "fprm/io/planner_settings.hpp"
 
-#include "geometry/input_error.hpp"
-#include "io/json_reader.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/io/json_reader.hpp"
 
 namespace fprm {
 

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "planning/planner_options.hpp"
+#include "fprm/planning/planner_options.hpp"
 
 namespace fprm {
 

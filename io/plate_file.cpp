@@ -1,9 +1,9 @@
-#include "io/plate_file.hpp"
+#include "fprm/io/plate_file.hpp"
 
-#include "geometry/input_error.hpp"
-#include "geometry/input_limits.hpp"
-#include "io/json_reader.hpp"
-#include "mechanics/control_point_choice.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/input_limits.hpp"
+#include "fprm/io/json_reader.hpp"
+#include "fprm/mechanics/control_point_choice.hpp"
 
 namespace fprm {
 

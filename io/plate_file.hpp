@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "mechanics/plate.hpp"
-#include "mechanics/quadrature.hpp"
+#include "fprm/mechanics/plate.hpp"
+#include "fprm/mechanics/quadrature.hpp"
 
 namespace fprm {
 

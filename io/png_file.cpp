@@ -1,11 +1,11 @@
-#include "io/png_file.hpp"
+#include "fprm/io/png_file.hpp"
 
 #include <png.h>
 
 #include <stdexcept>
 
-#include "geometry/input_error.hpp"
-#include "io/atomic_file.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/io/atomic_file.hpp"
 
 namespace fprm {
 

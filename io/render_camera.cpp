@@ -1,4 +1,4 @@
-#include "io/render_camera.hpp"
+#include "fprm/io/render_camera.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "io/render_frames.hpp"
+#include "fprm/io/render_frames.hpp"
 
 #include <algorithm>
 #include <cmath>

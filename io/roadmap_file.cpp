@@ -1,4 +1,4 @@
-#include "io/roadmap_file.hpp"
+#include "fprm/io/roadmap_file.hpp"
 
 #include <bit>
 #include <cstdint>
@@ -8,13 +8,13 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/input_error.hpp"
-#include "geometry/input_file.hpp"
-#include "geometry/mesh_reader.hpp"
-#include "io/atomic_file.hpp"
-#include "io/equilibrium_json.hpp"
-#include "io/json_reader.hpp"
-#include "io/plate_file.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/input_file.hpp"
+#include "fprm/geometry/mesh_reader.hpp"
+#include "fprm/io/atomic_file.hpp"
+#include "fprm/io/equilibrium_json.hpp"
+#include "fprm/io/json_reader.hpp"
+#include "fprm/io/plate_file.hpp"
 
 namespace fprm {
 

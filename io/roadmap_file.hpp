@@ -6,10 +6,10 @@
 #include <Eigen/Geometry>
 #include <string>
 
-#include "io/scene_file.hpp"
-#include "mechanics/equilibrium.hpp"
-#include "planning/flexible_prm.hpp"
-#include "planning/roadmap.hpp"
+#include "fprm/io/scene_file.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/planning/flexible_prm.hpp"
+#include "fprm/planning/roadmap.hpp"
 
 namespace fprm {
 

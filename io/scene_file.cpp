@@ -1,14 +1,14 @@
-#include "io/scene_file.hpp"
+#include "fprm/io/scene_file.hpp"
 
 #include <cmath>
 #include <filesystem>
 
-#include "geometry/input_error.hpp"
-#include "geometry/input_file.hpp"
-#include "geometry/input_limits.hpp"
-#include "geometry/mesh_reader.hpp"
-#include "io/json_reader.hpp"
-#include "io/plate_file.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/input_file.hpp"
+#include "fprm/geometry/input_limits.hpp"
+#include "fprm/geometry/mesh_reader.hpp"
+#include "fprm/io/json_reader.hpp"
+#include "fprm/io/plate_file.hpp"
 
 namespace fprm {
 

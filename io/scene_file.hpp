@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "geometry/bezier_curve.hpp"
-#include "geometry/obstacle_assembly.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/geometry/obstacle_assembly.hpp"
+#include "fprm/geometry/rigid_transform.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "io/scene_renderer.hpp"
+#include "fprm/io/scene_renderer.hpp"
 
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>

@@ -7,9 +7,9 @@
 #include <memory>
 #include <vector>
 
-#include "geometry/triangle_mesh.hpp"
-#include "io/png_file.hpp"
-#include "io/render_camera.hpp"
+#include "fprm/geometry/triangle_mesh.hpp"
+#include "fprm/io/png_file.hpp"
+#include "fprm/io/render_camera.hpp"
 
 namespace fprm {
 

@@ -1,10 +1,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mechanics/hessian_modification.hpp"
-#include "mechanics/line_search.hpp"
-#include "mechanics/minimizer.hpp"
-#include "mechanics/solver_tuning.hpp"
+#include "fprm/mechanics/hessian_modification.hpp"
+#include "fprm/mechanics/line_search.hpp"
+#include "fprm/mechanics/minimizer.hpp"
+#include "fprm/mechanics/solver_tuning.hpp"
 
 namespace fprm {
 

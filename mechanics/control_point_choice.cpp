@@ -1,4 +1,4 @@
-#include "mechanics/control_point_choice.hpp"
+#include "fprm/mechanics/control_point_choice.hpp"
 
 #include <array>
 

@@ -2,7 +2,7 @@
 /// The number of Bézier control points fprm uses when a plate file gives none (FORMATS.md: "a
 /// count that does not lock for that plate").
 
-#include "mechanics/plate.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm {
 

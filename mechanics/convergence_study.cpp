@@ -1,4 +1,4 @@
-#include "mechanics/convergence_study.hpp"
+#include "fprm/mechanics/convergence_study.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "mechanics/equilibrium.hpp"
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
-#include "mechanics/reference_comparison.hpp"
-#include "mechanics/reference_model.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
+#include "fprm/mechanics/reference_comparison.hpp"
+#include "fprm/mechanics/reference_model.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "mechanics/default_start.hpp"
+#include "fprm/mechanics/default_start.hpp"
 
 #include <Eigen/QR>
 #include <cmath>

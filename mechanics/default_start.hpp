@@ -1,9 +1,9 @@
 #pragma once
 /// The solver's documented deterministic default start (internal header).
 
-#include "geometry/bezier_curve.hpp"
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "mechanics/elastic_energy.hpp"
+#include "fprm/mechanics/elastic_energy.hpp"
 
 #include <cmath>
 #include <stdexcept>

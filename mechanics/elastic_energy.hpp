@@ -3,9 +3,9 @@
 
 #include <Eigen/Core>
 
-#include "geometry/bezier_curve.hpp"
-#include "mechanics/plate.hpp"
-#include "mechanics/quadrature.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/plate.hpp"
+#include "fprm/mechanics/quadrature.hpp"
 
 namespace fprm {
 

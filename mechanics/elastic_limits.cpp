@@ -1,4 +1,4 @@
-#include "mechanics/elastic_limits.hpp"
+#include "fprm/mechanics/elastic_limits.hpp"
 
 #include <algorithm>
 #include <cmath>

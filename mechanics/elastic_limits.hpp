@@ -3,11 +3,11 @@
 
 #include <string>
 
-#include "geometry/bezier_curve.hpp"
-#include "geometry/midline_self_contact.hpp"
-#include "mechanics/equilibrium.hpp"
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/geometry/midline_self_contact.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm {
 

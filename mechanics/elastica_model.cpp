@@ -1,4 +1,4 @@
-#include "mechanics/elastica_model.hpp"
+#include "fprm/mechanics/elastica_model.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -8,9 +8,9 @@
 #include <numbers>
 #include <optional>
 
-#include "geometry/input_error.hpp"
-#include "mechanics/elastica_shooting.hpp"
-#include "mechanics/reference_model.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/mechanics/elastica_shooting.hpp"
+#include "fprm/mechanics/reference_model.hpp"
 
 namespace fprm {
 

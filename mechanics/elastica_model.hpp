@@ -8,8 +8,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "mechanics/elastica_shooting.hpp"
+#include "fprm/mechanics/elastica_shooting.hpp"
 
 #include <Eigen/LU>
 #include <array>

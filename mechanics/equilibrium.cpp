@@ -1,4 +1,4 @@
-#include "mechanics/equilibrium.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -7,10 +7,10 @@
 #include <limits>
 #include <string>
 
-#include "geometry/input_error.hpp"
-#include "mechanics/default_start.hpp"
-#include "mechanics/minimizer.hpp"
-#include "mechanics/solver_tuning.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/mechanics/default_start.hpp"
+#include "fprm/mechanics/minimizer.hpp"
+#include "fprm/mechanics/solver_tuning.hpp"
 
 namespace fprm {
 

@@ -6,11 +6,11 @@
 #include <memory>
 #include <string>
 
-#include "geometry/bezier_curve.hpp"
-#include "mechanics/elastic_energy.hpp"
-#include "mechanics/elastica_model.hpp"
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/elastic_energy.hpp"
+#include "fprm/mechanics/elastica_model.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm {
 

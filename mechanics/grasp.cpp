@@ -1,4 +1,4 @@
-#include "mechanics/grasp.hpp"
+#include "fprm/mechanics/grasp.hpp"
 
 #include <cmath>
 #include <stdexcept>

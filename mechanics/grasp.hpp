@@ -1,8 +1,8 @@
 #pragma once
 /// Grasping constraints (paper sections 2.1 and 2.5).
 
-#include "geometry/bezier_curve.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm {
 

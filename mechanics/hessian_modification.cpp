@@ -1,9 +1,9 @@
-#include "mechanics/hessian_modification.hpp"
+#include "fprm/mechanics/hessian_modification.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "mechanics/solver_tuning.hpp"
+#include "fprm/mechanics/solver_tuning.hpp"
 
 namespace fprm {
 

@@ -5,7 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <optional>
 
-#include "mechanics/elastic_energy.hpp"
+#include "fprm/mechanics/elastic_energy.hpp"
 
 namespace fprm {
 

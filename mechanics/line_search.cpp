@@ -1,9 +1,9 @@
-#include "mechanics/line_search.hpp"
+#include "fprm/mechanics/line_search.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "mechanics/solver_tuning.hpp"
+#include "fprm/mechanics/solver_tuning.hpp"
 
 namespace fprm {
 

@@ -3,8 +3,8 @@
 
 #include <Eigen/Core>
 
-#include "geometry/bezier_curve.hpp"
-#include "mechanics/elastic_energy.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/elastic_energy.hpp"
 
 namespace fprm {
 

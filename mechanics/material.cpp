@@ -1,4 +1,4 @@
-#include "mechanics/material.hpp"
+#include "fprm/mechanics/material.hpp"
 
 #include <array>
 

@@ -1,9 +1,9 @@
-#include "mechanics/plate.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 
 namespace fprm {
 

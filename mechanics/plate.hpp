@@ -2,7 +2,7 @@
 /// The elastic plate: a rectangle L x W x h of a linear elastic material whose midline is a
 /// Bézier curve with `control_points` = n+1 control points (paper sections 2.2–2.4).
 
-#include "mechanics/material.hpp"
+#include "fprm/mechanics/material.hpp"
 
 namespace fprm {
 

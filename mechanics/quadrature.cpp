@@ -1,4 +1,4 @@
-#include "mechanics/quadrature.hpp"
+#include "fprm/mechanics/quadrature.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "mechanics/reference_comparison.hpp"
+#include "fprm/mechanics/reference_comparison.hpp"
 
 #include <algorithm>
 #include <cmath>

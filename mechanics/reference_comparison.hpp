@@ -2,10 +2,10 @@
 /// How far a Bézier plate shape is from the high-resolution reference (docs/mechanics.md,
 /// convergence study): the measure behind the default control-point count and the locking finding.
 
-#include "geometry/bezier_curve.hpp"
-#include "mechanics/elastic_energy.hpp"
-#include "mechanics/plate.hpp"
-#include "mechanics/reference_model.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/elastic_energy.hpp"
+#include "fprm/mechanics/plate.hpp"
+#include "fprm/mechanics/reference_model.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "mechanics/reference_energy.hpp"
+#include "fprm/mechanics/reference_energy.hpp"
 
 #include <array>
 #include <cmath>

@@ -16,9 +16,9 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
-#include "mechanics/elastic_energy.hpp"
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/mechanics/elastic_energy.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "mechanics/reference_model.hpp"
+#include "fprm/mechanics/reference_model.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -7,8 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "mechanics/reference_energy.hpp"
-#include "mechanics/sparse_newton.hpp"
+#include "fprm/mechanics/reference_energy.hpp"
+#include "fprm/mechanics/sparse_newton.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "mechanics/sparse_newton.hpp"
+#include "fprm/mechanics/sparse_newton.hpp"
 
 #include <cholmod.h>
 

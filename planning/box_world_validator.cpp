@@ -1,4 +1,4 @@
-#include "planning/box_world_validator.hpp"
+#include "fprm/planning/box_world_validator.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "planning/configuration_validator.hpp"
+#include "fprm/planning/configuration_validator.hpp"
 
 namespace fprm {
 

@@ -1,10 +1,10 @@
-#include "planning/collision_validator.hpp"
+#include "fprm/planning/collision_validator.hpp"
 
 #include <algorithm>
 #include <optional>
 #include <sstream>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 
 namespace fprm {
 

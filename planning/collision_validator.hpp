@@ -4,9 +4,9 @@
 
 #include <Eigen/Geometry>
 
-#include "geometry/collision_world.hpp"
-#include "geometry/plate_surface.hpp"
-#include "planning/configuration_validator.hpp"
+#include "fprm/geometry/collision_world.hpp"
+#include "fprm/geometry/plate_surface.hpp"
+#include "fprm/planning/configuration_validator.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "planning/configuration.hpp"
+#include "fprm/planning/configuration.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -4,10 +4,10 @@
 
 #include <Eigen/Core>
 
-#include "geometry/bezier_curve.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/geometry/rigid_transform.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm {
 

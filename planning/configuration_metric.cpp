@@ -1,4 +1,4 @@
-#include "planning/configuration_metric.hpp"
+#include "fprm/planning/configuration_metric.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "planning/configuration.hpp"
+#include "fprm/planning/configuration.hpp"
 
 namespace fprm {
 

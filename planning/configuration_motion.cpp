@@ -1,4 +1,4 @@
-#include "planning/configuration_motion.hpp"
+#include "fprm/planning/configuration_motion.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>

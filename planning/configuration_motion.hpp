@@ -2,7 +2,7 @@
 /// The motion between two configurations (docs/path-format.md, "The motion"), and tight bounds
 /// on how the plate's points move along it.
 
-#include "planning/configuration.hpp"
+#include "fprm/planning/configuration.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "planning/configuration_validator.hpp"
+#include "fprm/planning/configuration_validator.hpp"
 
 #include <stdexcept>
 

@@ -1,6 +1,6 @@
-#include "planning/equilibrium_shape_solver.hpp"
+#include "fprm/planning/equilibrium_shape_solver.hpp"
 
-#include "mechanics/elastic_limits.hpp"
+#include "fprm/mechanics/elastic_limits.hpp"
 
 namespace fprm {
 

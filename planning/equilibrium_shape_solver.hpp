@@ -2,8 +2,8 @@
 /// ShapeSolver backed by the mechanics module: EquilibriumSolver (section 2.5) plus the elastic
 /// limits check (section 3.1).
 
-#include "mechanics/equilibrium.hpp"
-#include "planning/shape_solver.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/planning/shape_solver.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "planning/flexible_prm.hpp"
+#include "fprm/planning/flexible_prm.hpp"
 
 #include <tbb/parallel_for.h>
 
@@ -9,8 +9,8 @@
 #include <iterator>
 #include <numeric>
 
-#include "planning/query_endpoint.hpp"
-#include "planning/random_streams.hpp"
+#include "fprm/planning/query_endpoint.hpp"
+#include "fprm/planning/random_streams.hpp"
 
 namespace fprm {
 

@@ -13,11 +13,11 @@
 #include <unordered_set>
 #include <vector>
 
-#include "planning/local_planner.hpp"
-#include "planning/planner_options.hpp"
-#include "planning/plate_moves.hpp"
-#include "planning/roadmap.hpp"
-#include "planning/termination_condition.hpp"
+#include "fprm/planning/local_planner.hpp"
+#include "fprm/planning/planner_options.hpp"
+#include "fprm/planning/plate_moves.hpp"
+#include "fprm/planning/roadmap.hpp"
+#include "fprm/planning/termination_condition.hpp"
 
 namespace fprm {
 

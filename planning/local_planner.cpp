@@ -1,4 +1,4 @@
-#include "planning/local_planner.hpp"
+#include "fprm/planning/local_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/midline_self_contact.hpp"
-#include "mechanics/elastic_limits.hpp"
-#include "planning/configuration_motion.hpp"
-#include "planning/motion_certificate.hpp"
+#include "fprm/geometry/midline_self_contact.hpp"
+#include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/planning/configuration_motion.hpp"
+#include "fprm/planning/motion_certificate.hpp"
 
 namespace fprm {
 

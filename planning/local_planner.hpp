@@ -5,10 +5,10 @@
 #include <string_view>
 #include <vector>
 
-#include "planning/configuration_metric.hpp"
-#include "planning/configuration_validator.hpp"
-#include "planning/planner_options.hpp"
-#include "planning/shape_solver.hpp"
+#include "fprm/planning/configuration_metric.hpp"
+#include "fprm/planning/configuration_validator.hpp"
+#include "fprm/planning/planner_options.hpp"
+#include "fprm/planning/shape_solver.hpp"
 
 namespace fprm {
 

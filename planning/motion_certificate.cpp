@@ -1,10 +1,10 @@
-#include "planning/motion_certificate.hpp"
+#include "fprm/planning/motion_certificate.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/midline_self_contact.hpp"
-#include "planning/configuration_motion.hpp"
+#include "fprm/geometry/midline_self_contact.hpp"
+#include "fprm/planning/configuration_motion.hpp"
 
 namespace fprm {
 

@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "planning/configuration.hpp"
-#include "planning/configuration_validator.hpp"
+#include "fprm/planning/configuration.hpp"
+#include "fprm/planning/configuration_validator.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "planning/nearest_neighbors.hpp"
+#include "fprm/planning/nearest_neighbors.hpp"
 
 #include <algorithm>
 #include <boost/geometry.hpp>

@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "planning/configuration_metric.hpp"
+#include "fprm/planning/configuration_metric.hpp"
 
 namespace fprm {
 

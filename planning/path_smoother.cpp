@@ -1,8 +1,8 @@
-#include "planning/path_smoother.hpp"
+#include "fprm/planning/path_smoother.hpp"
 
 #include <algorithm>
 
-#include "planning/random_streams.hpp"
+#include "fprm/planning/random_streams.hpp"
 
 namespace fprm {
 

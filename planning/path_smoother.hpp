@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "mechanics/elastic_energy.hpp"
-#include "planning/local_planner.hpp"
+#include "fprm/mechanics/elastic_energy.hpp"
+#include "fprm/planning/local_planner.hpp"
 
 namespace fprm {
 

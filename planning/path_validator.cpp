@@ -1,13 +1,13 @@
-#include "planning/path_validator.hpp"
+#include "fprm/planning/path_validator.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "mechanics/elastic_limits.hpp"
-#include "planning/configuration_motion.hpp"
-#include "planning/motion_certificate.hpp"
-#include "planning/planner_options.hpp"
+#include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/planning/configuration_motion.hpp"
+#include "fprm/planning/motion_certificate.hpp"
+#include "fprm/planning/planner_options.hpp"
 
 namespace fprm {
 

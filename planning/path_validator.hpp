@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "mechanics/equilibrium.hpp"
-#include "planning/configuration_validator.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/planning/configuration_validator.hpp"
 
 namespace fprm {
 

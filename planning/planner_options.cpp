@@ -1,4 +1,4 @@
-#include "planning/planner_options.hpp"
+#include "fprm/planning/planner_options.hpp"
 
 #include <stdexcept>
 

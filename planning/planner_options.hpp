@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm {
 

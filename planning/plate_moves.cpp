@@ -1,4 +1,4 @@
-#include "planning/plate_moves.hpp"
+#include "fprm/planning/plate_moves.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <numbers>
 #include <vector>
 
-#include "geometry/bezier_curve.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
 
 namespace fprm {
 

@@ -6,9 +6,9 @@
 /// uniform sampling of the 9-D space almost never finds them in a narrow channel: the planner
 /// grows the query's components with them (see FlexiblePrm).
 
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
-#include "planning/configuration.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
+#include "fprm/planning/configuration.hpp"
 
 namespace fprm {
 

@@ -1,9 +1,9 @@
-#include "planning/query_endpoint.hpp"
+#include "fprm/planning/query_endpoint.hpp"
 
 #include <algorithm>
 #include <sstream>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 
 namespace fprm {
 

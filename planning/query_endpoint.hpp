@@ -1,9 +1,9 @@
 #pragma once
 /// What every planner does with the start and goal it is given (f-PRM and the OMPL bridge).
 
-#include "planning/configuration_validator.hpp"
-#include "planning/planner_options.hpp"
-#include "planning/shape_solver.hpp"
+#include "fprm/planning/configuration_validator.hpp"
+#include "fprm/planning/planner_options.hpp"
+#include "fprm/planning/shape_solver.hpp"
 
 namespace fprm {
 

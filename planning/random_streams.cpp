@@ -1,10 +1,10 @@
-#include "planning/random_streams.hpp"
+#include "fprm/planning/random_streams.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
-#include "planning/configuration.hpp"
+#include "fprm/planning/configuration.hpp"
 
 namespace fprm {
 

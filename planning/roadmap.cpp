@@ -1,4 +1,4 @@
-#include "planning/roadmap.hpp"
+#include "fprm/planning/roadmap.hpp"
 
 #include <algorithm>
 #include <boost/graph/adjacency_list.hpp>
@@ -6,7 +6,7 @@
 #include <boost/pending/disjoint_sets.hpp>
 #include <stdexcept>
 
-#include "planning/planner_options.hpp"
+#include "fprm/planning/planner_options.hpp"
 
 namespace fprm {
 

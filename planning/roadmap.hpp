@@ -9,8 +9,8 @@
 #include <unordered_set>
 #include <vector>
 
-#include "planning/configuration_metric.hpp"
-#include "planning/nearest_neighbors.hpp"
+#include "fprm/planning/configuration_metric.hpp"
+#include "fprm/planning/nearest_neighbors.hpp"
 
 namespace fprm {
 

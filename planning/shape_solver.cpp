@@ -1,4 +1,4 @@
-#include "planning/shape_solver.hpp"
+#include "fprm/planning/shape_solver.hpp"
 
 namespace fprm {
 

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <limits>
 
-#include "geometry/bezier_curve.hpp"
-#include "mechanics/grasp.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/grasp.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "planning/termination_condition.hpp"
+#include "fprm/planning/termination_condition.hpp"
 
 #include <cmath>
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "mechanics/control_point_choice.hpp"
-#include "mechanics/convergence_study.hpp"
-#include "mechanics/reference_comparison.hpp"
+#include "fprm/mechanics/control_point_choice.hpp"
+#include "fprm/mechanics/convergence_study.hpp"
+#include "fprm/mechanics/reference_comparison.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "mechanics/convergence_study.hpp"
+#include "fprm/mechanics/convergence_study.hpp"
 
 namespace {
 

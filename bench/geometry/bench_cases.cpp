@@ -7,7 +7,7 @@
 #include <numbers>
 #include <random>
 
-#include "geometry/mesh_reader.hpp"
+#include "fprm/geometry/mesh_reader.hpp"
 
 namespace fprm::bench {
 

@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "geometry/bezier_curve.hpp"
-#include "geometry/collision_world.hpp"
-#include "geometry/obstacle_assembly.hpp"
-#include "geometry/plate_surface.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/geometry/collision_world.hpp"
+#include "fprm/geometry/obstacle_assembly.hpp"
+#include "fprm/geometry/plate_surface.hpp"
 
 namespace fprm::bench {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "bench/geometry/bench_cases.hpp"
-#include "geometry/triangle_distance.hpp"
+#include "fprm/geometry/triangle_distance.hpp"
 
 namespace fprm::bench {
 namespace {

@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "mechanics/elastica_model.hpp"
-#include "mechanics/equilibrium.hpp"
+#include "fprm/mechanics/elastica_model.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
 
 namespace fprm {
 namespace {

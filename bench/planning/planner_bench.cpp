@@ -6,7 +6,7 @@
 #include <tbb/global_control.h>
 
 #include "bench/planning/planner_counters.hpp"
-#include "planning/flexible_prm.hpp"
+#include "fprm/planning/flexible_prm.hpp"
 #include "tests/planning/slot_world.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "planning/flexible_prm.hpp"
+#include "fprm/planning/flexible_prm.hpp"
 
 namespace fprm::bench {
 

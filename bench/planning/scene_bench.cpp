@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "bench/planning/planner_counters.hpp"
-#include "io/scene_file.hpp"
-#include "planning/collision_validator.hpp"
-#include "planning/equilibrium_shape_solver.hpp"
-#include "planning/flexible_prm.hpp"
+#include "fprm/io/scene_file.hpp"
+#include "fprm/planning/collision_validator.hpp"
+#include "fprm/planning/equilibrium_shape_solver.hpp"
+#include "fprm/planning/flexible_prm.hpp"
 
 namespace fprm {
 namespace {

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <random>
 
-#include "io/roadmap_file.hpp"
-#include "mechanics/material.hpp"
+#include "fprm/io/roadmap_file.hpp"
+#include "fprm/mechanics/material.hpp"
 
 namespace fprm {
 namespace {

@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "geometry/swept_volume.hpp"
-#include "io/path_file.hpp"
+#include "fprm/geometry/swept_volume.hpp"
+#include "fprm/io/path_file.hpp"
 
 namespace fprm {
 namespace {

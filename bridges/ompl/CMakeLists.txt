@@ -28,8 +28,8 @@ add_library(fprm::ompl ALIAS fprm_ompl)
 set_target_properties(fprm_ompl PROPERTIES EXPORT_NAME ompl OUTPUT_NAME fprm_ompl
   POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fprm_ompl PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fprm>)
+  $<BUILD_INTERFACE:${FPRM_BUILD_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(fprm_ompl SYSTEM PUBLIC ${OMPL_INCLUDE_DIR})
 target_link_libraries(fprm_ompl PUBLIC fprm::planning ${FPRM_OMPL_LIBRARY})
 fprm_set_warnings(fprm_ompl)

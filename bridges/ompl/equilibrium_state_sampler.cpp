@@ -1,8 +1,8 @@
-#include "bridges/ompl/equilibrium_state_sampler.hpp"
+#include "fprm/bridges/ompl/equilibrium_state_sampler.hpp"
 
-#include "bridges/ompl/plate_state_space.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "mechanics/grasp.hpp"
+#include "fprm/bridges/ompl/plate_state_space.hpp"
+#include "fprm/geometry/rigid_transform.hpp"
+#include "fprm/mechanics/grasp.hpp"
 
 namespace fprm::ompl_bridge {
 

@@ -1,8 +1,8 @@
-#include "bridges/ompl/local_planner_motion_validator.hpp"
+#include "fprm/bridges/ompl/local_planner_motion_validator.hpp"
 
 #include <ompl/base/SpaceInformation.h>
 
-#include "bridges/ompl/plate_state_space.hpp"
+#include "fprm/bridges/ompl/plate_state_space.hpp"
 
 namespace fprm::ompl_bridge {
 

@@ -7,7 +7,7 @@
 #include <atomic>
 #include <cstdint>
 
-#include "planning/local_planner.hpp"
+#include "fprm/planning/local_planner.hpp"
 
 namespace fprm::ompl_bridge {
 

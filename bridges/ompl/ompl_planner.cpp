@@ -1,15 +1,15 @@
-#include "bridges/ompl/ompl_planner.hpp"
+#include "fprm/bridges/ompl/ompl_planner.hpp"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <stdexcept>
 
-#include "bridges/ompl/local_planner_motion_validator.hpp"
-#include "bridges/ompl/planner_registry.hpp"
-#include "bridges/ompl/plate_problem.hpp"
-#include "bridges/ompl/solution_path.hpp"
-#include "planning/query_endpoint.hpp"
+#include "fprm/bridges/ompl/local_planner_motion_validator.hpp"
+#include "fprm/bridges/ompl/planner_registry.hpp"
+#include "fprm/bridges/ompl/plate_problem.hpp"
+#include "fprm/bridges/ompl/solution_path.hpp"
+#include "fprm/planning/query_endpoint.hpp"
 
 namespace fprm::ompl_bridge {
 

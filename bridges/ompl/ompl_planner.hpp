@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "planning/flexible_prm.hpp"
-#include "planning/local_planner.hpp"
-#include "planning/termination_condition.hpp"
+#include "fprm/planning/flexible_prm.hpp"
+#include "fprm/planning/local_planner.hpp"
+#include "fprm/planning/termination_condition.hpp"
 
 namespace fprm::ompl_bridge {
 

@@ -1,4 +1,4 @@
-#include "bridges/ompl/planner_registry.hpp"
+#include "fprm/bridges/ompl/planner_registry.hpp"
 
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>

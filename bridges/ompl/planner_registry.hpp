@@ -4,7 +4,7 @@
 #include <ompl/base/Planner.h>
 #include <string>
 
-#include "bridges/ompl/planner_names.hpp"
+#include "fprm/bridges/ompl/planner_names.hpp"
 
 namespace fprm::ompl_bridge {
 

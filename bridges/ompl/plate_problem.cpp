@@ -1,11 +1,11 @@
-#include "bridges/ompl/plate_problem.hpp"
+#include "fprm/bridges/ompl/plate_problem.hpp"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <limits>
 
-#include "bridges/ompl/local_planner_motion_validator.hpp"
-#include "bridges/ompl/plate_validity_checker.hpp"
+#include "fprm/bridges/ompl/local_planner_motion_validator.hpp"
+#include "fprm/bridges/ompl/plate_validity_checker.hpp"
 
 namespace fprm::ompl_bridge {
 

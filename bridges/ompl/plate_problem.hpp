@@ -4,8 +4,8 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 
-#include "bridges/ompl/plate_state_space.hpp"
-#include "planning/local_planner.hpp"
+#include "fprm/bridges/ompl/plate_state_space.hpp"
+#include "fprm/planning/local_planner.hpp"
 
 namespace fprm::ompl_bridge {
 

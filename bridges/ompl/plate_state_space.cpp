@@ -1,4 +1,4 @@
-#include "bridges/ompl/plate_state_space.hpp"
+#include "fprm/bridges/ompl/plate_state_space.hpp"
 
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "bridges/ompl/equilibrium_state_sampler.hpp"
-#include "planning/random_streams.hpp"
+#include "fprm/bridges/ompl/equilibrium_state_sampler.hpp"
+#include "fprm/planning/random_streams.hpp"
 
 namespace fprm::ompl_bridge {
 

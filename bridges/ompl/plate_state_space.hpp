@@ -7,10 +7,10 @@
 #include <atomic>
 #include <cstdint>
 
-#include "planning/configuration.hpp"
-#include "planning/configuration_metric.hpp"
-#include "planning/planner_options.hpp"
-#include "planning/shape_solver.hpp"
+#include "fprm/planning/configuration.hpp"
+#include "fprm/planning/configuration_metric.hpp"
+#include "fprm/planning/planner_options.hpp"
+#include "fprm/planning/shape_solver.hpp"
 
 namespace fprm::ompl_bridge {
 

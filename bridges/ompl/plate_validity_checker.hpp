@@ -3,7 +3,7 @@
 
 #include <ompl/base/StateValidityChecker.h>
 
-#include "planning/configuration_validator.hpp"
+#include "fprm/planning/configuration_validator.hpp"
 
 namespace fprm::ompl_bridge {
 

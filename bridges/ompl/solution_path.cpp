@@ -1,4 +1,4 @@
-#include "bridges/ompl/solution_path.hpp"
+#include "fprm/bridges/ompl/solution_path.hpp"
 
 #include <algorithm>
 

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "planning/local_planner.hpp"
+#include "fprm/planning/local_planner.hpp"
 
 namespace fprm::ompl_bridge {
 

@@ -4,9 +4,9 @@
 /// inextensible plate (paper section 2.5); its control points are the warm start that tells the
 /// solver which equilibrium the scene means.
 
-#include "geometry/bezier_curve.hpp"
-#include "mechanics/grasp.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm::meshgen {
 

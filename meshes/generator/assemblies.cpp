@@ -6,8 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "mechanics/control_point_choice.hpp"
-#include "mechanics/material.hpp"
+#include "fprm/mechanics/control_point_choice.hpp"
+#include "fprm/mechanics/material.hpp"
 #include "meshes/generator/arc_shape.hpp"
 #include "meshes/generator/primitives.hpp"
 

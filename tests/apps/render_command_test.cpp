@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "io/png_file.hpp"
+#include "fprm/io/png_file.hpp"
 #include "tests/apps/cli_runner.hpp"
 
 namespace fprm {

@@ -11,9 +11,9 @@
 #include <numbers>
 #include <regex>
 
-#include "geometry/mesh_reader.hpp"
-#include "geometry/plate_surface.hpp"
-#include "io/path_file.hpp"
+#include "fprm/geometry/mesh_reader.hpp"
+#include "fprm/geometry/plate_surface.hpp"
+#include "fprm/io/path_file.hpp"
 #include "tests/apps/cli_runner.hpp"
 
 namespace fprm {

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <iostream>
 
-#include "mechanics/elastic_limits.hpp"
-#include "mechanics/equilibrium.hpp"
+#include <fprm/mechanics/elastic_limits.hpp>
+#include <fprm/mechanics/equilibrium.hpp>
 
 int main() {
   const fprm::Plate plate{0.5, 0.06, 0.0005, *fprm::material_preset("spring_steel"), 16};

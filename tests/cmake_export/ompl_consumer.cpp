@@ -2,9 +2,9 @@
 #include <ompl/base/ScopedState.h>
 #include <iostream>
 
-#include "bridges/ompl/planner_names.hpp"
-#include "bridges/ompl/plate_state_space.hpp"
-#include "planning/equilibrium_shape_solver.hpp"
+#include <fprm/bridges/ompl/planner_names.hpp>
+#include <fprm/bridges/ompl/plate_state_space.hpp>
+#include <fprm/planning/equilibrium_shape_solver.hpp>
 
 int main() {
   const fprm::Plate plate{0.5, 0.06, 0.0005, *fprm::material_preset("spring_steel"), 16};

@@ -1,4 +1,4 @@
-#include "geometry/collision_world.hpp"
+#include "fprm/geometry/collision_world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <random>
 #include <thread>
 
-#include "geometry/plate_surface.hpp"
-#include "geometry/triangle_distance.hpp"
+#include "fprm/geometry/plate_surface.hpp"
+#include "fprm/geometry/triangle_distance.hpp"
 #include "tests/geometry/test_meshes.hpp"
 
 namespace fprm {

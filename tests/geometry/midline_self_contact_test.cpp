@@ -1,4 +1,4 @@
-#include "geometry/midline_self_contact.hpp"
+#include "fprm/geometry/midline_self_contact.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "geometry/obstacle_assembly.hpp"
+#include "fprm/geometry/obstacle_assembly.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <numbers>
 #include <string>
 
-#include "geometry/input_error.hpp"
-#include "geometry/mesh_reader.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/mesh_reader.hpp"
 #include "tests/geometry/test_meshes.hpp"
 #include "tests/support/eigen_compare.hpp"
 

@@ -1,11 +1,11 @@
-#include "geometry/plate_surface.hpp"
+#include "fprm/geometry/plate_surface.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 #include "tests/geometry/test_meshes.hpp"
 #include "tests/support/eigen_compare.hpp"
 

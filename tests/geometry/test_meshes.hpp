@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "geometry/bezier_curve.hpp"
-#include "geometry/triangle_mesh.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/geometry/triangle_mesh.hpp"
 
 namespace fprm::test {
 

@@ -1,4 +1,4 @@
-#include "geometry/triangle_distance.hpp"
+#include "fprm/geometry/triangle_distance.hpp"
 
 #include <gtest/gtest.h>
 

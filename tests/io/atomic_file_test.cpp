@@ -1,4 +1,4 @@
-#include "io/atomic_file.hpp"
+#include "fprm/io/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 
 namespace fprm {
 namespace {

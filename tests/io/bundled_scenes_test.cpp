@@ -8,17 +8,17 @@
 #include <numbers>
 #include <string>
 
-#include "geometry/collision_world.hpp"
-#include "geometry/obstacle_assembly.hpp"
-#include "geometry/plate_surface.hpp"
-#include "io/scene_file.hpp"
-#include "mechanics/elastic_limits.hpp"
-#include "mechanics/equilibrium.hpp"
-#include "planning/collision_validator.hpp"
-#include "planning/equilibrium_shape_solver.hpp"
-#include "planning/local_planner.hpp"
-#include "planning/planner_options.hpp"
-#include "planning/plate_moves.hpp"
+#include "fprm/geometry/collision_world.hpp"
+#include "fprm/geometry/obstacle_assembly.hpp"
+#include "fprm/geometry/plate_surface.hpp"
+#include "fprm/io/scene_file.hpp"
+#include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/planning/collision_validator.hpp"
+#include "fprm/planning/equilibrium_shape_solver.hpp"
+#include "fprm/planning/local_planner.hpp"
+#include "fprm/planning/planner_options.hpp"
+#include "fprm/planning/plate_moves.hpp"
 
 namespace fprm {
 namespace {

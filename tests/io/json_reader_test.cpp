@@ -1,8 +1,8 @@
-#include "io/json_reader.hpp"
+#include "fprm/io/json_reader.hpp"
 
 #include <gtest/gtest.h>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 
 namespace fprm {
 namespace {

@@ -1,8 +1,8 @@
-#include "io/planner_settings.hpp"
+#include "fprm/io/planner_settings.hpp"
 
 #include <gtest/gtest.h>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 #include "tests/support/test_plates.hpp"
 
 namespace fprm {

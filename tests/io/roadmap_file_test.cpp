@@ -2,7 +2,7 @@
 // query again with almost no work; roadmaps built for another plate, scene or resolution, and
 // damaged files, are refused with an InputError naming the file and the field.
 
-#include "io/roadmap_file.hpp"
+#include "fprm/io/roadmap_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "geometry/collision_world.hpp"
-#include "geometry/input_error.hpp"
-#include "io/planner_settings.hpp"
-#include "planning/collision_validator.hpp"
-#include "planning/equilibrium_shape_solver.hpp"
+#include "fprm/geometry/collision_world.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/io/planner_settings.hpp"
+#include "fprm/planning/collision_validator.hpp"
+#include "fprm/planning/equilibrium_shape_solver.hpp"
 
 namespace fprm {
 namespace {

@@ -1,4 +1,4 @@
-#include "io/scene_file.hpp"
+#include "fprm/io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <functional>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 #include "tests/support/eigen_compare.hpp"
 
 namespace fprm {

@@ -1,12 +1,12 @@
-#include "io/scene_renderer.hpp"
+#include "fprm/io/scene_renderer.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include <cmath>
 
-#include "io/render_camera.hpp"
-#include "io/render_frames.hpp"
+#include "fprm/io/render_camera.hpp"
+#include "fprm/io/render_frames.hpp"
 #include "tests/support/eigen_compare.hpp"
 
 namespace fprm {

@@ -8,10 +8,10 @@
 #include <numbers>
 #include <vector>
 
-#include "geometry/bezier_curve.hpp"
-#include "mechanics/elastica_model.hpp"
-#include "mechanics/equilibrium.hpp"
-#include "mechanics/reference_model.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/elastica_model.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/mechanics/reference_model.hpp"
 #include "tests/support/test_plates.hpp"
 
 namespace fprm {

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "mechanics/equilibrium.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
 #include "tests/support/eigen_compare.hpp"
 
 namespace fprm {

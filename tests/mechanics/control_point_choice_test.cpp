@@ -1,8 +1,8 @@
-#include "mechanics/control_point_choice.hpp"
+#include "fprm/mechanics/control_point_choice.hpp"
 
 #include <gtest/gtest.h>
 
-#include "mechanics/convergence_study.hpp"
+#include "fprm/mechanics/convergence_study.hpp"
 
 namespace fprm {
 namespace {

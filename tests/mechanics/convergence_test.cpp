@@ -9,7 +9,7 @@
 #include <map>
 #include <string>
 
-#include "mechanics/convergence_study.hpp"
+#include "fprm/mechanics/convergence_study.hpp"
 
 namespace fprm {
 namespace {

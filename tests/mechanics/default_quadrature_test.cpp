@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "mechanics/elastic_limits.hpp"
-#include "mechanics/equilibrium.hpp"
+#include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
 
 namespace fprm {
 namespace {

@@ -1,11 +1,11 @@
-#include "mechanics/elastic_energy.hpp"
+#include "fprm/mechanics/elastic_energy.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "mechanics/grasp.hpp"
+#include "fprm/mechanics/grasp.hpp"
 #include "tests/support/eigen_compare.hpp"
 
 namespace fprm {

@@ -1,11 +1,11 @@
-#include "mechanics/elastica_model.hpp"
+#include "fprm/mechanics/elastica_model.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "mechanics/reference_model.hpp"
+#include "fprm/mechanics/reference_model.hpp"
 #include "tests/support/test_plates.hpp"
 
 namespace fprm {

@@ -1,4 +1,4 @@
-#include "mechanics/equilibrium.hpp"
+#include "fprm/mechanics/equilibrium.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "geometry/input_error.hpp"
+#include "fprm/geometry/input_error.hpp"
 #include "tests/support/eigen_compare.hpp"
 
 namespace fprm {

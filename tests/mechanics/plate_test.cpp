@@ -1,12 +1,12 @@
-#include "mechanics/plate.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "geometry/input_error.hpp"
-#include "mechanics/grasp.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/mechanics/grasp.hpp"
 #include "tests/support/eigen_compare.hpp"
 
 namespace fprm {

@@ -2,16 +2,16 @@
 // solves it for most seeds within a budget of motion checks, and every path, whichever planner
 // found it, has what an fprm path promises.
 
-#include "bridges/ompl/ompl_planner.hpp"
+#include "fprm/bridges/ompl/ompl_planner.hpp"
 
 #include <gtest/gtest.h>
 
 #include <ompl/util/Console.h>
 #include <stdexcept>
 
-#include "bridges/ompl/planner_names.hpp"
-#include "geometry/input_error.hpp"
-#include "planning/box_world_validator.hpp"
+#include "fprm/bridges/ompl/planner_names.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/planning/box_world_validator.hpp"
 #include "tests/planning/slot_world.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
 #include "tests/support/eigen_compare.hpp"

@@ -2,16 +2,16 @@
 // configurations exactly, distances are fprm's metric, samples are admissible equilibria, and
 // the motion validator says what the local planner says.
 
-#include "bridges/ompl/plate_state_space.hpp"
+#include "fprm/bridges/ompl/plate_state_space.hpp"
 
 #include <gtest/gtest.h>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 
-#include "bridges/ompl/local_planner_motion_validator.hpp"
-#include "bridges/ompl/plate_problem.hpp"
-#include "planning/box_world_validator.hpp"
+#include "fprm/bridges/ompl/local_planner_motion_validator.hpp"
+#include "fprm/bridges/ompl/plate_problem.hpp"
+#include "fprm/planning/box_world_validator.hpp"
 #include "tests/planning/slot_world.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
 #include "tests/support/eigen_compare.hpp"

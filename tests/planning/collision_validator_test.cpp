@@ -1,10 +1,10 @@
-#include "planning/collision_validator.hpp"
+#include "fprm/planning/collision_validator.hpp"
 
 #include <gtest/gtest.h>
 
-#include "geometry/obstacle_assembly.hpp"
-#include "planning/box_world_validator.hpp"
-#include "planning/random_streams.hpp"
+#include "fprm/geometry/obstacle_assembly.hpp"
+#include "fprm/planning/box_world_validator.hpp"
+#include "fprm/planning/random_streams.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
 
 namespace fprm {

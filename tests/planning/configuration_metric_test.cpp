@@ -1,11 +1,11 @@
-#include "planning/configuration_metric.hpp"
+#include "fprm/planning/configuration_metric.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "planning/random_streams.hpp"
+#include "fprm/planning/random_streams.hpp"
 
 namespace fprm {
 namespace {

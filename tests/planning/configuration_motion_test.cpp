@@ -1,11 +1,11 @@
-#include "planning/configuration_motion.hpp"
+#include "fprm/planning/configuration_motion.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
-#include "planning/random_streams.hpp"
+#include "fprm/planning/random_streams.hpp"
 #include "tests/support/eigen_compare.hpp"
 #include "tests/support/test_plates.hpp"
 

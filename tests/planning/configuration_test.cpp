@@ -1,11 +1,11 @@
-#include "planning/configuration.hpp"
+#include "fprm/planning/configuration.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <numbers>
 
-#include "planning/random_streams.hpp"
+#include "fprm/planning/random_streams.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
 #include "tests/support/eigen_compare.hpp"
 

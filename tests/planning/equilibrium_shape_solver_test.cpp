@@ -1,11 +1,11 @@
-#include "planning/equilibrium_shape_solver.hpp"
+#include "fprm/planning/equilibrium_shape_solver.hpp"
 
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-#include "planning/box_world_validator.hpp"
-#include "planning/local_planner.hpp"
+#include "fprm/planning/box_world_validator.hpp"
+#include "fprm/planning/local_planner.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
 
 namespace fprm {

@@ -1,10 +1,10 @@
-#include "planning/flexible_prm.hpp"
+#include "fprm/planning/flexible_prm.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "geometry/input_error.hpp"
-#include "planning/box_world_validator.hpp"
+#include "fprm/geometry/input_error.hpp"
+#include "fprm/planning/box_world_validator.hpp"
 #include "tests/planning/slot_world.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
 #include "tests/support/eigen_compare.hpp"

@@ -1,8 +1,8 @@
-#include "planning/local_planner.hpp"
+#include "fprm/planning/local_planner.hpp"
 
 #include <gtest/gtest.h>
 
-#include "planning/box_world_validator.hpp"
+#include "fprm/planning/box_world_validator.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
 #include "tests/support/eigen_compare.hpp"
 

@@ -1,13 +1,13 @@
-#include "planning/motion_certificate.hpp"
+#include "fprm/planning/motion_certificate.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "geometry/obstacle_assembly.hpp"
-#include "planning/collision_validator.hpp"
-#include "planning/configuration_motion.hpp"
-#include "planning/random_streams.hpp"
+#include "fprm/geometry/obstacle_assembly.hpp"
+#include "fprm/planning/collision_validator.hpp"
+#include "fprm/planning/configuration_motion.hpp"
+#include "fprm/planning/random_streams.hpp"
 #include "tests/geometry/test_meshes.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
 

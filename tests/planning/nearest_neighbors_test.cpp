@@ -1,10 +1,10 @@
-#include "planning/nearest_neighbors.hpp"
+#include "fprm/planning/nearest_neighbors.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "planning/random_streams.hpp"
+#include "fprm/planning/random_streams.hpp"
 
 namespace fprm {
 namespace {

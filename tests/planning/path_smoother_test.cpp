@@ -1,9 +1,9 @@
-#include "planning/path_smoother.hpp"
+#include "fprm/planning/path_smoother.hpp"
 
 #include <gtest/gtest.h>
 
-#include "planning/box_world_validator.hpp"
-#include "planning/equilibrium_shape_solver.hpp"
+#include "fprm/planning/box_world_validator.hpp"
+#include "fprm/planning/equilibrium_shape_solver.hpp"
 #include "tests/support/eigen_compare.hpp"
 
 namespace fprm {

@@ -1,12 +1,12 @@
-#include "planning/path_validator.hpp"
+#include "fprm/planning/path_validator.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "geometry/obstacle_assembly.hpp"
-#include "planning/box_world_validator.hpp"
-#include "planning/collision_validator.hpp"
+#include "fprm/geometry/obstacle_assembly.hpp"
+#include "fprm/planning/box_world_validator.hpp"
+#include "fprm/planning/collision_validator.hpp"
 #include "tests/geometry/test_meshes.hpp"
 #include "tests/support/test_plates.hpp"
 

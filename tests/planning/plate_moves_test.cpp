@@ -1,4 +1,4 @@
-#include "planning/plate_moves.hpp"
+#include "fprm/planning/plate_moves.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <limits>
 #include <numbers>
 
-#include "geometry/bezier_curve.hpp"
-#include "planning/equilibrium_shape_solver.hpp"
+#include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/planning/equilibrium_shape_solver.hpp"
 #include "tests/support/eigen_compare.hpp"
 #include "tests/support/test_plates.hpp"
 

@@ -1,4 +1,4 @@
-#include "planning/roadmap.hpp"
+#include "fprm/planning/roadmap.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,8 +7,8 @@
 
 #include <Eigen/Geometry>
 
-#include "planning/box_world_validator.hpp"
-#include "planning/configuration.hpp"
+#include "fprm/planning/box_world_validator.hpp"
+#include "fprm/planning/configuration.hpp"
 
 namespace fprm::test {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "mechanics/grasp.hpp"
-#include "planning/shape_solver.hpp"
+#include "fprm/mechanics/grasp.hpp"
+#include "fprm/planning/shape_solver.hpp"
 
 namespace fprm::test {
 

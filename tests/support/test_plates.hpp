@@ -1,8 +1,8 @@
 #pragma once
 // Plates the tests share.
 
-#include "mechanics/material.hpp"
-#include "mechanics/plate.hpp"
+#include "fprm/mechanics/material.hpp"
+#include "fprm/mechanics/plate.hpp"
 
 namespace fprm::test {
 
