@@ -4,6 +4,8 @@ function(fprm_add_benchmark name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE benchmark::benchmark ${ARG_LIBS})
+  # Shared benchmark helpers are included as "bench/...", from the repository root.
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE FPRM_MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes"
     FPRM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
   fprm_set_warnings(${name})

@@ -7,4 +7,3 @@ fprm_add_benchmark(fprm_geometry_bench
     embree_collide_bench.cpp
     geometry_bench.cpp
   LIBS fprm::geometry CGAL::CGAL fcl embree)
-target_include_directories(fprm_geometry_bench PRIVATE ${PROJECT_SOURCE_DIR})

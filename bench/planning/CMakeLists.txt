@@ -4,7 +4,6 @@ fprm_add_benchmark(fprm_planning_bench
   SOURCES
     planner_bench.cpp
   LIBS fprm::planning TBB::tbb)
-target_include_directories(fprm_planning_bench PRIVATE ${PROJECT_SOURCE_DIR})
 
 # f-PRM on the bundled scenes pipes, box, slot with the real backends (the issue's table).
 fprm_add_benchmark(fprm_planning_scene_bench

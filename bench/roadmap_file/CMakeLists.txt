@@ -4,4 +4,3 @@ fprm_add_benchmark(fprm_roadmap_file_bench
   SOURCES
     roadmap_file_bench.cpp
   LIBS fprm::io)
-target_include_directories(fprm_roadmap_file_bench PRIVATE ${PROJECT_SOURCE_DIR})

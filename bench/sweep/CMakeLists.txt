@@ -4,6 +4,5 @@ fprm_add_benchmark(fprm_sweep_bench
   SOURCES
     sweep_bench.cpp
   LIBS fprm::io nlohmann_json::nlohmann_json)
-target_include_directories(fprm_sweep_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fprm_sweep_bench PRIVATE FPRM_EXECUTABLE="$<TARGET_FILE:fprm>")
 add_dependencies(fprm_sweep_bench fprm)
