@@ -52,13 +52,25 @@ Eigen::Vector2d BezierCurve::evaluate(double u, int order) const {
   return control_points_ * bernstein_basis(degree(), u, order);
 }
 
-Eigen::Matrix2Xd BezierCurve::sample(int samples) const {
-  Eigen::Matrix2Xd points(2, samples);
-  for (int j = 0; j < samples; ++j) {
-    const double u = samples > 1 ? static_cast<double>(j) / (samples - 1) : 0.0;
-    points.col(j) = evaluate(u);
+Eigen::Matrix2Xd sample_bezier(const Eigen::Matrix2Xd& points, int samples) {
+  if (points.cols() < 1 || samples < 0)
+    throw std::invalid_argument("sample_bezier: no control points or a negative sample count");
+  const int m = static_cast<int>(points.cols()) - 1;
+  Eigen::ArrayXd u = Eigen::ArrayXd::Zero(samples);
+  for (int j = 1; j < samples; ++j) u[j] = static_cast<double>(j) / (samples - 1);
+  const Eigen::ArrayXd v = 1.0 - u;
+  // Column i holds B_degree^i at every sample, the same recurrence as bernstein_values.
+  Eigen::ArrayXXd b = Eigen::ArrayXXd::Zero(samples, m + 1);
+  b.col(0).setOnes();
+  for (int degree = 1; degree <= m; ++degree) {
+    for (int i = degree; i >= 1; --i) b.col(i) = v * b.col(i) + u * b.col(i - 1);
+    b.col(0) *= v;
   }
-  return points;
+  return points * b.matrix().transpose();
+}
+
+Eigen::Matrix2Xd BezierCurve::sample(int samples) const {
+  return sample_bezier(control_points_, samples);
 }
 
 }  // namespace fprm

@@ -13,6 +13,13 @@ using ControlPoints = Eigen::Matrix2Xd;
 /// zeros. Exact at u = 0 and u = 1. Precondition: n >= 0, order >= 0, u in [0, 1].
 Eigen::VectorXd bernstein_basis(int n, double u, int order = 0);
 
+/// Points of the Bézier curve with control points `points` (2 x (k+1), k >= 0) at `samples`
+/// uniform parameters u_j = j/(samples-1) (u = 0 for a single sample), as a 2 x samples matrix.
+/// The Bernstein values of all samples are built together by the triangular recurrence (stable
+/// at any degree, exact at the ends), without a per-point allocation: the curve sampling of the
+/// self-contact and elastic-limit checks runs on every equilibrium the planner solves.
+Eigen::Matrix2Xd sample_bezier(const Eigen::Matrix2Xd& points, int samples);
+
 /// A planar Bézier curve of degree n = control_points().cols() - 1 (>= 1).
 /// Immutable value type; thread-safe for concurrent const use.
 class BezierCurve {

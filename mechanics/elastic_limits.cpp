@@ -11,16 +11,6 @@ namespace fprm {
 
 namespace {
 
-// Point at u of the Bézier curve with control points `points` (2 x (k+1)), by de Casteljau
-// (numerically stable at any degree); `scratch` holds k+1 columns.
-Eigen::Vector2d de_casteljau(const Eigen::Matrix2Xd& points, double u, Eigen::Matrix2Xd& scratch) {
-  scratch = points;
-  for (Eigen::Index level = points.cols() - 1; level > 0; --level)
-    for (Eigen::Index i = 0; i < level; ++i)
-      scratch.col(i) = (1.0 - u) * scratch.col(i) + u * scratch.col(i + 1);
-  return scratch.col(0);
-}
-
 // Control points of the derivative curve: k (P_{i+1} - P_i).
 Eigen::Matrix2Xd hodograph(const Eigen::Matrix2Xd& points) {
   const Eigen::Index k = points.cols() - 1;
@@ -53,13 +43,12 @@ ElasticCheck check_elastic_limits(const Plate& plate, const Grasp& grasp,
   check.reachable = grasp_reachable(plate, grasp);
 
   const Eigen::Matrix2Xd tangent = hodograph(points);
-  const Eigen::Matrix2Xd second = hodograph(tangent);
-  Eigen::Matrix2Xd scratch;
+  const Eigen::Matrix2Xd tangents = sample_bezier(tangent, samples);
+  const Eigen::Matrix2Xd seconds = sample_bezier(hodograph(tangent), samples);
   const double length = plate.length;
   for (int j = 0; j < samples; ++j) {
-    const double u = static_cast<double>(j) / (samples - 1);
-    const Eigen::Vector2d t = de_casteljau(tangent, u, scratch);
-    const Eigen::Vector2d d = de_casteljau(second, u, scratch);
+    const Eigen::Vector2d t = tangents.col(j);
+    const Eigen::Vector2d d = seconds.col(j);
     const double speed = t.norm();
     check.max_strain = std::max(check.max_strain, std::abs(speed - length) / length);
     const double cross = t.x() * d.y() - t.y() * d.x();

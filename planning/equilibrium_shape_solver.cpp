@@ -1,6 +1,7 @@
 #include "fprm/planning/equilibrium_shape_solver.hpp"
 
 #include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/planning/configuration.hpp"
 
 namespace fprm {
 
@@ -26,6 +27,16 @@ ShapeResult EquilibriumShapeSolver::compute_continued(const Grasp& grasp,
                                                       const ControlPoints& warm_start,
                                                       const Grasp& warm_grasp) const {
   return judged(grasp, solver_.solve(grasp, warm_start, warm_grasp));
+}
+
+bool EquilibriumShapeSolver::compute_continues_to(const Grasp& grasp,
+                                                  const ControlPoints& warm_start,
+                                                  const Grasp& warm_grasp,
+                                                  const ControlPoints& expected,
+                                                  double tolerance) const {
+  const Equilibrium reached = solver_.solve(grasp, warm_start, warm_grasp);
+  return reached.converged && reached.stable &&
+         max_control_point_distance(reached.control_points, expected) <= tolerance;
 }
 
 ShapeResult EquilibriumShapeSolver::judged(const Grasp& grasp, Equilibrium equilibrium) const {

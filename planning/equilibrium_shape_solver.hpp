@@ -24,6 +24,11 @@ class EquilibriumShapeSolver final : public ShapeSolver {
   /// Predictor–corrector continuation: EquilibriumSolver::solve(grasp, warm_start, warm_grasp).
   ShapeResult compute_continued(const Grasp& grasp, const ControlPoints& warm_start,
                                 const Grasp& warm_grasp) const override;
+  /// Converged, stable and within the tolerance; the elastic limits and self-contact are not
+  /// checked (they are the expected shape's, already admissible, to within the tolerance).
+  bool compute_continues_to(const Grasp& grasp, const ControlPoints& warm_start,
+                            const Grasp& warm_grasp, const ControlPoints& expected,
+                            double tolerance) const override;
 
  private:
   // The ShapeResult of a solved equilibrium: its shape, admissible as the class comment says.

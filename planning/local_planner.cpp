@@ -201,10 +201,9 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Conf
     // the new equilibrium must return to the old one. Past a fold the plate stays on the branch
     // it jumped to; from a bifurcation (a plate pulled taut) the two directions may choose
     // different equilibria.
-    const ShapeResult back = solver_.solve(current.grasp, candidate.shape, candidate.grasp);
     ++solves;
-    if (!back.admissible ||
-        max_control_point_distance(back.shape, current.shape) > options_.shape_match_tolerance) {
+    if (!solver_.continues_to(current.grasp, candidate.shape, candidate.grasp, current.shape,
+                              options_.shape_match_tolerance)) {
       if (!shrink(0.5)) return LocalPlanOutcome::snap_through;
       continue;
     }

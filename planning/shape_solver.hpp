@@ -39,6 +39,14 @@ class ShapeSolver {
   ShapeResult solve(const Grasp& grasp, const ControlPoints& warm_start,
                     const Grasp& warm_grasp) const;
 
+  /// Whether continuing from `warm_start`, the equilibrium of `warm_grasp`, to `grasp` ends at
+  /// a stable equilibrium within `tolerance` (largest control-point distance, m) of `expected`:
+  /// the branch test of a grasp step taken backwards. Counted as a solve. The default solves
+  /// and compares; an implementation may skip what the answer does not need (the elastic
+  /// limits: `expected` is already known to be admissible).
+  bool continues_to(const Grasp& grasp, const ControlPoints& warm_start, const Grasp& warm_grasp,
+                    const ControlPoints& expected, double tolerance) const;
+
   /// Number of solves so far (thread-safe).
   std::uint64_t solves() const { return solves_.load(std::memory_order_relaxed); }
 
@@ -49,6 +57,10 @@ class ShapeSolver {
   /// warm_grasp (the plain warm start, compute(grasp, &warm_start)).
   virtual ShapeResult compute_continued(const Grasp& grasp, const ControlPoints& warm_start,
                                         const Grasp& warm_grasp) const;
+  /// continues_to() without the count; the default is compute_continued() and the comparison.
+  virtual bool compute_continues_to(const Grasp& grasp, const ControlPoints& warm_start,
+                                    const Grasp& warm_grasp, const ControlPoints& expected,
+                                    double tolerance) const;
 
  private:
   mutable std::atomic<std::uint64_t> solves_{0};
