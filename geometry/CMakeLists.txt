@@ -16,6 +16,7 @@ fprm_add_module(geometry
     triangle_distance.cpp
     triangle_mesh.cpp
     triangle_tree.cpp
+    uniform_bernstein.cpp
   HEADERS
     bezier_curve.hpp
     collision_world.hpp
@@ -34,5 +35,6 @@ fprm_add_module(geometry
     triangle_distance.hpp
     triangle_mesh.hpp
     triangle_tree.hpp
+    uniform_bernstein.hpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS CGAL::CGAL embree)

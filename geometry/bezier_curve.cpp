@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "fprm/geometry/uniform_bernstein.hpp"
+
 namespace fprm {
 
 namespace {
@@ -55,18 +57,8 @@ Eigen::Vector2d BezierCurve::evaluate(double u, int order) const {
 Eigen::Matrix2Xd sample_bezier(const Eigen::Matrix2Xd& points, int samples) {
   if (points.cols() < 1 || samples < 0)
     throw std::invalid_argument("sample_bezier: no control points or a negative sample count");
-  const int m = static_cast<int>(points.cols()) - 1;
-  Eigen::ArrayXd u = Eigen::ArrayXd::Zero(samples);
-  for (int j = 1; j < samples; ++j) u[j] = static_cast<double>(j) / (samples - 1);
-  const Eigen::ArrayXd v = 1.0 - u;
-  // Column i holds B_degree^i at every sample, the same recurrence as bernstein_values.
-  Eigen::ArrayXXd b = Eigen::ArrayXXd::Zero(samples, m + 1);
-  b.col(0).setOnes();
-  for (int degree = 1; degree <= m; ++degree) {
-    for (int i = degree; i >= 1; --i) b.col(i) = v * b.col(i) + u * b.col(i - 1);
-    b.col(0) *= v;
-  }
-  return points * b.matrix().transpose();
+  return points *
+         uniform_bernstein_values(static_cast<int>(points.cols()) - 1, samples).transpose();
 }
 
 Eigen::Matrix2Xd BezierCurve::sample(int samples) const {

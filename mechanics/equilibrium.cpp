@@ -119,8 +119,21 @@ Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& wa
   return solve(grasp, predicted_start(grasp, warm_start, warm_grasp));
 }
 
+Equilibrium EquilibriumSolver::solve_to_accuracy(const Grasp& grasp,
+                                                 const ControlPoints& warm_start,
+                                                 const Grasp& warm_grasp, double accuracy) const {
+  if (options_.method != Minimizer::newton) return solve(grasp, warm_start);
+  return minimize_from(grasp, predicted_start(grasp, warm_start, warm_grasp),
+                       std::max(accuracy, options_.step_tolerance * plate_.length));
+}
+
 Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& warm_start) const {
   require_point_count(warm_start);
+  return minimize_from(grasp, warm_start, options_.step_tolerance * plate_.length);
+}
+
+Equilibrium EquilibriumSolver::minimize_from(const Grasp& grasp, const ControlPoints& warm_start,
+                                             double step_tolerance) const {
   Equilibrium result;
   result.grasp = grasp;
   result.control_points = warm_start;
@@ -135,7 +148,7 @@ Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& wa
   const double length = plate_.length;
   settings.gradient_tolerance =
       options_.gradient_tolerance * plate_.bending_stiffness() / (length * length);
-  settings.step_tolerance = options_.step_tolerance * length;
+  settings.step_tolerance = step_tolerance;
   const MinimizerOutcome outcome =
       newton ? newton_minimize(energy_, settings, result.control_points)
              : conjugate_gradient_minimize(energy_, settings, result.control_points);

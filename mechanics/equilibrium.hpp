@@ -137,6 +137,14 @@ class EquilibriumSolver {
   Equilibrium solve(const Grasp& grasp, const ControlPoints& warm_start,
                     const Grasp& warm_grasp) const;
 
+  /// solve(grasp, warm_start, warm_grasp) stopped as soon as a Newton step at a
+  /// positive-definite Hessian moves no free coordinate by more than `accuracy` (m; then the
+  /// distance to the minimum, to first order), or at the gradient tolerance: for a caller that
+  /// only compares the result with a known shape to a tolerance well above `accuracy` (the
+  /// planner's branch test). The conjugate-gradient method solves as usual.
+  Equilibrium solve_to_accuracy(const Grasp& grasp, const ControlPoints& warm_start,
+                                const Grasp& warm_grasp, double accuracy) const;
+
   /// The predictor of the continuation (first-order tangent): with q the free coordinates of
   /// `warm_start` (its grasped points set from `warm_grasp`), g and H the gradient and Hessian
   /// there and dg the change of g when the grasped points move from warm_grasp to `grasp`
@@ -155,6 +163,10 @@ class EquilibriumSolver {
   Eigen::Vector3d grasp_gradient(const Equilibrium& equilibrium) const;
 
  private:
+  // Minimizes from `start` (its grasped points set from `grasp`), Newton stopping at steps of
+  // at most `step_tolerance` m.
+  Equilibrium minimize_from(const Grasp& grasp, const ControlPoints& start,
+                            double step_tolerance) const;
   // Throws InputError unless `points` has n+1 columns.
   void require_point_count(const ControlPoints& points) const;
 

@@ -2,24 +2,13 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <map>
 #include <utility>
+
+#include "fprm/geometry/uniform_bernstein.hpp"
 
 namespace fprm {
 
 namespace {
-
-// Bernstein values at kMotionSamples uniform parameters, one row per sample (n+1 columns).
-const Eigen::MatrixXd& bernstein_samples(int n) {
-  thread_local std::map<int, Eigen::MatrixXd> cache;
-  auto [it, fresh] = cache.try_emplace(n);
-  if (fresh) {
-    it->second.resize(kMotionSamples, n + 1);
-    for (int k = 0; k < kMotionSamples; ++k)
-      it->second.row(k) = bernstein_basis(n, double(k) / (kMotionSamples - 1)).transpose();
-  }
-  return it->second;
-}
 
 // Upper bound of max over u in [0, 1] of |sum_j B_j(u) controls_j| (3 x (n+1) controls): the
 // largest sample, plus the most the curve can leave the chord between two neighbouring samples,
@@ -29,7 +18,8 @@ const Eigen::MatrixXd& bernstein_samples(int n) {
 double bezier_norm_bound(const Eigen::Matrix3Xd& controls) {
   const int n = static_cast<int>(controls.cols()) - 1;
   if (n < 2) return controls.colwise().norm().maxCoeff();
-  const Eigen::Matrix3Xd samples = controls * bernstein_samples(n).transpose();
+  const Eigen::Matrix3Xd samples =
+      controls * uniform_bernstein_values(n, kMotionSamples).transpose();
   const Eigen::Matrix3Xd second =
       controls.rightCols(n - 1) - 2.0 * controls.middleCols(1, n - 1) + controls.leftCols(n - 1);
   const double gap = 1.0 / (kMotionSamples - 1);

@@ -13,6 +13,12 @@ SolveOptions without_eigenvalue(SolveOptions options) {
   return options;
 }
 
+// The branch test's solve stops within this fraction of its comparison tolerance: a result
+// that close cannot change the answer except within 1 % of the boundary, and on the bundled
+// scenes the shapes it compares differ by at most 2e-6 of the tolerance (box, seed 1: 15,600
+// backward steps) or by a whole jump.
+constexpr double kBranchTestAccuracy = 1e-2;
+
 }  // namespace
 
 EquilibriumShapeSolver::EquilibriumShapeSolver(const Plate& plate, SolveOptions options)
@@ -34,7 +40,8 @@ bool EquilibriumShapeSolver::compute_continues_to(const Grasp& grasp,
                                                   const Grasp& warm_grasp,
                                                   const ControlPoints& expected,
                                                   double tolerance) const {
-  const Equilibrium reached = solver_.solve(grasp, warm_start, warm_grasp);
+  const Equilibrium reached =
+      solver_.solve_to_accuracy(grasp, warm_start, warm_grasp, kBranchTestAccuracy * tolerance);
   return reached.converged && reached.stable &&
          max_control_point_distance(reached.control_points, expected) <= tolerance;
 }
