@@ -13,6 +13,7 @@ option(FPRM_WERROR "Treat compiler warnings as errors" OFF)
 option(FPRM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FPRM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(FPRM_WITH_OMPL "Build the OMPL bridge fprm::ompl when OMPL is found" ON)
+option(FPRM_WITH_PYTHON "Build the Python package fprm when pybind11 is found" ON)
 option(FPRM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FPRM_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 
@@ -29,6 +30,10 @@ if(FPRM_BUILD_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# A sanitized or fuzzing Python module would need the sanitizer runtime preloaded into python3.
+if(FPRM_SANITIZE OR FPRM_BUILD_FUZZ)
+  set(FPRM_WITH_PYTHON OFF)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -37,7 +42,7 @@ include(cmake/FprmDependencies.cmake)
 include(cmake/FprmModule.cmake)
 
 # Modules in dependency order: each may use only those before it.
-set(FPRM_MODULES geometry mechanics planning io)
+set(FPRM_MODULES geometry mechanics planning io api)
 # Library headers are included as <fprm/MODULE/file.hpp>, in the tree as when installed, so their
 # names cannot collide with another library's. The build tree's include/fprm links each module's
 # directory; the installed tree copies the headers there.
@@ -52,6 +57,8 @@ foreach(module ${FPRM_MODULES} bridges apps)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+fprm_write_umbrella_header()
 
 # The generator of the bundled obstacle assemblies (scripts/generate-meshes).
 add_subdirectory(meshes/generator)

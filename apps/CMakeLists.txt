@@ -9,12 +9,12 @@ add_executable(fprm
   mesh_command.cpp
   plan_command.cpp
   render_command.cpp
-  scene_setup.cpp
   solve_command.cpp
+  study_command.cpp
   sweep_command.cpp
   validate_command.cpp)
 target_include_directories(fprm PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fprm PRIVATE fprm::io CLI11::CLI11 TBB::tbb)
+target_link_libraries(fprm PRIVATE fprm::api CLI11::CLI11 TBB::tbb)
 target_compile_definitions(fprm PRIVATE FPRM_VERSION="${PROJECT_VERSION}")
 # --planner ompl:NAME through the optional OMPL bridge (bridges/ompl).
 if(TARGET fprm_ompl)
@@ -22,6 +22,12 @@ if(TARGET fprm_ompl)
   target_link_libraries(fprm PRIVATE fprm::ompl)
 else()
   target_sources(fprm PRIVATE ompl_plan_unavailable.cpp)
+endif()
+# fprm study runs the Python package (bridges/python) with the interpreter it was built for.
+if(TARGET fprm_python)
+  target_compile_definitions(fprm PRIVATE FPRM_PYTHON_EXECUTABLE="${FPRM_PYTHON_EXECUTABLE}"
+    FPRM_PYTHON_BUILD_DIR="${FPRM_PYTHON_BUILD_DIR}"
+    FPRM_PYTHON_INSTALL_DIR="${FPRM_PYTHON_INSTALL_DIR}")
 endif()
 fprm_set_warnings(fprm)
 install(TARGETS fprm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,18 +3,14 @@
 
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <memory>
 
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/flag_values.hpp"
-#include "fprm/geometry/collision_world.hpp"
-#include "fprm/geometry/input_error.hpp"
-#include "fprm/geometry/plate_surface.hpp"
+#include "fprm/api/check_configuration.hpp"
 #include "fprm/io/equilibrium_json.hpp"
 #include "fprm/io/scene_file.hpp"
-#include "fprm/planning/collision_validator.hpp"
 
 namespace fprm::cli {
 
@@ -31,58 +27,41 @@ int run_check(const CheckFlags& flags) {
   const Scene scene = read_scene(flags.scene);
   const Grasp grasp = grasp_flag(flags.grasp);
   const Pose pose = pose_flags(flags.translation, flags.rotation);
-  const ConfigurationSpec* branch = flags.warm_start == "start"  ? &scene.start
-                                    : flags.warm_start == "goal" ? &scene.goal
-                                                                 : nullptr;
-  if (branch && !branch->control_points)
-    throw InputError(scene.path, flags.warm_start + ".control_points", "",
-                     "is needed by --warm-start " + flags.warm_start + " but the scene has none");
-  const auto [shape, elastic] =
-      solve_shape(scene.plate, grasp, branch ? &*branch->control_points : nullptr);
-  const bool in_workspace = scene.workspace.contains(pose.translation);
-
-  const CollisionWorld world(ObstacleAssembly::load(scene.obstacles));
-  const PlateCollisionModel plate(
-      triangulate_plate(BezierCurve(shape.control_points), scene.plate.width));
-  const bool in_collision = world.in_collision(plate, pose);
-  const double midsurface_clearance = world.clearance(plate, pose);
-  const double ray_clearance = world.ray_clearance(plate, pose);
-  // Clearance is between solids: the midsurface thickened by h/2 each side, less the mesh's
-  // chordal error (docs/geometry.md).
-  const double solid_offset = required_midsurface_distance(scene.plate, ValidityRules{});
-  const double clearance = midsurface_clearance - solid_offset;
-  const bool keeps_clearance = !in_collision && clearance >= scene.clearance;
-  const bool valid = elastic.admissible && shape.stable && in_workspace && keeps_clearance;
-
+  const WarmStart warm_start = flags.warm_start == "start"  ? WarmStart::start
+                               : flags.warm_start == "goal" ? WarmStart::goal
+                                                            : WarmStart::none;
+  const ConfigurationCheck c = check_configuration(scene, grasp, pose, warm_start);
+  const ControlPoints& shape = c.shape.control_points;
   if (flags.json) {
     const nlohmann::json report = {
         {"grasp", grasp_to_json(grasp)},
         {"translation", {pose.translation.x(), pose.translation.y(), pose.translation.z()}},
         {"rotation", {pose.rotation.x(), pose.rotation.y(), pose.rotation.z()}},
-        {"control_points", control_points_to_json(shape.control_points)},
-        {"admissible", elastic.admissible},
-        {"admissibility_reason", elastic.reason},
-        {"stable", shape.stable},
-        {"in_collision", in_collision},
-        {"in_workspace", in_workspace},
-        {"clearance", finite_or_null(clearance)},
-        {"midsurface_clearance", finite_or_null(midsurface_clearance)},
-        {"ray_clearance_upper_bound", finite_or_null(ray_clearance)},
-        {"required_clearance", scene.clearance},
-        {"valid", valid}};
+        {"control_points", control_points_to_json(shape)},
+        {"admissible", c.elastic.admissible},
+        {"admissibility_reason", c.elastic.reason},
+        {"stable", c.shape.stable},
+        {"in_collision", c.in_collision},
+        {"in_workspace", c.in_workspace},
+        {"clearance", finite_or_null(c.clearance)},
+        {"midsurface_clearance", finite_or_null(c.midsurface_clearance)},
+        {"ray_clearance_upper_bound", finite_or_null(c.ray_clearance_upper_bound)},
+        {"required_clearance", c.required_clearance},
+        {"valid", c.valid}};
     std::cout << report.dump(2) << "\n";
   } else {
     std::cout << std::setprecision(6) << "elastic      "
-              << (elastic.admissible ? "admissible" : "NOT admissible: " + elastic.reason) << "\n"
-              << "workspace    " << (in_workspace ? "inside" : "OUTSIDE") << "\n"
-              << "collision    " << (in_collision ? "IN COLLISION" : "free") << "\n"
-              << "clearance    " << clearance << " m between the plate's solid ("
+              << (c.elastic.admissible ? "admissible" : "NOT admissible: " + c.elastic.reason)
+              << "\n"
+              << "workspace    " << (c.in_workspace ? "inside" : "OUTSIDE") << "\n"
+              << "collision    " << (c.in_collision ? "IN COLLISION" : "free") << "\n"
+              << "clearance    " << c.clearance << " m between the plate's solid ("
               << scene.plate.thickness << " m thick) and the obstacles (required "
-              << scene.clearance << " m); midsurface " << midsurface_clearance
-              << " m exact, rays give at most " << ray_clearance << " m\n"
-              << "verdict      " << (valid ? "valid" : "NOT valid") << "\n";
+              << c.required_clearance << " m); midsurface " << c.midsurface_clearance
+              << " m exact, rays give at most " << c.ray_clearance_upper_bound << " m\n"
+              << "verdict      " << (c.valid ? "valid" : "NOT valid") << "\n";
   }
-  return valid ? exit_code::ok : exit_code::not_valid;
+  return c.valid ? exit_code::ok : exit_code::not_valid;
 }
 
 }  // namespace

@@ -22,5 +22,6 @@ void add_validate_command(CLI::App& app, Action& action);
 void add_sweep_command(CLI::App& app, Action& action);
 void add_render_command(CLI::App& app, Action& action);
 void add_bench_command(CLI::App& app, Action& action);
+void add_study_command(CLI::App& app, Action& action);
 
 }  // namespace fprm::cli

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   for (cli::CommandRegistrar add :
        {&cli::add_solve_command, &cli::add_mesh_command, &cli::add_check_command,
         &cli::add_plan_command, &cli::add_validate_command, &cli::add_sweep_command,
-        &cli::add_render_command, &cli::add_bench_command})
+        &cli::add_render_command, &cli::add_bench_command, &cli::add_study_command})
     add(app, action);
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/flag_values.hpp"
+#include "fprm/api/solve_plate.hpp"
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/geometry/obstacle_assembly.hpp"
 #include "fprm/geometry/plate_surface.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "apps/scene_setup.hpp"
+#include "fprm/api/scene_setup.hpp"
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/io/scene_file.hpp"
 #include "fprm/planning/equilibrium_shape_solver.hpp"

@@ -1,20 +1,17 @@
 // fprm solve: one equilibrium of the plate under a grasp (paper section 2.5), with its energy,
 // elastic-limit check (section 3.1) and stability.
 
-#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/flag_values.hpp"
+#include "fprm/api/solve_plate.hpp"
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/equilibrium_json.hpp"
 #include "fprm/io/plate_file.hpp"
-#include "fprm/mechanics/elastic_limits.hpp"
-#include "fprm/mechanics/equilibrium.hpp"
 
 namespace fprm::cli {
 
@@ -33,27 +30,6 @@ struct SolveFlags {
   int max_iterations = 0;
   bool json = false;
 };
-
-std::string model_warning(const PlateSpec& spec, bool locking) {
-  if (!locking) return "";
-  std::ostringstream out;
-  out << "the " << spec.plate.control_points
-      << "-control-point Bezier model is too coarse for this plate: most of its energy is "
-         "artificial stretching (membrane locking), so the shape, strain and curvature above "
-         "are not trustworthy; use more control points (omit control_points to let fprm choose)";
-  return out.str();
-}
-
-// The verdict on a solve: admissible only for a converged, stable equilibrium within the elastic
-// limits. A solve that found no stable equilibrium says so instead of judging the limits.
-ElasticCheck verdict(const Equilibrium& result, ElasticCheck check) {
-  if (result.converged && result.stable) return check;
-  check.admissible = false;
-  check.reason = result.converged ? "no stable equilibrium found (the solver stopped at a saddle)"
-                                  : "no stable equilibrium found (the solver did not converge in " +
-                                        std::to_string(result.iterations) + " iterations)";
-  return check;
-}
 
 nlohmann::json to_json(const PlateSpec& spec, const Equilibrium& result, const ElasticCheck& check,
                        const std::string& method, const std::string& quadrature, int samples,
@@ -137,13 +113,11 @@ int run_solve(const SolveFlags& flags) {
     throw InputError("", "--max-iterations", std::to_string(flags.max_iterations),
                      "must be at least 1 (or 0 for the default)");
   options.max_iterations = flags.max_iterations;
-  const EquilibriumSolver solver(spec.plate, options);
-  const Equilibrium result = solver.solve(grasp);
-  const ElasticCheck check =
-      verdict(result, check_elastic_limits(spec.plate, grasp, result.control_points));
-  const std::string warning = model_warning(spec, locking_suspected(spec.plate, result));
-
-  const std::string quadrature = quadrature_description(options, spec.plate.control_points);
+  const PlateSolution solution = solve_plate(spec, grasp, options);
+  const Equilibrium& result = solution.equilibrium;
+  const ElasticCheck& check = solution.check;
+  const std::string& warning = solution.warning;
+  const std::string& quadrature = solution.quadrature;
   if (flags.json) {
     std::cout
         << to_json(spec, result, check, flags.method, quadrature, flags.samples, warning).dump(2)

@@ -1,20 +1,15 @@
 // fprm validate: re-checks a path file against its scene, independently of the planner that
 // wrote it (FORMATS.md "Path file").
 
-#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
-#include "apps/scene_setup.hpp"
-#include "fprm/geometry/input_error.hpp"
+#include "fprm/api/validate_scene_path.hpp"
 #include "fprm/io/equilibrium_json.hpp"
 #include "fprm/io/path_file.hpp"
-#include "fprm/io/planner_settings.hpp"
-#include "fprm/mechanics/equilibrium.hpp"
-#include "fprm/planning/path_validator.hpp"
 
 namespace fprm::cli {
 
@@ -25,34 +20,12 @@ struct ValidateFlags {
   bool json = false;
 };
 
-void require_same_plate(const Plate& scene, const Plate& path, const std::string& file) {
-  const bool same = scene.length == path.length && scene.width == path.width &&
-                    scene.thickness == path.thickness &&
-                    scene.material.youngs_modulus == path.material.youngs_modulus &&
-                    scene.material.poisson_ratio == path.material.poisson_ratio &&
-                    scene.material.yield_strain == path.material.yield_strain;
-  if (!same) throw InputError(file, "plate", "", "is not the scene's plate");
-}
-
 int run_validate(const ValidateFlags& flags) {
   const Scene scene = read_scene(flags.scene);
   const PathFile path = read_path_file(flags.path);
-  require_same_plate(scene.plate, path.plate, flags.path);
-  const PlannerSettings settings =
-      parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace);
-  const SceneSetup setup(scene);
-  // Twice the planner's Gauss points on other nodes: a path is only accepted if its equilibria
-  // do not depend on the quadrature (FORMATS.md asks writers for that).
-  const EquilibriumSolver solver(path.plate, validation_solve_options(path.plate));
-  PathRules rules;
-  rules.resolution = settings.options.resolution;
-  rules.clearance = scene.clearance;
-  // Branches are followed in the model the planner solved with (the default options).
-  SolveOptions planner_options;
-  planner_options.compute_min_eigenvalue = false;  // as EquilibriumShapeSolver solves
-  const EquilibriumSolver planner_model(path.plate, planner_options);
-  const PathReport report = validate_path(path.waypoints, setup.start, setup.goal, solver,
-                                          setup.validator, rules, &planner_model);
+  const PathValidation validation = validate_scene_path(scene, path, flags.path);
+  const PathReport& report = validation.report;
+  const PathRules& rules = validation.rules;
 
   if (flags.json) {
     nlohmann::json problems = nlohmann::json::array();

@@ -18,6 +18,23 @@ function(fprm_add_module name)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(FILES ${ARG_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fprm/${name})
+  # For the umbrella header <fprm/fprm.hpp>.
+  foreach(header ${ARG_HEADERS})
+    set_property(GLOBAL APPEND PROPERTY FPRM_PUBLIC_HEADERS fprm/${name}/${header})
+  endforeach()
+endfunction()
+
+# Writes <fprm/fprm.hpp>, which includes every public header of the modules made so far, into
+# the build tree's include directory, and installs it.
+function(fprm_write_umbrella_header)
+  get_property(headers GLOBAL PROPERTY FPRM_PUBLIC_HEADERS)
+  set(FPRM_UMBRELLA_INCLUDES "")
+  foreach(header ${headers})
+    string(APPEND FPRM_UMBRELLA_INCLUDES "#include <${header}>\n")
+  endforeach()
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/fprm.hpp.in ${FPRM_BUILD_INCLUDE_DIR}/fprm/fprm.hpp
+    @ONLY)
+  install(FILES ${FPRM_BUILD_INCLUDE_DIR}/fprm/fprm.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fprm)
 endfunction()
 
 function(fprm_set_warnings target)

@@ -8,7 +8,7 @@
 namespace fprm {
 
 /// Indices of the first, the last and `intermediate` evenly spaced waypoints in between of a
-/// path of `count` waypoints: round(i (count - 1) / (intermediate + 1)) for i = 0 ..
+/// path of `count` waypoints: round(i (count - 1) / (intermediate + 1)) for i from 0 to
 /// intermediate + 1, increasing, without repeats (a short path gives fewer). Planner waypoints
 /// are at most one resolution apart, so even spacing in index is near even spacing in motion.
 /// Empty for count = 0. Precondition: intermediate >= 0.

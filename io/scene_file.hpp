@@ -50,4 +50,9 @@ struct Scene {
 /// It does not decide whether start and goal are admissible or collision-free (the planner does).
 Scene read_scene(const std::string& path);
 
+/// Checks a scene document (parsed JSON, e.g. built in a program) exactly as read_scene checks a
+/// file. `path` names the document in messages and becomes Scene::path; relative mesh paths are
+/// resolved against its directory.
+Scene parse_scene(const nlohmann::json& document, const std::string& path);
+
 }  // namespace fprm

@@ -25,3 +25,15 @@ foreach(module planning io apps ompl hostile)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The Python package's pytest files (bridges/python/tests), one CTest test each, when the
+# package is built.
+if(TARGET fprm_python)
+  foreach(suite mechanics scene_and_paths study)
+    add_test(NAME python.${suite}
+      COMMAND ${FPRM_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+              ${PROJECT_SOURCE_DIR}/bridges/python/tests/test_${suite}.py)
+    set_tests_properties(python.${suite} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${FPRM_PYTHON_BUILD_DIR};FPRM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

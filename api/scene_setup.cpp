@@ -1,6 +1,6 @@
-#include "apps/scene_setup.hpp"
+#include "fprm/api/scene_setup.hpp"
 
-namespace fprm::cli {
+namespace fprm {
 
 namespace {
 
@@ -16,4 +16,4 @@ SceneSetup::SceneSetup(const Scene& scene)
       start(configuration(scene.start)),
       goal(configuration(scene.goal)) {}
 
-}  // namespace fprm::cli
+}  // namespace fprm
