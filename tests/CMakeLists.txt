@@ -20,7 +20,7 @@ endfunction()
 
 add_subdirectory(geometry)
 add_subdirectory(mechanics)
-foreach(module planning io apps ompl hostile)
+foreach(module planning io apps ompl hostile generated)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -10,6 +10,7 @@
 #include "fprm/mechanics/material.hpp"
 #include "meshes/generator/arc_shape.hpp"
 #include "meshes/generator/primitives.hpp"
+#include "meshes/generator/scene_json.hpp"
 
 namespace fprm::meshgen {
 
@@ -18,18 +19,6 @@ namespace {
 using Eigen::Vector3d;
 using nlohmann::ordered_json;
 constexpr double kPi = std::numbers::pi;
-
-// Tubes are regular polygons inscribed in the true circle; this bounds the chordal deviation
-// (m), so thin and thick pipes get the same geometric accuracy.
-constexpr double kTubeChordTolerance = 3e-4;
-
-TriangleMesh round_tube(const std::vector<Vector3d>& corners, double radius, double bend_radius) {
-  const double half_angle = std::acos(1.0 - kTubeChordTolerance / radius);
-  const int segments = std::max(12, static_cast<int>(std::ceil(kPi / half_angle)));
-  return tube(corners, radius, bend_radius, segments);
-}
-
-ordered_json array3(const Vector3d& v) { return ordered_json::array({v.x(), v.y(), v.z()}); }
 
 struct PlateDescription {
   double length, width, thickness;
@@ -47,21 +36,6 @@ Plate to_plate(const PlateDescription& d) {
   plate.material = *material_preset(d.material);
   plate.control_points = default_control_points(plate);
   return plate;
-}
-
-ordered_json configuration(const Grasp& grasp, const Vector3d& translation,
-                           const Vector3d& rotation,
-                           const std::optional<ControlPoints>& control_points = std::nullopt) {
-  ordered_json object = {{"grasp", {grasp.x1, grasp.x3, grasp.theta}},
-                         {"translation", array3(translation)},
-                         {"rotation", array3(rotation)}};
-  if (control_points) {
-    ordered_json points = ordered_json::array();
-    for (Eigen::Index i = 0; i < control_points->cols(); ++i)
-      points.push_back({(*control_points)(0, i), 0.0, (*control_points)(1, i)});
-    object["control_points"] = points;
-  }
-  return object;
 }
 
 struct SceneDescription {
@@ -88,10 +62,10 @@ ordered_json scene_json(const SceneDescription& d, const std::vector<Piece>& pie
           {"obstacles", obstacles},
           {"workspace", {{"min", array3(d.workspace_min)}, {"max", array3(d.workspace_max)}}},
           {"clearance", 0.0},
-          {"start",
-           configuration(Grasp{plate.length, 0.0, 0.0}, d.start_translation, Vector3d::Zero())},
-          {"goal", configuration(goal_grasp, d.goal_translation, d.goal_rotation,
-                                 arc_control_points(plate, goal_grasp, d.goal_turning))},
+          {"start", configuration_json(Grasp{plate.length, 0.0, 0.0}, d.start_translation,
+                                       Vector3d::Zero())},
+          {"goal", configuration_json(goal_grasp, d.goal_translation, d.goal_rotation,
+                                      arc_control_points(plate, goal_grasp, d.goal_turning))},
           // resolution = L/100, the FORMATS.md default, written out so the file says it.
           {"planner", {{"seed", 1}, {"max_time", 60}, {"resolution", plate.length / 100.0}}}};
 }

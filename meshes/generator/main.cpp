@@ -10,43 +10,7 @@
 #include <string>
 
 #include "meshes/generator/assemblies.hpp"
-
-namespace {
-
-// JSON with every array of numbers on one line, so a scene file reads like FORMATS.md.
-void write_json(std::ostream& out, const nlohmann::ordered_json& value, int indent) {
-  const std::string pad(indent, ' '), inner(indent + 2, ' ');
-  const auto flat = [](const nlohmann::ordered_json& v) {
-    for (const auto& element : v)
-      if (element.is_structured()) return false;
-    return true;
-  };
-  if (value.is_object() && !value.empty()) {
-    out << "{\n";
-    bool first = true;
-    for (const auto& [key, member] : value.items()) {
-      out << (first ? "" : ",\n") << inner << nlohmann::ordered_json(key).dump() << ": ";
-      write_json(out, member, indent + 2);
-      first = false;
-    }
-    out << '\n' << pad << '}';
-  } else if (value.is_array() && !value.empty() && !flat(value)) {
-    out << "[\n";
-    for (std::size_t i = 0; i < value.size(); ++i) {
-      out << (i ? ",\n" : "") << inner;
-      write_json(out, value[i], indent + 2);
-    }
-    out << '\n' << pad << ']';
-  } else if (value.is_array()) {
-    out << '[';
-    for (std::size_t i = 0; i < value.size(); ++i) out << (i ? ", " : "") << value[i].dump();
-    out << ']';
-  } else {
-    out << value.dump();
-  }
-}
-
-}  // namespace
+#include "meshes/generator/scene_json.hpp"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -66,7 +30,7 @@ int main(int argc, char** argv) {
         triangles += piece.mesh.triangles.size();
       }
       std::ofstream scene(dir / "scene.json", std::ios::binary | std::ios::trunc);
-      write_json(scene, assembly.scene, 0);
+      fprm::meshgen::write_json(scene, assembly.scene);
       scene << '\n';
       if (!scene) throw std::runtime_error("cannot write " + (dir / "scene.json").string());
       std::cout << assembly.name << ": " << assembly.pieces.size() << " pieces, " << triangles

@@ -176,4 +176,11 @@ TriangleMesh tube(const std::vector<Vector3d>& corners, double radius, double be
   return builder.mesh();
 }
 
+TriangleMesh round_tube(const std::vector<Eigen::Vector3d>& corners, double radius,
+                        double bend_radius) {
+  const double half_angle = std::acos(1.0 - kTubeChordTolerance / radius);
+  const int segments = std::max(12, static_cast<int>(std::ceil(std::numbers::pi / half_angle)));
+  return tube(corners, radius, bend_radius, segments);
+}
+
 }  // namespace fprm::meshgen

@@ -37,4 +37,10 @@ TriangleMesh hollow_box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, do
 TriangleMesh tube(const std::vector<Eigen::Vector3d>& corners, double radius, double bend_radius,
                   int ring_segments);
 
+/// tube() with as many ring segments as keep the inscribed polygon within kTubeChordTolerance
+/// of the true circle (at least 12), so thin and thick pipes get the same geometric accuracy.
+inline constexpr double kTubeChordTolerance = 3e-4;  // m
+TriangleMesh round_tube(const std::vector<Eigen::Vector3d>& corners, double radius,
+                        double bend_radius);
+
 }  // namespace fprm::meshgen
