@@ -39,7 +39,7 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
   reader.reject_unknown_keys({"seed", "max_time", "resolution", "poses_per_grasp",
                               "enhancement_nodes", "neighbors", "grasps_per_step",
                               "max_reflections", "max_walk_steps", "max_nodes", "grasp_bounds",
-                              "rigid", "slide_origins"});
+                              "rigid", "slide_origins", "strategy"});
   PlannerSettings settings;
   PlannerOptions& options = settings.options;
   if (const auto seed = reader.optional_unsigned("seed")) options.seed = *seed;
@@ -66,6 +66,15 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
   if (reader.has("rigid")) {
     if (!reader.member("rigid").is_boolean()) reader.fail("rigid", "must be true or false");
     options.rigid = reader.member("rigid").get<bool>();
+  }
+  if (reader.has("strategy")) {
+    const nlohmann::json& strategy = reader.member("strategy");
+    if (strategy == "fprm")
+      options.strategy = PlannerStrategy::fprm;
+    else if (strategy == "paper")
+      options.strategy = PlannerStrategy::paper;
+    else
+      reader.fail("strategy", "must be \"fprm\" or \"paper\", not " + json_excerpt(strategy));
   }
   options.workspace = workspace;
   settings.options = resolved(options, plate);

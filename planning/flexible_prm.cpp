@@ -201,7 +201,7 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   if (solved()) return;
   PhaseTimer timer(counters_.connection_seconds);
   connect({query_->start, query_->goal}, condition);
-  if (!solved() && !options_.rigid) bridge_query_components(condition);
+  if (!solved() && !options_.rigid && !paper()) bridge_query_components(condition);
 }
 
 std::vector<std::size_t> FlexiblePrm::sample_nodes() {
@@ -289,6 +289,9 @@ std::vector<std::size_t> FlexiblePrm::nearest_matching(
 }
 
 std::vector<std::size_t> FlexiblePrm::connection_candidates(std::size_t v) const {
+  // The paper: the K nearest nodes, those of other components tried (connect() drops the
+  // others as components merge).
+  if (paper()) return roadmap_.nearest(roadmap_.node(v).configuration, options_.neighbors, v);
   // K nodes of other components, the nearest node of each other component first (cheap
   // merging), then the others by distance.
   const std::vector<std::size_t> near = nearest_matching(
@@ -354,6 +357,10 @@ void FlexiblePrm::connect_fresh(const std::vector<std::size_t>& fresh,
   // grasp path (on the bundled scenes ~100 solves each), from at most K of each component's
   // fresh nodes' attempts: one success merges the whole group, so trying every node of a group
   // (the paper's step 2) spent the box scene's entire budget in its first basic step.
+  if (paper()) {
+    connect(fresh, condition);
+    return;
+  }
   connect(fresh, condition, ConnectionScope::same_shape);
   connect(fresh, condition, ConnectionScope::per_component_budget);
 }
@@ -397,7 +404,7 @@ void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
         // at every pose, and almost surely between the cells' other members: skip it (the
         // memo only removes edges, never adds one).
         const std::uint64_t key = splitmix64(from_key ^ splitmix64(to_key));
-        if (mechanical_failures_.contains(key)) {
+        if (!paper() && mechanical_failures_.contains(key)) {
           roadmap_.record_attempt(v, u, false);
           ++counters_.local_plans_skipped;
           continue;
@@ -414,7 +421,7 @@ void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
         const bool success = outcome[i] == LocalPlanOutcome::success;
         roadmap_.record_attempt(v, wave[i], success);
         if (success) roadmap_.add_edge(v, wave[i]);
-        if (mechanical_failure(outcome[i])) mechanical_failures_.insert(keys[i]);
+        if (!paper() && mechanical_failure(outcome[i])) mechanical_failures_.insert(keys[i]);
       }
     }
   }
@@ -439,7 +446,7 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
   std::vector<std::size_t> origins(count);
   for (std::size_t j = 0; j < count; ++j) {
     const std::size_t period = planner_tuning::kQueryWalkPeriod;
-    if (j % period != 0) {
+    if (j % period != 0 || paper()) {
       origins[j] = pick(selection);
       continue;
     }
@@ -447,7 +454,7 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
     origins[j] = side[std::uniform_int_distribution<std::size_t>(0, side.size() - 1)(selection)];
   }
   const auto one_handed = [&](std::size_t j) {
-    return !options_.rigid && j % planner_tuning::kQueryWalkPeriod == 0;
+    return !options_.rigid && !paper() && j % planner_tuning::kQueryWalkPeriod == 0;
   };
   const std::uint64_t first = next_walk_;
   next_walk_ += count;
@@ -545,7 +552,7 @@ std::vector<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
 }
 
 void FlexiblePrm::slide_query_components(const TerminationCondition& condition) {
-  if (options_.rigid || options_.slide_origins == 0) return;
+  if (options_.rigid || options_.slide_origins == 0 || paper()) return;
   const auto [goal_side, start_side] = query_component_nodes(0);
   std::mt19937_64 selection = random_stream(options_.seed, kSlideSelection, counters_.basic_steps);
   // Origins: nodes of the goal's and the start's components never slid from, uniformly, half on
@@ -582,7 +589,7 @@ void FlexiblePrm::slide_query_components(const TerminationCondition& condition) 
 }
 
 void FlexiblePrm::turn_query_edges(const TerminationCondition& condition) {
-  if (options_.rigid || options_.slide_origins == 0) return;
+  if (options_.rigid || options_.slide_origins == 0 || paper()) return;
   // Once per query node: each of its edges turns in place both ways by up to kEdgeTurn, and the
   // plate slides both ways from every kEdgeTurn / kEdgeTurnSlidePoints of turn. A part bent
   // into an assembly usually leaves it edge first once that edge faces the opening (a U in a box

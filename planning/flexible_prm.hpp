@@ -206,6 +206,7 @@ class FlexiblePrm {
   LocalPath local_path(std::size_t from, std::size_t to) const;
   void build_path();
   bool solved() const;
+  bool paper() const { return options_.strategy == PlannerStrategy::paper; }
   void report_progress() const;
 
   const Plate& plate_;

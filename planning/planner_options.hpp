@@ -127,9 +127,21 @@ struct LocalPlannerOptions {
 /// The certificate cap of a path of this resolution: kCertificateCapFactor resolutions.
 double certificate_cap(double resolution);
 
+/// Which planner FlexiblePrm runs (docs/planner.md).
+enum class PlannerStrategy {
+  /// fprm's f-PRM: the paper's basic step plus slides, edge turns, one-handed walks, grouped
+  /// connection with a failure memo, and bridges between the query's components.
+  fprm,
+  /// The paper's f-PRM alone (section 3): sampling (step 1), connection of every new node to its
+  /// K nearest nodes outside its component (step 2), random walks from difficult nodes (step 3),
+  /// and the query's start and goal retried against their K nearest; nothing of fprm's moves.
+  paper,
+};
+
 /// Options of FlexiblePrm. Zero-valued lengths mean "derive from the plate" (documented per
 /// field); counts default to the paper's experiments (section 4).
 struct PlannerOptions {
+  PlannerStrategy strategy = PlannerStrategy::fprm;
   std::uint64_t seed = 1;
   /// Grasps sampled per basic step (step 1 of section 3.1); each gets poses_per_grasp poses.
   std::size_t grasps_per_step = 4;

@@ -36,5 +36,29 @@ TEST(PlannerSettings, BadCountsAndUnknownKeysNameTheField) {
   }
 }
 
+TEST(PlannerSettings, StrategyIsFprmOrPaper) {
+  const Plate belt = test::spring_steel_belt();
+  EXPECT_EQ(
+      parse_planner_settings(nlohmann::json::object(), "s.json", belt, kWorkspace).options.strategy,
+      PlannerStrategy::fprm);
+  EXPECT_EQ(
+      parse_planner_settings({{"strategy", "paper"}}, "s.json", belt, kWorkspace).options.strategy,
+      PlannerStrategy::paper);
+  EXPECT_EQ(
+      parse_planner_settings({{"strategy", "fprm"}}, "s.json", belt, kWorkspace).options.strategy,
+      PlannerStrategy::fprm);
+  for (const nlohmann::json& bad :
+       {nlohmann::json{{"strategy", "Paper"}}, nlohmann::json{{"strategy", 1}}}) {
+    try {
+      parse_planner_settings(bad, "s.json", belt, kWorkspace);
+      ADD_FAILURE() << bad.dump();
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("planner.strategy"), std::string::npos) << what;
+      EXPECT_NE(what.find(bad["strategy"].dump()), std::string::npos) << what;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace fprm

@@ -68,6 +68,31 @@ TEST_F(FlexiblePrmTest, SolvesSlotWorldForMostSeeds) {
   EXPECT_GE(solved, 9u) << "of " << seeds << " seeds";
 }
 
+TEST_F(FlexiblePrmTest, PaperStrategySolvesSlotWorldWithoutFprmMoves) {
+  // The paper's f-PRM alone: sampling, connection to the K nearest, random walks from difficult
+  // nodes. It must solve the slot world (its pocket is reached by bending through the hole) for
+  // most seeds, and never slide, turn an edge, walk one-handed or skip a plan by the memo.
+  const std::uint64_t seeds = 6;
+  std::uint64_t solved = 0;
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    PlannerOptions options = test_options(seed, world);
+    options.strategy = PlannerStrategy::paper;
+    FlexiblePrm planner(plate, solver, validator, options);
+    planner.set_query(test::slot_start(), test::slot_goal());
+    if (planner.solve(TerminationCondition().with_max_steps(40)) == PlannerStatus::solved) {
+      ++solved;
+      expect_valid_path(planner);
+    }
+    const PlannerStats stats = planner.stats();
+    EXPECT_EQ(stats.slides, 0u) << "seed " << seed;
+    EXPECT_EQ(stats.edge_turns, 0u) << "seed " << seed;
+    EXPECT_EQ(stats.one_handed_walks, 0u) << "seed " << seed;
+    EXPECT_EQ(stats.move_nodes, 0u) << "seed " << seed;
+    EXPECT_EQ(stats.local_plans_skipped, 0u) << "seed " << seed;
+  }
+  EXPECT_GE(solved, 4u) << "of " << seeds << " seeds";
+}
+
 std::vector<Configuration> plan_with_threads(const Plate& plate, const ShapeSolver& solver,
                                              const ConfigurationValidator& validator,
                                              const BoxWorld& world, int threads) {
