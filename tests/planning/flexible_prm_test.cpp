@@ -116,6 +116,31 @@ TEST_F(FlexiblePrmTest, SameSeedSamePathForOneAndTwoThreads) {
   }
 }
 
+TEST_F(FlexiblePrmTest, PaperStrategyGrowsTheSameRoadmapForOneAndTwoThreads) {
+  // Determinism of the paper's configuration: node for node the same roadmap after a few basic
+  // steps, whatever the thread count (whether or not it is solved by then).
+  std::vector<Configuration> nodes[2];
+  std::size_t edges[2] = {0, 0};
+  for (int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    PlannerOptions options = test_options(2, world);
+    options.strategy = PlannerStrategy::paper;
+    FlexiblePrm planner(plate, solver, validator, options);
+    planner.set_query(test::slot_start(), test::slot_goal());
+    planner.solve(TerminationCondition().with_max_steps(6));
+    for (std::size_t i = 0; i < planner.roadmap().node_count(); ++i)
+      nodes[threads - 1].push_back(planner.roadmap().node(i).configuration);
+    edges[threads - 1] = planner.roadmap().edge_count();
+  }
+  EXPECT_EQ(edges[0], edges[1]);
+  ASSERT_EQ(nodes[0].size(), nodes[1].size());
+  ASSERT_GT(nodes[0].size(), 2u);
+  for (std::size_t i = 0; i < nodes[0].size(); ++i) {
+    ASSERT_TRUE(test::near(nodes[0][i].pose.translation, nodes[1][i].pose.translation, 0.0)) << i;
+    ASSERT_TRUE(test::near(nodes[0][i].shape, nodes[1][i].shape, 0.0)) << i;
+  }
+}
+
 TEST_F(FlexiblePrmTest, UnreachableGoalExhaustsTheBudget) {
   // Close the hole: the +x side cannot be reached.
   BoxWorld closed = world;
