@@ -18,25 +18,36 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 BOX = os.path.join(HERE, "..", "meshes", "box", "scene.json")
 BUNDLED_GOAL_X = 0.039  # m, goal.translation[0] of meshes/box/scene.json
 
-parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-parser.add_argument("--out", default="box-study", help="output directory")
-parser.add_argument("--scheduler", help="Dask scheduler address instead of local processes")
-parser.add_argument("--max-time", type=float, default=25.0, help="budget per run, s")
-args = parser.parse_args()
 
-os.makedirs(args.out, exist_ok=True)
-table = os.path.join(args.out, "study.csv")
-grid = {
-    "plate.thickness": [0.0002, 0.0003, 0.0005],
-    "goal.translation.0": [round(BUNDLED_GOAL_X + d, 6) for d in (0.0, 0.02, 0.04)],
-}
-rows = fprm.study.run([BOX], grid, seeds=[1], table=table,
-                      paths_dir=os.path.join(args.out, "paths"), max_time=args.max_time,
-                      scheduler=args.scheduler,
-                      progress=lambda row: print(row["plate.thickness"], row["goal.translation.0"],
-                                                 "solved" if row["solved"] else "not solved",
-                                                 row["error"], f"{row['seconds']} s", flush=True))
-picture = fprm.study.plot(table, "plate.thickness", "goal.translation.0",
-                          os.path.join(args.out, "feasibility.png"),
-                          title="box: certified path found (solved/runs, median time)")
-print(f"{len(rows)} new runs in {table}; map {picture}")
+def report(row):
+    verdict = "solved" if row["solved"] else "not solved"
+    print(row["plate.thickness"], row["goal.translation.0"], verdict, row["error"],
+          f"{row['seconds']} s", flush=True)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", default="box-study", help="output directory")
+    parser.add_argument("--scheduler", help="Dask scheduler address instead of local processes")
+    parser.add_argument("--max-time", type=float, default=25.0, help="budget per run, s")
+    args = parser.parse_args()
+
+    os.makedirs(args.out, exist_ok=True)
+    table = os.path.join(args.out, "study.csv")
+    grid = {
+        "plate.thickness": [0.0002, 0.0003, 0.0005],
+        "goal.translation.0": [round(BUNDLED_GOAL_X + d, 6) for d in (0.0, 0.02, 0.04)],
+    }
+    rows = fprm.study.run([BOX], grid, seeds=[1], table=table,
+                          paths_dir=os.path.join(args.out, "paths"), max_time=args.max_time,
+                          scheduler=args.scheduler, progress=report)
+    picture = fprm.study.plot(table, "plate.thickness", "goal.translation.0",
+                              os.path.join(args.out, "feasibility.png"),
+                              title="box: certified path found (solved/runs, median time)")
+    print(f"{len(rows)} new runs in {table}; map {picture}")
+
+
+# Dask and the local runner may start worker processes by importing this file again: the study
+# runs only here.
+if __name__ == "__main__":
+    main()
