@@ -42,7 +42,7 @@ include(cmake/FprmDependencies.cmake)
 include(cmake/FprmModule.cmake)
 
 # Modules in dependency order: each may use only those before it.
-set(FPRM_MODULES geometry mechanics planning io api)
+set(FPRM_MODULES geometry mechanics validation planning io api)
 # Library headers are included as <fprm/MODULE/file.hpp>, in the tree as when installed, so their
 # names cannot collide with another library's. The build tree's include/fprm links each module's
 # directory; the installed tree copies the headers there.
@@ -63,14 +63,11 @@ fprm_write_umbrella_header()
 # The generator of the bundled obstacle assemblies (scripts/generate-meshes).
 add_subdirectory(meshes/generator)
 
-# Umbrella target: everything a consumer of the library needs.
+# Umbrella target: every module but fprm::validation (which links CHOLMOD; link it by name).
 add_library(fprm_fprm INTERFACE)
 set_target_properties(fprm_fprm PROPERTIES EXPORT_NAME fprm)
-foreach(module ${FPRM_MODULES})
-  if(TARGET fprm_${module})
-    target_link_libraries(fprm_fprm INTERFACE fprm_${module})
-  endif()
-endforeach()
+get_property(umbrella_modules GLOBAL PROPERTY FPRM_UMBRELLA_MODULES)
+target_link_libraries(fprm_fprm INTERFACE ${umbrella_modules})
 add_library(fprm::fprm ALIAS fprm_fprm)
 install(TARGETS fprm_fprm EXPORT fprmTargets)
 

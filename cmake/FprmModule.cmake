@@ -1,9 +1,9 @@
-# fprm_add_module(NAME SOURCES ... HEADERS ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+# fprm_add_module(NAME [NOT_IN_UMBRELLA] SOURCES ... HEADERS ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Creates the library fprm_NAME with alias fprm::NAME, exported as fprm::NAME. Headers are
 # included as <fprm/NAME/file.hpp>, in the tree (through the build tree's include/fprm links)
-# and when installed.
+# and when installed. NOT_IN_UMBRELLA keeps the module out of fprm::fprm and <fprm/fprm.hpp>.
 function(fprm_add_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "NOT_IN_UMBRELLA" "" "SOURCES;HEADERS;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   set(target fprm_${name})
   add_library(${target} ${ARG_SOURCES} ${ARG_HEADERS})
   add_library(fprm::${name} ALIAS ${target})
@@ -18,10 +18,12 @@ function(fprm_add_module name)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(FILES ${ARG_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/fprm/${name})
-  # For the umbrella header <fprm/fprm.hpp>.
-  foreach(header ${ARG_HEADERS})
-    set_property(GLOBAL APPEND PROPERTY FPRM_PUBLIC_HEADERS fprm/${name}/${header})
-  endforeach()
+  if(NOT ARG_NOT_IN_UMBRELLA)
+    set_property(GLOBAL APPEND PROPERTY FPRM_UMBRELLA_MODULES ${target})
+    foreach(header ${ARG_HEADERS})
+      set_property(GLOBAL APPEND PROPERTY FPRM_PUBLIC_HEADERS fprm/${name}/${header})
+    endforeach()
+  endif()
 endfunction()
 
 # Writes <fprm/fprm.hpp>, which includes every public header of the modules made so far, into

@@ -1,10 +1,11 @@
 fprm_add_module(mechanics
   SOURCES
+    arc_length_resampling.cpp
+    elastica_model.cpp
     conjugate_gradient_minimizer.cpp
     default_start.cpp
     default_start.hpp
     elastic_energy.cpp
-    elastica_model.cpp
     elastica_shooting.cpp
     elastica_shooting.hpp
     elastic_limits.cpp
@@ -21,14 +22,10 @@ fprm_add_module(mechanics
     material.cpp
     plate.cpp
     control_point_choice.cpp
-    convergence_study.cpp
-    reference_comparison.cpp
-    reference_energy.cpp
-    reference_model.cpp
-    sparse_newton.cpp
   HEADERS
-    elastic_energy.hpp
+    arc_length_resampling.hpp
     elastica_model.hpp
+    elastic_energy.hpp
     elastic_limits.hpp
     equilibrium.hpp
     grasp.hpp
@@ -36,10 +33,4 @@ fprm_add_module(mechanics
     plate.hpp
     quadrature.hpp
     control_point_choice.hpp
-    convergence_study.hpp
-    reference_comparison.hpp
-    reference_energy.hpp
-    reference_model.hpp
-    sparse_newton.hpp
-  PUBLIC_DEPS fprm::geometry
-  PRIVATE_DEPS SuiteSparse::CHOLMOD)
+  PUBLIC_DEPS fprm::geometry)

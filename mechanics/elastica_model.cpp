@@ -9,8 +9,8 @@
 #include <optional>
 
 #include "fprm/geometry/input_error.hpp"
+#include "fprm/mechanics/arc_length_resampling.hpp"
 #include "fprm/mechanics/elastica_shooting.hpp"
-#include "fprm/mechanics/reference_model.hpp"
 
 namespace fprm {
 

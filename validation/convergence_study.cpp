@@ -1,4 +1,4 @@
-#include "fprm/mechanics/convergence_study.hpp"
+#include "fprm/validation/convergence_study.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -9,8 +9,8 @@
 #include "fprm/mechanics/equilibrium.hpp"
 #include "fprm/mechanics/grasp.hpp"
 #include "fprm/mechanics/plate.hpp"
-#include "fprm/mechanics/reference_comparison.hpp"
-#include "fprm/mechanics/reference_model.hpp"
+#include "fprm/validation/reference_comparison.hpp"
+#include "fprm/validation/reference_model.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "fprm/mechanics/reference_comparison.hpp"
+#include "fprm/validation/reference_comparison.hpp"
 
 #include <algorithm>
 #include <cmath>

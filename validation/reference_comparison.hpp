@@ -5,7 +5,7 @@
 #include "fprm/geometry/bezier_curve.hpp"
 #include "fprm/mechanics/elastic_energy.hpp"
 #include "fprm/mechanics/plate.hpp"
-#include "fprm/mechanics/reference_model.hpp"
+#include "fprm/validation/reference_model.hpp"
 
 namespace fprm {
 

@@ -1,4 +1,4 @@
-#include "fprm/mechanics/reference_energy.hpp"
+#include "fprm/validation/reference_energy.hpp"
 
 #include <array>
 #include <cmath>

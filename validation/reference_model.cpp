@@ -1,4 +1,4 @@
-#include "fprm/mechanics/reference_model.hpp"
+#include "fprm/validation/reference_model.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -7,8 +7,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "fprm/mechanics/reference_energy.hpp"
-#include "fprm/mechanics/sparse_newton.hpp"
+#include "fprm/validation/reference_energy.hpp"
+#include "fprm/validation/sparse_newton.hpp"
 
 namespace fprm {
 
@@ -26,24 +26,6 @@ constexpr std::array<std::array<double, 2>, 3> kStartGuesses = {
 constexpr int kFitSamples = 200;  // samples of the Hermite tangent angle for the (a, b) fit
 
 /// Cumulative arc length at each point of a polyline.
-Eigen::VectorXd cumulative_length(const Eigen::Matrix2Xd& curve) {
-  Eigen::VectorXd s(curve.cols());
-  s[0] = 0.0;
-  for (Eigen::Index k = 1; k < curve.cols(); ++k)
-    s[k] = s[k - 1] + (curve.col(k) - curve.col(k - 1)).norm();
-  return s;
-}
-
-Eigen::Vector2d point_at_length(const Eigen::Matrix2Xd& curve, const Eigen::VectorXd& s,
-                                double length) {
-  const Eigen::Index last = curve.cols() - 1;
-  const auto it = std::upper_bound(s.data(), s.data() + s.size(), length);
-  const Eigen::Index k = std::clamp<Eigen::Index>(it - s.data() - 1, 0, last - 1);
-  const double piece = s[k + 1] - s[k];
-  const double t = piece > 0.0 ? std::clamp((length - s[k]) / piece, 0.0, 1.0) : 0.0;
-  return (1.0 - t) * curve.col(k) + t * curve.col(k + 1);
-}
-
 /// Nodes of the chain of N equal segments whose tangent angle at segment midpoint s is
 /// theta s/L + a sin(pi s/L) + b sin(2 pi s/L).
 Eigen::Matrix2Xd angle_chain(const Plate& plate, const Grasp& grasp, int segments, double a,
@@ -145,18 +127,6 @@ Eigen::Matrix2Xd hermite_start(const Plate& plate, const Grasp& grasp, int segme
 }
 
 }  // namespace
-
-Eigen::Matrix2Xd resample_by_arc_length(const Eigen::Matrix2Xd& curve, int segments) {
-  if (curve.cols() < 2 || segments < 1)
-    throw std::invalid_argument("resample_by_arc_length: need 2 points and 1 segment");
-  const Eigen::VectorXd s = cumulative_length(curve);
-  Eigen::Matrix2Xd out(2, segments + 1);
-  for (int j = 0; j <= segments; ++j)
-    out.col(j) = point_at_length(curve, s, s[s.size() - 1] * j / segments);
-  out.col(0) = curve.col(0);
-  out.col(segments) = curve.col(curve.cols() - 1);
-  return out;
-}
 
 Eigen::Matrix2Xd reference_default_start(const Plate& plate, const Grasp& grasp, int segments) {
   Eigen::Matrix2Xd nodes;

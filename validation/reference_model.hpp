@@ -1,12 +1,13 @@
 #pragma once
 /// The high-resolution reference model (paper section 4's remark: "to determine precisely the
 /// stress and strain … we would need … hundreds of points"): the discrete elastica of
-/// mechanics/reference_energy.hpp with hundreds of segments, solved by sparse Newton with CHOLMOD.
+/// validation/reference_energy.hpp with hundreds of segments, solved by sparse Newton with CHOLMOD.
 /// It measures how accurate the Bézier model is for a given number of control points and gives
 /// the precise strain and curvature of a grasped plate.
 
 #include <Eigen/Core>
 
+#include "fprm/mechanics/arc_length_resampling.hpp"
 #include "fprm/mechanics/elastic_energy.hpp"
 #include "fprm/mechanics/grasp.hpp"
 #include "fprm/mechanics/plate.hpp"
@@ -51,9 +52,5 @@ ReferenceSolution solve_reference(const Plate& plate, const Grasp& grasp,
 
 /// The default start of solve_reference: N+1 nodes from the origin to the grasp end.
 Eigen::Matrix2Xd reference_default_start(const Plate& plate, const Grasp& grasp, int segments);
-
-/// `curve` (2 x K, K >= 2) resampled into `segments` pieces of equal arc length (segments + 1
-/// points, the first and last those of `curve`).
-Eigen::Matrix2Xd resample_by_arc_length(const Eigen::Matrix2Xd& curve, int segments);
 
 }  // namespace fprm

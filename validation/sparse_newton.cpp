@@ -1,4 +1,4 @@
-#include "fprm/mechanics/sparse_newton.hpp"
+#include "fprm/validation/sparse_newton.hpp"
 
 #include <cholmod.h>
 

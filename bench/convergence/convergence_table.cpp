@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "fprm/mechanics/control_point_choice.hpp"
-#include "fprm/mechanics/convergence_study.hpp"
-#include "fprm/mechanics/reference_comparison.hpp"
+#include "fprm/validation/convergence_study.hpp"
+#include "fprm/validation/reference_comparison.hpp"
 
 namespace {
 

@@ -1,10 +1,10 @@
-// Cost of one reference solve (mechanics/reference_model.hpp) from its default start, per study
+// Cost of one reference solve (validation/reference_model.hpp) from its default start, per study
 // grasp and segment count. Run with --benchmark_repetitions=5
 // --benchmark_report_aggregates_only=true for medians.
 
 #include <benchmark/benchmark.h>
 
-#include "fprm/mechanics/convergence_study.hpp"
+#include "fprm/validation/convergence_study.hpp"
 
 namespace {
 

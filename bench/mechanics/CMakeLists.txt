@@ -2,4 +2,4 @@ fprm_add_benchmark(fprm_mechanics_bench
   SOURCES equilibrium_bench.cpp
   LIBS fprm::mechanics)
 # The Bézier model's accuracy table against the exact elastica (plain CSV rows, not timed).
-fprm_add_benchmark(fprm_bezier_accuracy SOURCES bezier_accuracy.cpp LIBS fprm::mechanics)
+fprm_add_benchmark(fprm_bezier_accuracy SOURCES bezier_accuracy.cpp LIBS fprm::validation)

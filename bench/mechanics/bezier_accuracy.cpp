@@ -16,7 +16,7 @@
 #include "fprm/mechanics/elastic_limits.hpp"
 #include "fprm/mechanics/elastica_model.hpp"
 #include "fprm/mechanics/equilibrium.hpp"
-#include "fprm/mechanics/reference_model.hpp"
+#include "fprm/validation/reference_model.hpp"
 
 namespace fprm {
 namespace {

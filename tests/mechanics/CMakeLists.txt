@@ -12,4 +12,4 @@ fprm_add_test_suite(fprm_mechanics_tests
     plate_test.cpp
     quadrature_test.cpp
     reference_model_test.cpp
-  LIBS fprm::mechanics)
+  LIBS fprm::mechanics fprm::validation)

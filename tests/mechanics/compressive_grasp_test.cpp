@@ -11,7 +11,7 @@
 #include "fprm/geometry/bezier_curve.hpp"
 #include "fprm/mechanics/elastica_model.hpp"
 #include "fprm/mechanics/equilibrium.hpp"
-#include "fprm/mechanics/reference_model.hpp"
+#include "fprm/validation/reference_model.hpp"
 #include "tests/support/test_plates.hpp"
 
 namespace fprm {

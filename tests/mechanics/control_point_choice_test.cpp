@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "fprm/mechanics/convergence_study.hpp"
+#include "fprm/validation/convergence_study.hpp"
 
 namespace fprm {
 namespace {

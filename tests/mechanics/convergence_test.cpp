@@ -9,7 +9,7 @@
 #include <map>
 #include <string>
 
-#include "fprm/mechanics/convergence_study.hpp"
+#include "fprm/validation/convergence_study.hpp"
 
 namespace fprm {
 namespace {

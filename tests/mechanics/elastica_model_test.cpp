@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "fprm/mechanics/reference_model.hpp"
+#include "fprm/validation/reference_model.hpp"
 #include "tests/support/test_plates.hpp"
 
 namespace fprm {

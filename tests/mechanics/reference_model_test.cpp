@@ -1,4 +1,4 @@
-#include "fprm/mechanics/reference_model.hpp"
+#include "fprm/validation/reference_model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 
-#include "fprm/mechanics/reference_energy.hpp"
+#include "fprm/validation/reference_energy.hpp"
 #include "tests/support/eigen_compare.hpp"
 
 namespace fprm {
