@@ -1,5 +1,5 @@
 #pragma once
-// Exit codes of every fprm command (FORMATS.md, "Commands and exit codes").
+// Exit codes of every fprm command (docs/commands.md, "Exit codes").
 
 namespace fprm::exit_code {
 inline constexpr int ok = 0;

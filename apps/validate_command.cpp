@@ -1,5 +1,5 @@
 // fprm validate: re-checks a path file against its scene, independently of the planner that
-// wrote it (FORMATS.md "Path file").
+// wrote it (docs/path-format.md).
 
 #include <iomanip>
 #include <iostream>

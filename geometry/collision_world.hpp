@@ -77,8 +77,8 @@ class CollisionWorld {
 
   /// True when the plate is in collision or clearance(plate, pose) < distance, decided with
   /// early exit (faster than computing the clearance): a configuration respects a scene's
-  /// safety clearance d (FORMATS.md; 0 forbids contact only) iff !closer_than(plate, pose, d).
-  /// For distance <= 0 this is in_collision.
+  /// safety clearance d (docs/geometry.md; 0 forbids contact only) iff !closer_than(plate, pose,
+  /// d). For distance <= 0 this is in_collision.
   bool closer_than(const PlateCollisionModel& plate, const Pose& pose, double distance) const;
 
   /// A fast estimate that is an UPPER bound of clearance(), never a safety distance: each plate

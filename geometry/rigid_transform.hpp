@@ -1,6 +1,7 @@
 #pragma once
-/// Rigid transforms of the plate and the obstacles (FORMATS.md "Pose"): a plate-frame point p
-/// is at R(r) p + t in the world, with r a rotation vector (unit axis times angle, radians).
+/// Rigid transforms of the plate and the obstacles (docs/geometry.md, "Frames and poses"): a
+/// plate-frame point p is at R(r) p + t in the world, with r a rotation vector (unit axis times
+/// angle, radians).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -15,7 +15,7 @@ struct TriangleMesh {
   Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> faces;
 };
 
-/// `mesh` with every vertex p moved to R(r) p + t (FORMATS.md); faces unchanged.
+/// `mesh` with every vertex p moved to R(r) p + t (docs/geometry.md); faces unchanged.
 TriangleMesh transformed(const TriangleMesh& mesh, const Pose& pose);
 
 /// The axis-aligned box of the vertices (empty box for an empty mesh).

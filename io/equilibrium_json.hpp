@@ -9,7 +9,8 @@
 
 namespace fprm {
 
-/// Control points as FORMATS.md writes them: [[x1, 0, x3], ...] in the plate frame, metres.
+/// Control points as docs/path-format.md writes them: [[x1, 0, x3], ...] in the plate frame,
+/// metres.
 nlohmann::json control_points_to_json(const ControlPoints& points);
 
 /// Inverse of control_points_to_json. Requires `count` points, each three finite numbers with

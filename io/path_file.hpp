@@ -1,5 +1,6 @@
 #pragma once
-/// The `fprm-path` file (FORMATS.md): the plate as planned and the dense list of waypoints.
+/// The `fprm-path` file (docs/path-format.md): the plate as planned and the dense list of
+/// waypoints.
 
 #include <nlohmann/json.hpp>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-/// The scene's `planner` object (FORMATS.md; docs/scene-format.md): planner options and budget.
+/// The scene's `planner` object (docs/scene-format.md): planner options and budget.
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,9 +16,10 @@ struct PlannerSettings {
 };
 
 /// Reads `planner` (an object, {} when the scene has none) found in `source`. Keys: `seed`,
-/// `max_time`, `resolution` (FORMATS.md), and fprm's `poses_per_grasp` (N), `enhancement_nodes`
-/// (M), `neighbors` (K), `grasps_per_step`, `max_reflections`, `max_walk_steps`, `max_nodes`,
-/// `grasp_bounds` ({"min": [x1, x3, theta], "max": [...]}), `rigid`, `slide_origins`, `strategy`
+/// `max_time`, `resolution` (docs/scene-format.md), and fprm's `poses_per_grasp` (N),
+/// `enhancement_nodes` (M), `neighbors` (K), `grasps_per_step`, `max_reflections`,
+/// `max_walk_steps`, `max_nodes`, `grasp_bounds` ({"min": [x1, x3, theta], "max": [...]}), `rigid`,
+/// `slide_origins`, `strategy`
 /// ("fprm" or "paper"). Throws InputError naming the key ("planner.neighbors") for unknown keys,
 /// wrong types and out-of-range values.
 PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std::string& source,

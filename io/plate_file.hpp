@@ -1,5 +1,5 @@
 #pragma once
-/// The plate JSON object of FORMATS.md: `length`, `width`, `thickness`, optional
+/// The plate JSON object of docs/plate-format.md: `length`, `width`, `thickness`, optional
 /// `control_points`, and either `material` (a preset name) or `youngs_modulus`,
 /// `poisson_ratio`, `yield_strain`. SI units.
 

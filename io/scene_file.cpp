@@ -15,7 +15,7 @@ namespace fprm {
 namespace {
 
 // Control points given with a grasp must agree with the four points the grasp fixes within
-// the tolerance FORMATS.md uses for an equilibrium (1e-3 L); hand-typed rounding passes.
+// the tolerance docs/scene-format.md gives for an equilibrium (1e-3 L); hand-typed rounding passes.
 constexpr double kFixedPointTolerance = 1e-3;
 
 std::string indexed(const std::string& key_path, std::size_t index) {

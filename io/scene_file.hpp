@@ -1,5 +1,5 @@
 #pragma once
-/// The `fprm-scene` file (FORMATS.md, docs/scene-format.md): a plate, an obstacle assembly,
+/// The `fprm-scene` file (docs/scene-format.md): a plate, an obstacle assembly,
 /// the workspace, the clearance, a start and a goal configuration, and planner options.
 
 #include <Eigen/Geometry>

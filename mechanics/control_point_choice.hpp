@@ -1,6 +1,6 @@
 #pragma once
-/// The number of Bézier control points fprm uses when a plate file gives none (FORMATS.md: "a
-/// count that does not lock for that plate").
+/// The number of Bézier control points fprm uses when a plate file gives none: a count that does
+/// not lock for that plate (docs/plate-format.md, docs/mechanics.md).
 
 #include "fprm/mechanics/plate.hpp"
 

@@ -13,10 +13,10 @@ namespace fprm {
 
 /// Tuning constants of the planner, after OMPL's `magic` namespace in PRM.cpp.
 namespace planner_tuning {
-/// Default planner.resolution as a fraction of L (FORMATS.md: default L/100).
+/// Default planner.resolution as a fraction of L (docs/scene-format.md: default L/100).
 inline constexpr double kResolutionFraction = 0.01;
-/// An edge's end shape must match the target node's within this fraction of L (FORMATS.md's
-/// equilibrium tolerance 1e-3 L).
+/// An edge's end shape must match the target node's within this fraction of L
+/// (docs/path-format.md's equilibrium tolerance 1e-3 L).
 inline constexpr double kShapeMatchFraction = 1e-3;
 /// Snap-through test: if a grasp step of this length (metres, as a fraction of the resolution, in
 /// the metric of ConfigurationMetric) still moves the plate by more than the resolution, the

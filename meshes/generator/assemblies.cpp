@@ -51,23 +51,24 @@ ordered_json scene_json(const SceneDescription& d, const std::vector<Piece>& pie
   const Grasp goal_grasp = arc_grasp(plate.length, d.goal_turning);
   ordered_json obstacles = ordered_json::array();
   for (const Piece& piece : pieces) obstacles.push_back({{"mesh", piece.name + ".off"}});
-  return {{"format", "fprm-scene"},
-          {"version", 1},
-          {"plate",
-           {{"length", d.plate.length},
-            {"width", d.plate.width},
-            {"thickness", d.plate.thickness},
-            {"control_points", plate.control_points},
-            {"material", d.plate.material}}},
-          {"obstacles", obstacles},
-          {"workspace", {{"min", array3(d.workspace_min)}, {"max", array3(d.workspace_max)}}},
-          {"clearance", 0.0},
-          {"start", configuration_json(Grasp{plate.length, 0.0, 0.0}, d.start_translation,
-                                       Vector3d::Zero())},
-          {"goal", configuration_json(goal_grasp, d.goal_translation, d.goal_rotation,
-                                      arc_control_points(plate, goal_grasp, d.goal_turning))},
-          // resolution = L/100, the FORMATS.md default, written out so the file says it.
-          {"planner", {{"seed", 1}, {"max_time", 60}, {"resolution", plate.length / 100.0}}}};
+  return {
+      {"format", "fprm-scene"},
+      {"version", 1},
+      {"plate",
+       {{"length", d.plate.length},
+        {"width", d.plate.width},
+        {"thickness", d.plate.thickness},
+        {"control_points", plate.control_points},
+        {"material", d.plate.material}}},
+      {"obstacles", obstacles},
+      {"workspace", {{"min", array3(d.workspace_min)}, {"max", array3(d.workspace_max)}}},
+      {"clearance", 0.0},
+      {"start",
+       configuration_json(Grasp{plate.length, 0.0, 0.0}, d.start_translation, Vector3d::Zero())},
+      {"goal", configuration_json(goal_grasp, d.goal_translation, d.goal_rotation,
+                                  arc_control_points(plate, goal_grasp, d.goal_turning))},
+      // resolution = L/100, the default of docs/scene-format.md, written out so the file says it.
+      {"planner", {{"seed", 1}, {"max_time", 60}, {"resolution", plate.length / 100.0}}}};
 }
 
 // The claims the scenes rest on, checked whenever the assemblies are generated: a cavity whose

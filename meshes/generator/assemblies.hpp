@@ -16,7 +16,7 @@ struct Piece {
 };
 
 /// An assembly: its directory name under meshes/, its pieces, and its `fprm-scene` document
-/// (FORMATS.md) whose obstacles list every piece's file.
+/// (docs/scene-format.md) whose obstacles list every piece's file.
 struct Assembly {
   std::string name;
   std::vector<Piece> pieces;

@@ -1,5 +1,6 @@
 #pragma once
-/// JSON helpers shared by the generators: scene files written the way FORMATS.md shows them.
+/// JSON helpers shared by the generators: scene files written the way docs/scene-format.md shows
+/// them.
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>

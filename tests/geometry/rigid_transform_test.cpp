@@ -78,7 +78,7 @@ TEST(RigidTransform, IsWellBehavedNearPi) {
 }
 
 TEST(RigidTransform, IsometryAppliesRotationThenTranslation) {
-  // FORMATS.md: a plate-frame point p is at R(r) p + t. A quarter turn about z maps x to y.
+  // docs/geometry.md: a plate-frame point p is at R(r) p + t. A quarter turn about z maps x to y.
   Pose pose;
   pose.translation = Eigen::Vector3d(1.0, 2.0, 3.0);
   pose.rotation = Eigen::Vector3d(0.0, 0.0, kPi / 2);

@@ -173,8 +173,8 @@ TEST(EquilibriumAccuracy, AccurateQuadraturesAgreeOnConvergedShapes) {
 }
 
 // The Gauss–Legendre default (one rule of 3 (n+1) points) against Simpson with 1024 intervals
-// (the accurate quadrature of FORMATS.md): measured 4.7e-9 L and 8.3e-8 relative energy at 8
-// points, 2.4e-7 L and 1.6e-10 at 16 (mostly Simpson's own error there). Tolerances are ~4x
+// (the accurate quadrature of docs/path-format.md): measured 4.7e-9 L and 8.3e-8 relative energy at
+// 8 points, 2.4e-7 L and 1.6e-10 at 16 (mostly Simpson's own error there). Tolerances are ~4x
 // those. The composite rule used before was off by 6.5e-7 L / 6e-5 and 3.8e-5 L / 7e-8.
 TEST(EquilibriumAccuracy, GaussLegendreFindsTheAccurateQuadraturesMinimum) {
   struct Case {
