@@ -52,15 +52,19 @@ LocalPath LocalPlanner::extend(const Configuration& from, const Grasp& grasp,
   return follow(from, grasp, pose, RigidCheck::valid_prefix, margin);
 }
 
+double LocalPlanner::known_margin(const Configuration& configuration, double& margin) const {
+  if (std::isnan(margin)) margin = validator_.margin(configuration, options_.certificate_cap);
+  return margin;
+}
+
 LocalPath LocalPlanner::follow(const Configuration& from, const Grasp& grasp, const Pose& pose,
                                RigidCheck check, double& margin) const {
   LocalPath path;
   path.configurations.push_back(from);
-  margin = validator_.margin(from, options_.certificate_cap);
-  if (margin < 0.0) {
-    path.outcome = LocalPlanOutcome::rigid_motion_invalid;
-    return path;
-  }
+  // `from` is valid (the precondition), so its margin is computed only where a certificate
+  // needs more than the lower bound 0: a motion whose other end's margin covers it alone
+  // does not.
+  margin = kUnknownMargin;
   path.outcome = rigid_phase(from, pose, check, path.configurations, margin);
   if (path.outcome == LocalPlanOutcome::success)
     path.outcome = grasp_phase(grasp, path.configurations, margin, path.solves);
@@ -81,7 +85,9 @@ LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to)
     CertificateOptions certificate;
     certificate.cap = options_.certificate_cap;
     const double to_margin = validator_.margin(to, options_.certificate_cap);
-    if (!certify_motion(plate_, validator_, reached, margin, to, to_margin, certificate).certified)
+    if (!certify_motion(plate_, validator_, reached, known_margin(reached, margin), to, to_margin,
+                        certificate)
+             .certified)
       path.outcome = LocalPlanOutcome::deformation_invalid;
     else
       path.configurations.push_back(to);
@@ -112,9 +118,8 @@ LocalPlanOutcome LocalPlanner::rigid_phase(const Configuration& from, const Pose
     if (fine) break;
     steps *= 2;
   }
-  RigidCertification certification{
-      *this, grid, check,
-      std::vector<double>(grid.size(), std::numeric_limits<double>::quiet_NaN()), 0};
+  RigidCertification certification{*this, grid, check,
+                                   std::vector<double>(grid.size(), kUnknownMargin), 0};
   certification.margins.front() = margin;
   certification.margins.back() = validator_.margin(grid.back(), options_.certificate_cap);
   if (check == RigidCheck::all_coarse_to_fine && !(certification.margins.back() >= 0.0))
@@ -127,8 +132,10 @@ LocalPlanOutcome LocalPlanner::rigid_phase(const Configuration& from, const Pose
 
 bool LocalPlanner::RigidCertification::certify(std::size_t i, std::size_t j) {
   const Plate& plate = planner.plate_;
-  const double margin_i = margins[i], margin_j = margins[j];
-  if (margin_j >= 0.0 && margin_i + margin_j >= motion_speed_bound(plate, grid[i], grid[j])) {
+  const double margin_j = margins[j];
+  const double speed = motion_speed_bound(plate, grid[i], grid[j]);
+  // Only the start's margin can be unknown here; it is at least 0.
+  if (margin_j >= 0.0 && (std::isnan(margins[i]) ? 0.0 : margins[i]) + margin_j >= speed) {
     certified_to = j;
     return true;
   }
@@ -136,9 +143,14 @@ bool LocalPlanner::RigidCertification::certify(std::size_t i, std::size_t j) {
     if (!(margin_j >= 0.0)) return false;
     CertificateOptions options;
     options.cap = planner.options_.certificate_cap;
-    if (!certify_motion(plate, planner.validator_, grid[i], margin_i, grid[j], margin_j, options)
+    if (!certify_motion(plate, planner.validator_, grid[i],
+                        planner.known_margin(grid[i], margins[i]), grid[j], margin_j, options)
              .certified)
       return false;
+    certified_to = j;
+    return true;
+  }
+  if (margin_j >= 0.0 && planner.known_margin(grid[i], margins[i]) + margin_j >= speed) {
     certified_to = j;
     return true;
   }
@@ -163,6 +175,7 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Conf
   if (grasp_length == 0.0) return LocalPlanOutcome::success;
   CertificateOptions certificate;
   certificate.cap = options_.certificate_cap;
+  if (!(known_margin(start, margin) >= 0.0)) return LocalPlanOutcome::rigid_motion_invalid;
   // Conservative advancement: `margin` is a lower bound of the current configuration's margin
   // (its own, or what is left of the last computed one after the motion since), and a step
   // whose points move less than it needs no check.

@@ -2,6 +2,7 @@
 /// The quasi-static local planner of f-PRM (paper section 3.1): rigid motion first, then the grasp
 /// path, each sample an equilibrium warm-started from the previous one.
 
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -76,7 +77,11 @@ class LocalPlanner {
   /// the last pose first and then midpoints of ever finer halvings, all or nothing (plan(): a
   /// blocked motion is rejected after a few checks instead of after the whole free stretch).
   enum class RigidCheck { valid_prefix, all_coarse_to_fine };
-  // The phases append to `out` and keep `margin` a lower bound of the margin of out.back().
+  // The phases append to `out` and keep `margin` a lower bound of the margin of out.back(), or
+  // kUnknownMargin where it was not needed yet (out.back() is then `from`, valid).
+  static constexpr double kUnknownMargin = std::numeric_limits<double>::quiet_NaN();
+  // `margin` of `configuration`, computed first if unknown.
+  double known_margin(const Configuration& configuration, double& margin) const;
   LocalPlanOutcome rigid_phase(const Configuration& from, const Pose& target, RigidCheck check,
                                std::vector<Configuration>& out, double& margin) const;
   LocalPath follow(const Configuration& from, const Grasp& grasp, const Pose& pose,
