@@ -1,12 +1,22 @@
 #include "fprm/planning/collision_validator.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <optional>
 #include <sstream>
 
 #include "fprm/geometry/input_error.hpp"
 
 namespace fprm {
+
+namespace {
+
+// Validators get distinct ids so that a thread's cached model is never one of another
+// validator's (another width or mesh rule).
+std::atomic<std::uint64_t> next_validator_id{0};
+
+}  // namespace
 
 double required_midsurface_distance(const Plate& plate, const ValidityRules& rules) {
   return 0.5 * plate.thickness + rules.clearance + rules.mesh.chordal_tolerance;
@@ -18,22 +28,41 @@ CollisionValidator::CollisionValidator(const Plate& plate, const CollisionWorld&
       thickness_(plate.thickness),
       required_(required_midsurface_distance(plate, rules)),
       world_(world),
-      rules_(std::move(rules)) {}
+      rules_(std::move(rules)),
+      id_(++next_validator_id) {}
 
 PlateCollisionModel CollisionValidator::model(const ControlPoints& shape) const {
   return PlateCollisionModel(triangulate_plate(BezierCurve(shape), width_, rules_.mesh));
 }
 
+const PlateCollisionModel* CollisionValidator::cached_model(const ControlPoints& shape) const {
+  // The last shape meshed on this thread: the rigid phase of a local plan and the bisection of
+  // its steps ask for one shape at many poses, one call each.
+  struct LastModel {
+    std::uint64_t validator = 0;
+    ControlPoints shape;
+    std::optional<PlateCollisionModel> model;  // empty: the shape cannot be meshed
+  };
+  thread_local LastModel last;
+  if (last.validator == id_ && last.shape.rows() == shape.rows() &&
+      last.shape.cols() == shape.cols() && last.shape == shape)
+    return last.model ? &*last.model : nullptr;
+  last.validator = id_;
+  last.shape = shape;
+  last.model.reset();
+  try {
+    last.model.emplace(model(shape));
+  } catch (const InputError&) {
+    // A shape too wild to be meshed within the tolerance is no configuration of a real plate.
+  }
+  return last.model ? &*last.model : nullptr;
+}
+
 std::size_t CollisionValidator::evaluate(const ControlPoints& shape, std::span<const Pose> poses,
                                          double cap, bool stop_at_invalid,
                                          std::vector<double>& margin) const {
-  // A shape too wild to be meshed within the tolerance is no configuration of a real plate.
-  std::optional<PlateCollisionModel> meshed;
-  try {
-    meshed.emplace(model(shape));
-  } catch (const InputError&) {
-    return stop_at_invalid ? std::min<std::size_t>(1, poses.size()) : poses.size();
-  }
+  const PlateCollisionModel* meshed = cached_model(shape);
+  if (!meshed) return stop_at_invalid ? std::min<std::size_t>(1, poses.size()) : poses.size();
   const PlateCollisionModel& plate = *meshed;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (rules_.workspace.contains(poses[i].translation)) {

@@ -3,6 +3,7 @@
 /// CollisionWorld, the plate's thickness, the scene's safety clearance, and the workspace box.
 
 #include <Eigen/Geometry>
+#include <cstdint>
 
 #include "fprm/geometry/collision_world.hpp"
 #include "fprm/geometry/plate_surface.hpp"
@@ -25,7 +26,8 @@ double required_midsurface_distance(const Plate& plate, const ValidityRules& rul
 /// Valid = translation inside the workspace and the midsurface mesh at least
 /// required_midsurface_distance from the obstacles; the margin is the mesh's distance beyond
 /// that (exact, CollisionWorld::clearance_up_to). The plate is meshed and its collision model
-/// built once per call, whatever the number of poses. Thread-safe (CollisionWorld's queries are).
+/// built once per shape, whatever the number of poses (each thread keeps its last one). Thread-safe
+/// (CollisionWorld's queries are).
 class CollisionValidator final : public ConfigurationValidator {
  public:
   /// `world` must outlive the validator.
@@ -39,12 +41,15 @@ class CollisionValidator final : public ConfigurationValidator {
 
  private:
   PlateCollisionModel model(const ControlPoints& shape) const;
+  // model(shape), reused while a thread asks for the same shape; nullptr when it cannot be meshed.
+  const PlateCollisionModel* cached_model(const ControlPoints& shape) const;
 
   double width_;
   double thickness_;
   double required_;  // required_midsurface_distance
   const CollisionWorld& world_;
   ValidityRules rules_;
+  std::uint64_t id_;
 };
 
 }  // namespace fprm
