@@ -291,8 +291,8 @@ struct CollisionWorld::Impl {
     auto later = [](const PairItem& x, const PairItem& y) {
       return x.lower != y.lower ? x.lower > y.lower : x.size > y.size;
     };
-    std::vector<PairItem> heap;
-    heap.reserve(256);
+    thread_local std::vector<PairItem> heap;
+    heap.clear();
     heap.push_back(make(0, 0));
     while (!heap.empty()) {
       std::pop_heap(heap.begin(), heap.end(), later);

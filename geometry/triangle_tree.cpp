@@ -7,6 +7,14 @@ namespace fprm {
 
 namespace {
 
+// A range of at most leaf_size triangles is a leaf only if its box is at most this many times
+// the summed volume of its triangles' boxes: triangles of different walls (large and far apart,
+// as in meshes/box) otherwise share a box that spans the cavity between them and bounds no
+// distance. Measured with bench/geometry (fprm_geometry_bench): meshes/box margins 106 -> 8 us,
+// the pipes and 50k-tube clearance and closer-than queries as fast or faster (2.0 against no
+// such split).
+constexpr double kLeafVolumeRatio = 2.0;
+
 void build_median(const std::vector<Eigen::AlignedBox3d>& boxes, int leaf_size,
                   std::vector<int>& order, int begin, int end, std::vector<TreeNode>& nodes) {
   const int self = static_cast<int>(nodes.size());
@@ -17,7 +25,9 @@ void build_median(const std::vector<Eigen::AlignedBox3d>& boxes, int leaf_size,
     centres.extend(boxes[order[k]].center());
   }
   nodes[self].box = box;
-  if (end - begin <= leaf_size) {
+  double spread = 0.0;  // the triangles' own box volumes
+  for (int k = begin; k < end; ++k) spread += boxes[order[k]].volume();
+  if (end - begin == 1 || (end - begin <= leaf_size && box.volume() <= kLeafVolumeRatio * spread)) {
     nodes[self].first = begin;
     nodes[self].count = end - begin;
     return;

@@ -19,7 +19,8 @@ struct TreeNode {
 };
 
 /// Builds a tree over boxes by median splits of the box centres along the axis of largest
-/// spread, with at most `leaf_size` triangles per leaf. On return `order[k]` is the input index
+/// spread, with at most `leaf_size` triangles per leaf; a range of a few triangles whose box
+/// is much larger than theirs (far apart) is split down to single triangles. On return `order[k]` is the input index
 /// of the k-th triangle in tree order (leaves refer to positions k). O(N log N).
 std::vector<TreeNode> build_median_tree(const std::vector<Eigen::AlignedBox3d>& boxes,
                                         int leaf_size, std::vector<int>& order);

@@ -1,4 +1,5 @@
 # Geometry hot paths: plate meshing, collision, clearance, rays, assembly load and tree build,
+# the certificate's margin queries in meshes/box,
 # and the exact collision backends side by side (fprm's trees, CGAL AABB tree, FCL, Embree).
 fprm_add_benchmark(fprm_geometry_bench
   SOURCES
@@ -6,4 +7,5 @@ fprm_add_benchmark(fprm_geometry_bench
     collision_backends_bench.cpp
     embree_collide_bench.cpp
     geometry_bench.cpp
+    margin_bench.cpp
   LIBS fprm::geometry CGAL::CGAL fcl embree)
