@@ -9,6 +9,7 @@ fprm_add_module(mechanics
     elastica_shooting.cpp
     elastica_shooting.hpp
     elastic_limits.cpp
+    elastic_limits_along_blend.cpp
     equilibrium.cpp
     hessian_modification.cpp
     hessian_modification.hpp
@@ -27,6 +28,7 @@ fprm_add_module(mechanics
     elastica_model.hpp
     elastic_energy.hpp
     elastic_limits.hpp
+    elastic_limits_along_blend.hpp
     equilibrium.hpp
     grasp.hpp
     material.hpp

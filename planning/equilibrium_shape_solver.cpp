@@ -1,6 +1,7 @@
 #include "fprm/planning/equilibrium_shape_solver.hpp"
 
 #include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/mechanics/elastic_limits_along_blend.hpp"
 #include "fprm/planning/configuration.hpp"
 
 namespace fprm {
@@ -54,6 +55,11 @@ ShapeResult EquilibriumShapeSolver::judged(const Grasp& grasp, Equilibrium equil
   result.self_distance = limits.self_distance;
   result.shape = std::move(equilibrium.control_points);
   return result;
+}
+
+bool EquilibriumShapeSolver::blend_admissible(const ControlPoints& a,
+                                              const ControlPoints& b) const {
+  return elastic_limits_along_blend(solver_.plate(), a, b).within;
 }
 
 }  // namespace fprm

@@ -19,6 +19,9 @@ class EquilibriumShapeSolver final : public ShapeSolver {
 
   const EquilibriumSolver& solver() const { return solver_; }
 
+  /// elastic_limits_along_blend() of the plate: strain and curvature bounded over the blend.
+  bool blend_admissible(const ControlPoints& a, const ControlPoints& b) const override;
+
  protected:
   ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const override;
   /// Predictor–corrector continuation: EquilibriumSolver::solve(grasp, warm_start, warm_grasp).

@@ -40,6 +40,15 @@ LocalPlannerOptions with_cap(LocalPlannerOptions options) {
   return options;
 }
 
+// No self-contact and no damaging bend anywhere on the blend of a's shape into b's.
+bool blend_admissible(const Plate& plate, const ShapeSolver& solver, const Configuration& a,
+                      const Configuration& b) {
+  const SelfDistanceOptions self = self_contact_options(plate);
+  return blended_self_distance(a.shape, self_distance(BezierCurve(a.shape), self), b.shape,
+                               self_distance(BezierCurve(b.shape), self)) >= plate.thickness &&
+         solver.blend_admissible(a.shape, b.shape);
+}
+
 }  // namespace
 
 LocalPlanner::LocalPlanner(const Plate& plate, const ShapeSolver& solver,
@@ -85,7 +94,8 @@ LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to)
     CertificateOptions certificate;
     certificate.cap = options_.certificate_cap;
     const double to_margin = validator_.margin(to, options_.certificate_cap);
-    if (!certify_motion(plate_, validator_, reached, known_margin(reached, margin), to, to_margin,
+    if (!blend_admissible(plate_, solver_, reached, to) ||
+        !certify_motion(plate_, validator_, reached, known_margin(reached, margin), to, to_margin,
                         certificate)
              .certified)
       path.outcome = LocalPlanOutcome::deformation_invalid;
@@ -220,9 +230,11 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Conf
       if (!shrink(0.5)) return LocalPlanOutcome::snap_through;
       continue;
     }
-    // No self-contact on the way (the blend of the two shapes), then the obstacles.
+    // No self-contact and no damaging bend on the way (the blend of the two shapes), then the
+    // obstacles.
     const bool self_free = blended_self_distance(current.shape, current_self, candidate.shape,
-                                                 solved.self_distance) >= plate_.thickness;
+                                                 solved.self_distance) >= plate_.thickness &&
+                           solver_.blend_admissible(current.shape, candidate.shape);
     const double speed = motion_speed_bound(plate_, current, candidate);
     double candidate_margin = margin - speed;
     bool certified = self_free && candidate_margin >= 0.0;

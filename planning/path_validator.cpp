@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/mechanics/elastic_limits_along_blend.hpp"
 #include "fprm/planning/configuration_motion.hpp"
 #include "fprm/planning/motion_certificate.hpp"
 #include "fprm/planning/planner_options.hpp"
@@ -24,6 +25,19 @@ std::string fraction(double value) {
   std::ostringstream out;
   out.precision(3);
   out << value;
+  return out.str();
+}
+
+// The bound that a step's blend exceeds, e.g. "curvature up to 31.2 1/m, the limit 24 1/m".
+std::string blend_excess(const BlendElasticBound& along) {
+  std::ostringstream out;
+  out.precision(3);
+  if (!(along.max_curvature <= along.curvature_limit))
+    out << "curvature up to " << along.max_curvature << " 1/m, the limit " << along.curvature_limit
+        << " 1/m";
+  if (!(along.max_strain <= along.strain_limit))
+    out << (out.tellp() > 0 ? "; " : "") << "strain up to " << along.max_strain
+        << ", the yield strain " << along.strain_limit;
   return out.str();
 }
 
@@ -225,11 +239,10 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
     if (!(blend_self >= plate.thickness))
       problem(i, step + "may bring two parts of the plate within " + metres(blend_self) +
                      " of each other, less than its thickness (self-contact)");
-    const Configuration middle = interpolate(a, b, 0.5);
-    const ElasticCheck elastic = check_elastic_limits(plate, middle.grasp, middle.shape);
-    if (!(elastic.max_strain <= elastic.strain_limit) ||
-        !(elastic.max_curvature <= elastic.curvature_limit))
-      problem(i, step + "leaves the elastic limits halfway: " + elastic.reason);
+    const BlendElasticBound along = elastic_limits_along_blend(plate, a.shape, b.shape);
+    if (!along.within)
+      problem(i,
+              step + "may leave the elastic limits between its waypoints: " + blend_excess(along));
 
     std::string why;
     if (!branch.same_branch(a.grasp, a.shape, b.grasp, b.shape, 0, why))

@@ -39,4 +39,8 @@ ShapeResult ShapeSolver::compute_continued(const Grasp& grasp, const ControlPoin
   return compute(grasp, &warm_start);
 }
 
+bool ShapeSolver::blend_admissible(const ControlPoints&, const ControlPoints&) const {
+  return true;
+}
+
 }  // namespace fprm

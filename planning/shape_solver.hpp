@@ -47,6 +47,12 @@ class ShapeSolver {
   bool continues_to(const Grasp& grasp, const ControlPoints& warm_start, const Grasp& warm_grasp,
                     const ControlPoints& expected, double tolerance) const;
 
+  /// Whether every blend (1 - s) a + s b, s in [0, 1], of two admissible shapes stays within
+  /// the solver's limits: the shape the plate is taken to have between two waypoints
+  /// (docs/path-format.md, "Elastic limits along a step"). Not a solve, not counted. The
+  /// default, for a solver without limits beyond its equilibria's admissibility: true.
+  virtual bool blend_admissible(const ControlPoints& a, const ControlPoints& b) const;
+
   /// Number of solves so far (thread-safe).
   std::uint64_t solves() const { return solves_.load(std::memory_order_relaxed); }
 

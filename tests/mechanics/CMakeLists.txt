@@ -7,6 +7,7 @@ fprm_add_test_suite(fprm_mechanics_tests
     default_quadrature_test.cpp
     elastic_energy_test.cpp
     elastic_limits_test.cpp
+    elastic_limits_along_blend_test.cpp
     elastica_model_test.cpp
     equilibrium_test.cpp
     plate_test.cpp
