@@ -163,5 +163,34 @@ TEST(PathValidator, FoldCrossedBetweenWaypointsIsRejected) {
   FAIL() << "no snap-through found by turning the second edge of the buckled belt";
 }
 
+// The belt buckled up and buckled down at one grasp (mirror images, both admissible): the blend
+// between them passes through the straight midline 0.1 L short of its length, a strain far
+// beyond the yield strain, though neither waypoint leaves the limits.
+TEST(PathValidator, StepWhoseBlendLeavesTheElasticLimitsIsRejectedNamingTheStep) {
+  const Plate plate = test::spring_steel_belt();
+  const EquilibriumSolver solver(plate, validation_solve_options(plate));
+  BoxWorld empty;
+  empty.workspace =
+      Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2));
+  const BoxWorldValidator validator(plate, empty);
+  PathRules rules;
+  rules.resolution = plate.length;
+  Configuration up, down;
+  up.grasp = down.grasp = Grasp{0.9 * plate.length, 0.0, 0.0};
+  up.shape = solver.solve(up.grasp).control_points;
+  down.shape = up.shape;
+  down.shape.row(1) *= -1.0;
+  for (const Configuration* waypoint : {&up, &down}) {
+    const PathReport alone =
+        validate_path({*waypoint}, *waypoint, *waypoint, solver, validator, rules);
+    ASSERT_TRUE(alone.valid()) << all_problems(alone);
+  }
+  const PathReport report = validate_path({up, down}, up, down, solver, validator, rules);
+  EXPECT_FALSE(report.valid());
+  EXPECT_TRUE(mentions(report, 0, "the step to waypoint 1 may leave the elastic limits"))
+      << all_problems(report);
+  EXPECT_TRUE(mentions(report, 0, "strain up to")) << all_problems(report);
+}
+
 }  // namespace
 }  // namespace fprm
