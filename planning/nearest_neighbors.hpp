@@ -1,6 +1,6 @@
 #pragma once
-/// Exact k-nearest-neighbour queries over points of R^15 (configuration embeddings), backed by a
-/// Boost.Geometry R*-tree. The tree type stays in the .cpp file.
+/// Exact k-nearest-neighbour queries over points of R^15 (configuration embeddings), by a scan of
+/// all points (O(n) per query).
 
 #include <cstddef>
 #include <memory>
@@ -29,8 +29,8 @@ class NearestNeighbors {
                                    std::size_t k) const;
 
  private:
-  struct Tree;
-  std::unique_ptr<Tree> tree_;
+  struct Points;
+  std::unique_ptr<Points> points_;
 };
 
 }  // namespace fprm

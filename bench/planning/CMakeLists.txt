@@ -10,3 +10,9 @@ fprm_add_benchmark(fprm_planning_scene_bench
   SOURCES
     scene_bench.cpp
   LIBS fprm::planning fprm::io)
+
+# The roadmap's nearest-neighbour index at the planner's roadmap sizes and neighbour counts.
+fprm_add_benchmark(fprm_nearest_neighbors_bench
+  SOURCES
+    nearest_neighbors_bench.cpp
+  LIBS fprm::planning)
