@@ -6,6 +6,7 @@ fprm_add_module(geometry
     input_file.cpp
     input_text.cpp
     mesh_header_check.cpp
+    ply_reader.cpp
     mesh_reader.cpp
     midline_self_contact.cpp
     obstacle_assembly.cpp
@@ -25,6 +26,7 @@ fprm_add_module(geometry
     input_limits.hpp
     input_text.hpp
     mesh_header_check.hpp
+    ply_reader.hpp
     mesh_reader.hpp
     midline_self_contact.hpp
     obstacle_assembly.hpp

@@ -1,12 +1,8 @@
 #include "fprm/geometry/mesh_header_check.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cctype>
-#include <cstring>
 #include <fstream>
-#include <limits>
-#include <map>
 #include <sstream>
 #include <vector>
 
@@ -128,170 +124,6 @@ void check_off(const std::string& path, std::uintmax_t size) {
   check_off_faces(path, size, tokens[next + 1].second, vertices, faces);
 }
 
-std::uintmax_t ply_type_bytes(const std::string& type) {
-  static const std::map<std::string, std::uintmax_t> sizes = {
-      {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
-      {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
-      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
-  const auto found = sizes.find(type);
-  return found == sizes.end() ? 0 : found->second;
-}
-
-struct PlyProperty {
-  std::string name;
-  bool list = false;
-  std::string count_type;    ///< lists: the type of the count
-  std::uintmax_t bytes = 0;  ///< binary: scalar size, or item size for lists
-};
-
-struct PlyElement {
-  std::string name;
-  std::uintmax_t count = 0;
-  std::vector<PlyProperty> properties;
-};
-
-/// Reads a list count of `type` from a binary body; false at the end of the file. Signed
-/// counts below 0 come back as a value no file can hold.
-bool read_binary_count(std::istream& in, const std::string& type, bool big_endian,
-                       std::uintmax_t& count) {
-  const std::uintmax_t bytes = ply_type_bytes(type);
-  unsigned char raw[8] = {};
-  if (bytes == 0 || bytes > 4 || !in.read(reinterpret_cast<char*>(raw), std::streamsize(bytes)))
-    return false;
-  std::uint32_t value = 0;
-  for (std::uintmax_t i = 0; i < bytes; ++i)
-    value |= std::uint32_t{raw[big_endian ? bytes - 1 - i : i]} << (8 * i);
-  const bool is_signed = type == "char" || type == "int8" || type == "short" || type == "int16" ||
-                         type == "int" || type == "int32";
-  const bool negative = is_signed && (value >> (8 * bytes - 1)) != 0;
-  count = negative ? std::numeric_limits<std::uintmax_t>::max() : value;
-  return true;
-}
-
-/// Walks the body element by element: every list's count (the reader sizes the list by it)
-/// must fit in the bytes that remain. Stops quietly where the body ends early or is not
-/// numbers: the reader then refuses the file.
-void check_ply_lists(const std::string& path, std::uintmax_t size, std::size_t body, bool ascii,
-                     bool big_endian, const std::vector<PlyElement>& elements) {
-  bool any_list = false;
-  for (const PlyElement& element : elements)
-    for (const PlyProperty& property : element.properties) any_list |= property.list;
-  if (!any_list) return;
-  std::ifstream in(path, std::ios::binary);
-  in.seekg(static_cast<std::streamoff>(body));
-  for (const PlyElement& element : elements) {
-    for (std::uintmax_t k = 0; k < element.count; ++k) {
-      for (const PlyProperty& property : element.properties) {
-        std::uintmax_t count = 1;
-        if (property.list) {
-          if (ascii) {
-            std::string token;
-            if (!(in >> token) || !parse_count(token, count)) return;
-          } else if (!read_binary_count(in, property.count_type, big_endian, count)) {
-            return;
-          }
-          const std::streamoff at = in.tellg();
-          const std::uintmax_t left = at < 0 ? 0 : size - static_cast<std::uintmax_t>(at);
-          const std::uintmax_t item =
-              ascii ? kAsciiBytesPerNumber : std::max<std::uintmax_t>(property.bytes, 1);
-          if (count > left / item + 1)
-            throw InputError(path, element.name + " " + std::to_string(k) + " " + property.name,
-                             count == std::numeric_limits<std::uintmax_t>::max()
-                                 ? std::string("a negative count")
-                                 : std::to_string(count),
-                             "declares more items than the rest of the file can hold");
-        }
-        if (ascii) {
-          std::string token;
-          for (std::uintmax_t i = 0; i < count; ++i)
-            if (!(in >> token)) return;
-        } else {
-          in.seekg(static_cast<std::streamoff>(count * property.bytes), std::ios::cur);
-          if (!in) return;
-        }
-      }
-    }
-  }
-}
-
-void check_ply(const std::string& path, std::uintmax_t size) {
-  const std::string head = head_of(path);
-  const std::size_t end = head.find("end_header");
-  if (head.rfind("ply", 0) != 0) return;  // not a PLY: the reader says why
-  // CGAL's reader crashes on a header it cannot close, so one is refused here.
-  if (end == std::string::npos)
-    throw InputError(path, "header", "",
-                     "has no end_header line within its first " + std::to_string(kHeaderBytes) +
-                         " bytes (a truncated or corrupt PLY file)");
-  std::size_t body = head.find('\n', end);
-  body = body == std::string::npos ? head.size() : body + 1;
-  std::istringstream lines(head.substr(0, end));
-  bool ascii = true, big_endian = false;
-  std::vector<PlyElement> elements;
-  std::uintmax_t needed = 0;  // least bytes of the elements declared so far
-  const std::uintmax_t remaining = size - std::min<std::uintmax_t>(size, body);
-  const auto close_element = [&] {
-    if (elements.empty()) return;
-    const PlyElement& element = elements.back();
-    std::uintmax_t least = 0;
-    for (const PlyProperty& property : element.properties)
-      least += ascii ? kAsciiBytesPerNumber
-                     : (property.list ? ply_type_bytes(property.count_type) : property.bytes);
-    least = std::max<std::uintmax_t>(least, 1);
-    if (element.count > (remaining - std::min(remaining, needed)) / least)
-      too_many(path, "element " + element.name, std::to_string(element.count), remaining);
-    needed += element.count * least;
-  };
-  std::string line;
-  while (std::getline(lines, line)) {
-    std::istringstream words(line);
-    std::string word;
-    words >> word;
-    if (word == "format") {
-      std::string format;
-      words >> format;
-      ascii = format == "ascii";
-      big_endian = format == "binary_big_endian";
-    } else if (word == "element") {
-      close_element();
-      PlyElement element;
-      std::string count;
-      words >> element.name >> count;
-      if (!parse_count(count, element.count))
-        throw InputError(path, "element " + element.name, count,
-                         "the element count must be a whole number below 1e19");
-      elements.push_back(element);
-    } else if (word == "property" && elements.empty()) {
-      // CGAL's reader would attach it to an element that does not exist.
-      throw InputError(path, "header", line, "a property comes before any element");
-    } else if (word == "property") {
-      PlyProperty property;
-      std::string type;
-      words >> type;
-      if (type == "list") {
-        std::string item_type;
-        words >> property.count_type >> item_type >> property.name;
-        property.list = true;
-        property.bytes = ply_type_bytes(item_type);
-      } else {
-        words >> property.name;
-        property.bytes = ply_type_bytes(type);
-        const bool coordinate =
-            property.name == "x" || property.name == "y" || property.name == "z";
-        const bool floating =
-            type == "float" || type == "float32" || type == "double" || type == "float64";
-        if (elements.back().name == "vertex" && coordinate && !floating && property.bytes != 0)
-          throw InputError(path, "vertex property " + property.name, type,
-                           "vertex coordinates must be float or double (convert the file, e.g. "
-                           "with meshlab or assimp)");
-      }
-      elements.back().properties.push_back(property);
-    }
-  }
-  close_element();
-  check_ply_lists(path, size, body, ascii, big_endian, elements);
-}
-
 void check_stl(const std::string& path, std::uintmax_t size) {
   const std::string head = head_of(path);
   std::size_t first = head.find_first_not_of(" \t\r\n");
@@ -310,7 +142,6 @@ void check_stl(const std::string& path, std::uintmax_t size) {
 
 void check_mesh_header(const std::string& path, const std::string& extension, std::uintmax_t size) {
   if (extension == ".off") check_off(path, size);
-  if (extension == ".ply") check_ply(path, size);
   if (extension == ".stl") check_stl(path, size);
 }
 

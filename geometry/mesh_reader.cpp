@@ -19,6 +19,7 @@
 #include "fprm/geometry/input_limits.hpp"
 #include "fprm/geometry/input_text.hpp"
 #include "fprm/geometry/mesh_header_check.hpp"
+#include "fprm/geometry/ply_reader.hpp"
 
 namespace fprm {
 
@@ -56,6 +57,28 @@ void triangulate_polygon(const std::vector<Eigen::Vector3d>& points, const Polyg
                          static_cast<int>(polygon[t.third])});
 }
 
+/// PLY through fprm's own reader; OFF, OBJ and STL through CGAL's, after their headers' counts
+/// are checked against the file's size.
+PolygonSoup read_soup(const std::string& path, const std::string& extension, std::uintmax_t size) {
+  if (extension == ".ply") return read_ply(path, size);
+  check_mesh_header(path, extension, size);
+  std::vector<Point> cgal_points;
+  PolygonSoup soup;
+  try {
+    if (!CGAL::IO::read_polygon_soup(path, cgal_points, soup.polygons,
+                                     CGAL::parameters::verbose(false)))
+      throw InputError(path, "", "", "cannot parse the mesh file");
+  } catch (const std::length_error&) {
+    // A count the checks above could not see (CGAL sizes vectors by what the file says).
+    throw InputError(path, "", "", "cannot parse the mesh file: it declares an impossible size");
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, "", "", "cannot parse the mesh file: it declares an impossible size");
+  }
+  soup.points.reserve(cgal_points.size());
+  for (const Point& p : cgal_points) soup.points.emplace_back(p.x(), p.y(), p.z());
+  return soup;
+}
+
 }  // namespace
 
 TriangleMesh read_mesh(const std::string& path) {
@@ -65,39 +88,29 @@ TriangleMesh read_mesh(const std::string& path) {
   if (extension != ".off" && extension != ".ply" && extension != ".obj" && extension != ".stl")
     throw InputError(path, "format", extension.empty() ? "(none)" : extension,
                      "unsupported mesh format (use OFF, PLY, OBJ or STL)");
-  check_mesh_header(path, extension, require_regular_file(path, kMaxMeshFileBytes));
+  const std::uintmax_t size = require_regular_file(path, kMaxMeshFileBytes);
 
-  std::vector<Point> cgal_points;
-  std::vector<Polygon> polygons;
-  try {
-    if (!CGAL::IO::read_polygon_soup(path, cgal_points, polygons, CGAL::parameters::verbose(false)))
-      throw InputError(path, "", "", "cannot parse the mesh file");
-  } catch (const std::length_error&) {
-    // A count the checks above could not see (CGAL sizes vectors by what the file says).
-    throw InputError(path, "", "", "cannot parse the mesh file: it declares an impossible size");
-  } catch (const std::bad_alloc&) {
-    throw InputError(path, "", "", "cannot parse the mesh file: it declares an impossible size");
-  }
+  const PolygonSoup soup = read_soup(path, extension, size);
 
   // Merge vertices with identical coordinates, keeping the first index of each.
   std::vector<Eigen::Vector3d> points;
-  std::vector<std::size_t> remap(cgal_points.size());
+  std::vector<std::size_t> remap(soup.points.size());
   std::map<std::array<double, 3>, std::size_t> seen;
-  for (std::size_t i = 0; i < cgal_points.size(); ++i) {
+  for (std::size_t i = 0; i < soup.points.size(); ++i) {
     for (int k = 0; k < 3; ++k)
-      if (!(std::abs(cgal_points[i][k]) <= limits::kMaxCoordinate))
-        throw InputError(path, "vertex " + std::to_string(i), number_text(cgal_points[i][k]),
+      if (!(std::abs(soup.points[i][k]) <= limits::kMaxCoordinate))
+        throw InputError(path, "vertex " + std::to_string(i), number_text(soup.points[i][k]),
                          "coordinate is not a finite number within +-1e6 m");
-    const std::array<double, 3> key = {cgal_points[i].x(), cgal_points[i].y(), cgal_points[i].z()};
+    const std::array<double, 3> key = {soup.points[i].x(), soup.points[i].y(), soup.points[i].z()};
     const auto [it, inserted] = seen.emplace(key, points.size());
     if (inserted) points.emplace_back(key[0], key[1], key[2]);
     remap[i] = it->second;
   }
 
   std::vector<std::array<int, 3>> triangles;
-  triangles.reserve(polygons.size());
-  for (std::size_t f = 0; f < polygons.size(); ++f) {
-    Polygon polygon = polygons[f];
+  triangles.reserve(soup.polygons.size());
+  for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
+    Polygon polygon = soup.polygons[f];
     const std::string field = "face " + std::to_string(f);
     if (polygon.size() < 3)
       throw InputError(path, field, std::to_string(polygon.size()) + " vertices",

@@ -5,6 +5,7 @@ fprm_add_test_suite(fprm_geometry_tests
     midline_self_contact_test.cpp
     obstacle_assembly_test.cpp
     plate_surface_test.cpp
+    ply_reader_test.cpp
     rigid_transform_test.cpp
     swept_volume_test.cpp
     triangle_distance_test.cpp

@@ -548,7 +548,7 @@ std::vector<Case> catalogue() {
       // Found by fuzz_ply_mesh: a property before any element crashed CGAL's PLY reader.
       {"PlyPropertyBeforeElement",
        "m.ply",
-       "ply\nformat ascii 1.0\nplyelement vertex 3\nproperty float x\nend_header\n0\n",
+       "ply\nformat ascii 1.0\nproperty float x\nelement vertex 3\nend_header\n0\n",
        {"header", "property float x", "before any element"}},
       // Found by fuzz_ply_mesh: a header that never ends crashed CGAL's PLY reader.
       {"PlyHeaderWithoutEnd",
@@ -556,12 +556,12 @@ std::vector<Case> catalogue() {
        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n0 0 0\n",
        {"header", "end_header"}},
       {"OffGarbage", "m.off", "this is not a mesh\n", {"m.off"}},
-      {"PlyIntCoordinates",
+      {"PlyIntCoordinateBeyondItsType",
        "m.ply",
        "ply\nformat ascii 1.0\nelement vertex 3\nproperty int x\nproperty int y\nproperty int "
-       "z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
-       "0\n3 0 1 2\n",
-       {"vertex property x", "int", "float or double"}},
+       "z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n3000000000 0 0\n1 "
+       "0 0\n0 1 0\n3 0 1 2\n",
+       {"vertex 0 x", "3000000000", "int"}},
       {"PlyDeclaresATrillionVertices",
        "m.ply",
        "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float "
