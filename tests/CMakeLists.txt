@@ -1,12 +1,25 @@
 include(GoogleTest)
 
-# Shared helpers (approximate Eigen comparison, data paths) for every suite.
+# Planning budgets of the tests are multiplied by FPRM_TEST_TIME_SCALE
+# (tests/support/time_scale.hpp, docs/testing.md): code built with FPRM_SANITIZE runs several
+# times slower than the Release build, and the box scene's plan, 19 s in Release, then passed
+# its scene's 60 s budget. -DFPRM_TEST_TIME_SCALE=N overrides it. Results do not depend on it.
+if(NOT DEFINED FPRM_TEST_TIME_SCALE)
+  if(FPRM_SANITIZE)
+    set(FPRM_TEST_TIME_SCALE 10)
+  else()
+    set(FPRM_TEST_TIME_SCALE 1)
+  endif()
+endif()
+
+# Shared helpers (approximate Eigen comparison, data paths, time scale) for every suite.
 add_library(fprm_test_support INTERFACE)
 target_include_directories(fprm_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(fprm_test_support INTERFACE GTest::gtest GTest::gtest_main Eigen3::Eigen)
 target_compile_definitions(fprm_test_support INTERFACE
   FPRM_MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes"
-  FPRM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  FPRM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FPRM_TEST_TIME_SCALE=${FPRM_TEST_TIME_SCALE})
 
 # fprm_add_test_suite(NAME SOURCES ... LIBS ...): one executable per module, each test
 # registered with CTest individually.

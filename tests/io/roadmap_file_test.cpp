@@ -15,6 +15,7 @@
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/planning/collision_validator.hpp"
 #include "fprm/planning/equilibrium_shape_solver.hpp"
+#include "tests/support/time_scale.hpp"
 
 namespace fprm {
 namespace {
@@ -107,7 +108,8 @@ class RoadmapFileTest : public ::testing::Test {
 TEST_F(RoadmapFileTest, ARealPlanRoundTripsBitForBitAndAnswersTheQueryAgainCheaply) {
   FlexiblePrm planner(open.scene.plate, open.solver, open.validator, open.settings.options);
   planner.set_query(open.start, open.goal);
-  ASSERT_EQ(planner.solve(TerminationCondition::after_seconds(60)), PlannerStatus::solved);
+  ASSERT_EQ(planner.solve(TerminationCondition::after_seconds(test::time_budget(60))),
+            PlannerStatus::solved);
   const std::uint64_t first_equilibria = planner.stats().equilibria;
   const Roadmap& built = planner.roadmap();
   ASSERT_GT(built.edge_count(), 0u);
@@ -145,7 +147,8 @@ TEST_F(RoadmapFileTest, ARealPlanRoundTripsBitForBitAndAnswersTheQueryAgainCheap
   FlexiblePrm restored(open.scene.plate, open.solver, open.validator, open.settings.options);
   restored.restore(std::move(read.roadmap), read.streams);
   restored.set_query(open.start, open.goal);
-  ASSERT_EQ(restored.solve(TerminationCondition::after_seconds(60)), PlannerStatus::solved);
+  ASSERT_EQ(restored.solve(TerminationCondition::after_seconds(test::time_budget(60))),
+            PlannerStatus::solved);
   EXPECT_EQ(restored.stats().basic_steps, 0u);
   EXPECT_LT(restored.stats().equilibria, first_equilibria);
 }
