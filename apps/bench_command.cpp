@@ -1,6 +1,8 @@
 // fprm bench: every planner on every scene with seeds 1..N, each run a separate `fprm plan`
 // process, written as OMPL benchmark logs (docs/ompl.md) for ompl_benchmark_statistics and
-// Planner Arena, with a summary table on stdout.
+// Planner Arena, with a summary table on stdout. Ctrl-C or SIGTERM stops the run in progress
+// and ends the benchmark (docs/commands.md, "Cancellation"): each log on disk then holds every
+// finished run and nothing of the interrupted one.
 
 #include <unistd.h>
 
@@ -14,10 +16,12 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "apps/benchmark_log.hpp"
+#include "apps/cancellation.hpp"
 #include "apps/child_process.hpp"
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
@@ -60,9 +64,10 @@ std::vector<std::string> planner_list(const std::string& text) {
   return out;
 }
 
-/// meshes/box/scene.json is "box"; bench/scenes/box_variants/lower.json is "lower".
+/// meshes/box/scene.json is "box"; bench/scenes/box_variants/lower.json is "lower"; a scene.json
+/// in the working directory is named after that directory.
 std::string scene_name(const std::string& path) {
-  const fs::path p(path);
+  const fs::path p = fs::absolute(path);
   const std::string stem = p.stem().string();
   return stem == "scene" ? p.parent_path().filename().string() : stem;
 }
@@ -125,16 +130,19 @@ struct RunFiles {
   std::string path, out, err;
 };
 
-/// One `fprm plan` run and, if it wrote a path, `fprm validate` of it, as OMPL run properties.
-BenchmarkRun bench_run(const std::string& scene, const std::string& planner, int seed,
-                       const BenchFlags& flags, const RunFiles& files) {
+/// One `fprm plan` run and, if it wrote a path, `fprm validate` of it, as OMPL run properties;
+/// nothing once `cancel` is set.
+std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::string& planner,
+                                      int seed, const BenchFlags& flags, const RunFiles& files,
+                                      const std::atomic<bool>& cancel) {
   const std::string exe = own_executable();
   fs::remove(files.path);
   const ChildResult plan =
       run_child({exe, "plan", scene, "--planner", planner, "--seed", std::to_string(seed),
                  "--max-time", text(flags.max_time), "--threads", std::to_string(flags.threads),
                  "--quiet", "--no-smooth", "--json-stats", "--out", files.path},
-                files.out, files.err, kKillFactor * flags.max_time + kKillGrace);
+                files.out, files.err, kKillFactor * flags.max_time + kKillGrace, &cancel);
+  if (plan.cancelled) return std::nullopt;
   BenchmarkRun run;
   run["seed INTEGER"] = std::to_string(seed);
   run["exit code INTEGER"] = std::to_string(plan.exit_code);
@@ -170,8 +178,10 @@ BenchmarkRun bench_run(const std::string& scene, const std::string& planner, int
     }
   }
   if (!solved) return run;
-  const ChildResult validate = run_child({exe, "validate", scene, files.path, "--json"}, files.out,
-                                         files.err, kKillFactor * flags.max_time + kKillGrace);
+  const ChildResult validate =
+      run_child({exe, "validate", scene, files.path, "--json"}, files.out, files.err,
+                kKillFactor * flags.max_time + kKillGrace, &cancel);
+  if (validate.cancelled) return std::nullopt;
   const nlohmann::json report = read_json(files.out);
   run["correct solution BOOLEAN"] = validate.exit_code == exit_code::ok ? "1" : "0";
   if (report.is_object()) {
@@ -207,6 +217,8 @@ void print_summary(std::ostream& out, const std::string& scene, const BenchmarkP
 }
 
 int run_bench(const BenchFlags& flags) {
+  // A signal stops the run in progress; the logs keep every finished run.
+  const Cancellation cancellation(Cancellation::Mode::cooperative);
   if (flags.runs < 1) throw InputError("", "--runs", std::to_string(flags.runs), "must be >= 1");
   if (!(flags.max_time > 0.0))
     throw InputError("", "--max-time", text(flags.max_time), "must be positive");
@@ -242,18 +254,29 @@ int run_bench(const BenchFlags& flags) {
     for (const std::string& planner : planners) {
       experiment.planners.push_back(BenchmarkPlanner{planner, {}, {}});
       for (int seed = 1; seed <= flags.runs; ++seed) {
-        BenchmarkRun run;
+        std::optional<BenchmarkRun> measured;
         try {
-          run = bench_run(scene.path, planner, seed, flags, files);
+          measured = bench_run(scene.path, planner, seed, flags, files, cancellation.flag());
         } catch (const std::exception& error) {
           // Whatever went wrong with this run (its output unreadable, say) costs only this run.
           std::cerr << "fprm bench: " << experiment.name << " " << planner << " seed " << seed
                     << ": " << error.what() << "\n";
-          run = BenchmarkRun{{"seed INTEGER", std::to_string(seed)},
-                             {"solved BOOLEAN", "0"},
-                             {"status ENUM", std::to_string(int(BenchmarkStatus::crash))},
-                             {"time REAL", text(flags.max_time)}};
+          measured = BenchmarkRun{{"seed INTEGER", std::to_string(seed)},
+                                  {"solved BOOLEAN", "0"},
+                                  {"status ENUM", std::to_string(int(BenchmarkStatus::crash))},
+                                  {"time REAL", text(flags.max_time)}};
         }
+        if (cancellation.cancelled()) {
+          fs::remove_all(scratch);
+          std::cerr << "fprm bench: cancelled by a signal after " << done << " of " << total
+                    << " runs; the run in progress is not recorded"
+                    << (experiment.planners.front().runs.empty()
+                            ? std::string(", no log written for ") + experiment.name
+                            : ", " + log + " holds the finished runs")
+                    << "\n";
+          return cancellation.exit_code();
+        }
+        BenchmarkRun run = std::move(*measured);
         ++done;
         std::cerr << "fprm bench: [" << done << "/" << total << "] " << experiment.name << " "
                   << planner << " seed " << seed << ": "

@@ -27,7 +27,7 @@ constexpr double kPollInterval = 0.02;
 }  // namespace
 
 ChildResult run_child(const std::vector<std::string>& argv, const std::string& out_file,
-                      const std::string& err_file, double limit) {
+                      const std::string& err_file, double limit, const std::atomic<bool>* cancel) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -49,6 +49,7 @@ ChildResult run_child(const std::vector<std::string>& argv, const std::string& o
   };
   int status = 0;
   rusage usage{};
+  double cancelled_at = 0.0;
   for (;;) {
     const pid_t done = ::wait4(pid, &status, WNOHANG, &usage);
     if (done == pid) break;
@@ -57,9 +58,20 @@ ChildResult run_child(const std::vector<std::string>& argv, const std::string& o
       ::kill(pid, SIGKILL);
       result.killed = true;
     }
+    if (cancel && cancel->load() && !result.cancelled) {
+      ::kill(pid, SIGTERM);
+      result.cancelled = true;
+      cancelled_at = elapsed();
+    }
+    if (result.cancelled && !result.killed && elapsed() > cancelled_at + kCancelGrace) {
+      ::kill(pid, SIGKILL);
+      result.killed = true;
+    }
     std::this_thread::sleep_for(std::chrono::duration<double>(kPollInterval));
   }
   result.seconds = elapsed();
+  // A signal to the whole process group (Ctrl-C) may end the child before the loop saw the flag.
+  result.cancelled = result.cancelled || (cancel && cancel->load());
   const auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
   result.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);

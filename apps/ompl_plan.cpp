@@ -77,7 +77,12 @@ int run_ompl_plan(const OmplPlanRun& run) {
                                    run.settings.options, name);
   planner.set_query(run.setup.start, run.setup.goal);
   const PlannerStatus status =
-      planner.solve(TerminationCondition::after_seconds(run.settings.max_time));
+      planner.solve(TerminationCondition::after_seconds(run.settings.max_time)
+                        .with_cancel_flag(run.cancellation.flag()));
+  if (run.cancellation.cancelled()) {
+    std::cerr << "fprm: cancelled by a signal; no path written\n";
+    return run.cancellation.exit_code();
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - run.started).count();
   nlohmann::json stats = stats_json(planner.stats(), status, seconds, run);
@@ -102,6 +107,10 @@ int run_ompl_plan(const OmplPlanRun& run) {
                                            run.solver.solver().energy(), smoothing);
     path = std::move(smoothed.path);
     stats["smoothing"] = {{"attempts", smoothed.attempts}, {"shortcuts", smoothed.shortcuts}};
+    if (run.cancellation.cancelled()) {
+      std::cerr << "fprm: cancelled by a signal while smoothing; no path written\n";
+      return run.cancellation.exit_code();
+    }
   }
   stats["waypoints"] = path.size();
   write_path_file(run.out, PathFile{run.scene.plate, path, stats});

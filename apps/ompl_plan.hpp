@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cancellation.hpp"
 #include "fprm/api/scene_setup.hpp"
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/io/scene_file.hpp"
@@ -31,6 +32,7 @@ struct OmplPlanRun {
   bool roadmap = false;  ///< --roadmap given (f-PRM only)
   bool quiet = false, smooth = true, json_stats = false;
   std::chrono::steady_clock::time_point started;
+  const Cancellation& cancellation;  ///< a signal stops the planner and writes no path
 };
 
 /// Plans, prints and writes like fprm plan; returns its exit code.

@@ -127,7 +127,7 @@ int run_plan(const PlanFlags& flags) {
     const EquilibriumShapeSolver solver(scene.plate, SolveOptions{});
     return run_ompl_plan({scene, settings, setup, solver, flags.planner, flags.out,
                           !flags.roadmap.empty(), flags.quiet, flags.smooth, flags.json_stats,
-                          started});
+                          started, cancellation});
   }
   ProgressLine progress(!flags.quiet, started);
   request.progress = [&progress](const PlannerStats& now) { progress.update(now); };

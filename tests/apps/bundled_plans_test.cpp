@@ -1,6 +1,7 @@
-// fprm plan on the bundled scenes end to end (the acceptance in CI): each is solved
-// within the scenes' own 60 s budget and fprm validate accepts the path; the box scene — solved
-// by edge turns and slides run in parallel — gives the same path for one and two threads.
+// fprm plan on the bundled scenes end to end (the acceptance in CI): each is solved within the
+// scenes' own 60 s budget (scaled under sanitizers, tests/support/time_scale.hpp) and fprm
+// validate accepts the path; the box scene — solved by edge turns and slides run in parallel —
+// gives the same path for one and two threads.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "tests/apps/cli_runner.hpp"
+#include "tests/support/time_scale.hpp"
 
 namespace fprm {
 namespace {
@@ -29,7 +31,8 @@ TEST_P(BundledPlan, IsSolvedAndTheValidatorAcceptsThePath) {
   const std::string scene = bundled_scene(GetParam());
   const std::string out = temp_path(GetParam());
   fs::remove(out);
-  const auto plan = test::run_fprm("plan " + scene + " --out " + out + " --quiet");
+  const auto plan = test::run_fprm("plan " + scene + " --out " + out + " --quiet" +
+                                   test::scaled_max_time_flag(scene));
   ASSERT_EQ(plan.exit_code, 0) << plan.out << plan.err;
   const auto validate = test::run_fprm("validate " + scene + " " + out + " --json");
   ASSERT_EQ(validate.exit_code, 0) << validate.out << validate.err;
@@ -44,8 +47,9 @@ TEST(BundledPlan, BoxGivesTheSamePathForOneAndTwoThreads) {
   std::string waypoints[2];
   for (int threads : {1, 2}) {
     const std::string out = temp_path("box_threads_" + std::to_string(threads));
-    const auto plan = test::run_fprm("plan " + bundled_scene("box") + " --out " + out +
-                                     " --quiet --threads " + std::to_string(threads));
+    const auto plan =
+        test::run_fprm("plan " + bundled_scene("box") + " --out " + out + " --quiet --threads " +
+                       std::to_string(threads) + test::scaled_max_time_flag(bundled_scene("box")));
     ASSERT_EQ(plan.exit_code, 0) << plan.err;
     waypoints[threads - 1] = nlohmann::json::parse(test::slurp(out))["waypoints"].dump();
   }

@@ -1,12 +1,17 @@
 // fprm plan --planner ompl:NAME end to end on the small open scene: RRTConnect finds paths for
-// most seeds and fprm validate accepts every one; unknown planner names are refused (exit 2).
+// most seeds and fprm validate accepts every one; unknown planner names are refused (exit 2);
+// Ctrl-C stops an OMPL planner at work without writing a path.
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "tests/apps/cli_runner.hpp"
+#include "tests/apps/interrupted_run.hpp"
+#include "tests/apps/walled_scene.hpp"
 
 namespace fprm {
 namespace {
@@ -55,6 +60,21 @@ TEST(PlanOmplCommand, FprmOnlyFlagsAreRefusedWithOmplPlanners) {
   const auto run = test::run_fprm("plan " + scene + " --planner ompl:PRM --rigid");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("--rigid"), std::string::npos) << run.err;
+}
+
+TEST(PlanOmplCommand, SigintStopsThePlannerWithoutAPath) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("fprm_ompl_cancel_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string scene = test::walled_scene(dir);
+  const std::string out = (dir / "path.json").string();
+  const test::Interrupted run = test::interrupted_fprm(
+      {"plan", scene, "--planner", "ompl:RRTConnect", "--quiet", "--out", out},
+      std::chrono::milliseconds(1000), SIGINT);
+  ASSERT_TRUE(run.signalled);
+  EXPECT_EQ(run.exit_code, 130);
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(dir);
 }
 
 }  // namespace
