@@ -17,10 +17,12 @@ option(FPRM_WITH_PYTHON "Build the Python package fprm when pybind11 is found" O
 option(FPRM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FPRM_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 
-# scripts/test --sanitize: every error is fatal, so that a test run with one fails.
+# scripts/test --sanitize: every error is fatal, so that a test run with one fails. -O1 and line
+# tables only (enough for symbolized stack traces) instead of the build type's -O3 and no debug
+# information keep the instrumented build affordable on 2 cores (docs/testing.md).
 if(FPRM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -O1 -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # Coverage feedback for libFuzzer in every library the targets reach.
