@@ -6,14 +6,15 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace fprm {
 
 namespace {
 
-// Segments per chunk of the polyline: chunk pairs whose boxes are far apart are skipped whole.
-constexpr int kChunk = 8;
+// Segments per leaf of the tree over the polyline: leaf pairs are compared segment by segment.
+constexpr int kLeafSegments = 4;
 // Most polyline segments compared: 4096 keep a 16-point hairpin at the curvature limit of a
 // 0.5 mm steel belt within h/10 and cost ~1 ms at worst.
 constexpr int kMaxSegments = 4096;
@@ -44,6 +45,33 @@ double box_squared_distance(const Eigen::AlignedBox2d& a, const Eigen::AlignedBo
   const Eigen::Vector2d gap =
       (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(Eigen::Vector2d::Zero());
   return gap.squaredNorm();
+}
+
+// A range of the polyline's segments [begin, end) and the box of their points; an inner range
+// has its halves at `left` and `right`, a leaf -1.
+struct SegmentRange {
+  int begin = 0, end = 0;
+  int left = -1, right = -1;
+  Eigen::AlignedBox2d box;
+};
+
+int build_ranges(const Eigen::Matrix2Xd& points, int begin, int end,
+                 std::vector<SegmentRange>& ranges) {
+  const int index = static_cast<int>(ranges.size());
+  ranges.push_back({begin, end, -1, -1, {}});
+  if (end - begin <= kLeafSegments) {
+    Eigen::AlignedBox2d box;
+    for (int k = begin; k <= end; ++k) box.extend(points.col(k));
+    ranges[index].box = box;
+  } else {
+    const int middle = begin + (end - begin) / 2;
+    const int left = build_ranges(points, begin, middle, ranges);
+    const int right = build_ranges(points, middle, end, ranges);
+    ranges[index].left = left;
+    ranges[index].right = right;
+    ranges[index].box = ranges[left].box.merged(ranges[right].box);
+  }
+  return index;
 }
 
 void add_directions(const ControlPoints& shape, std::vector<double>& angles) {
@@ -100,31 +128,42 @@ double self_distance(const BezierCurve& midline, const SelfDistanceOptions& opti
   const double separation = options.neighbourhood / 2.0;
   const auto apart = [&](int i, int j) { return arc[j] - arc[i + 1] >= separation; };
 
-  const int chunks = (segments + kChunk - 1) / kChunk;
-  std::vector<Eigen::AlignedBox2d> boxes(chunks);
-  for (int k = 0; k <= segments; ++k) {
-    boxes[std::min(k / kChunk, chunks - 1)].extend(points.col(k));
-    if (k % kChunk == 0 && k > 0) boxes[k / kChunk - 1].extend(points.col(k));
-  }
-
+  // Pairs of segment ranges are refined while some pair of theirs is apart and their boxes are
+  // closer than the best distance so far: the least distance over all pairs apart (or the
+  // cap), without comparing the many pairs that are far apart in space.
+  if (!apart(0, segments - 1)) return kInfinity;  // the most apart pair is not
+  thread_local std::vector<SegmentRange> ranges;
+  thread_local std::vector<std::pair<int, int>> stack;
+  ranges.clear();
+  build_ranges(points, 0, segments, ranges);
   const double reach = options.cap + 2.0 * tolerance;
   double best = std::isfinite(reach) ? reach * reach : kInfinity;
-  bool compared = false;
-  for (int I = 0; I < chunks; ++I) {
-    for (int J = I; J < chunks; ++J) {
-      const int i_end = std::min(segments, (I + 1) * kChunk);
-      const int j_end = std::min(segments, (J + 1) * kChunk);
-      if (!apart(I * kChunk, j_end - 1)) continue;  // no pair of these chunks is apart
-      compared = true;
-      if (box_squared_distance(boxes[I], boxes[J]) >= best) continue;
-      for (int i = I * kChunk; i < i_end; ++i)
-        for (int j = std::max(J * kChunk, i + 1); j < j_end; ++j)
+  stack.assign(1, {0, 0});
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const SegmentRange& A = ranges[a];
+    const SegmentRange& B = ranges[b];
+    // A is B or lies before it; its first and B's last segment are its most apart pair.
+    if (!apart(A.begin, B.end - 1) || box_squared_distance(A.box, B.box) >= best) continue;
+    if (A.left < 0 && B.left < 0) {
+      for (int i = A.begin; i < A.end; ++i)
+        for (int j = std::max(B.begin, i + 1); j < B.end; ++j)
           if (apart(i, j))
             best = std::min(best, segment_squared_distance(points.col(i), points.col(i + 1),
                                                            points.col(j), points.col(j + 1)));
+    } else if (a == b) {
+      stack.push_back({A.left, A.left});
+      stack.push_back({A.left, A.right});
+      stack.push_back({A.right, A.right});
+    } else if (B.left < 0 || (A.left >= 0 && A.end - A.begin >= B.end - B.begin)) {
+      stack.push_back({A.left, b});
+      stack.push_back({A.right, b});
+    } else {
+      stack.push_back({a, B.left});
+      stack.push_back({a, B.right});
     }
   }
-  if (!compared) return kInfinity;
   return std::max(0.0, std::sqrt(best) - 2.0 * tolerance);
 }
 

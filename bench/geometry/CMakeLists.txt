@@ -1,5 +1,5 @@
 # Geometry hot paths: plate meshing, collision, clearance, rays, assembly load and tree build,
-# the certificate's margin queries in meshes/box,
+# the certificate's margin queries in meshes/box, the self-contact search,
 # and the exact collision backends side by side (fprm's trees, CGAL AABB tree, FCL, Embree).
 fprm_add_benchmark(fprm_geometry_bench
   SOURCES
@@ -8,4 +8,5 @@ fprm_add_benchmark(fprm_geometry_bench
     embree_collide_bench.cpp
     geometry_bench.cpp
     margin_bench.cpp
+    self_distance_bench.cpp
   LIBS fprm::geometry CGAL::CGAL fcl embree)
