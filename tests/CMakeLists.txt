@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Planning budgets of the tests are multiplied by FPRM_TEST_TIME_SCALE
-# (tests/support/time_scale.hpp, docs/testing.md): code built with FPRM_SANITIZE runs several
+# (tests/support/sanitizer_scale.hpp, docs/testing.md): code built with FPRM_SANITIZE runs several
 # times slower than the Release build, and the box scene's plan, 19 s in Release, then passed
 # its scene's 60 s budget. -DFPRM_TEST_TIME_SCALE=N overrides it. Results do not depend on it.
 if(NOT DEFINED FPRM_TEST_TIME_SCALE)
@@ -19,7 +19,8 @@ target_link_libraries(fprm_test_support INTERFACE GTest::gtest GTest::gtest_main
 target_compile_definitions(fprm_test_support INTERFACE
   FPRM_MESHES_DIR="${PROJECT_SOURCE_DIR}/meshes"
   FPRM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  FPRM_TEST_TIME_SCALE=${FPRM_TEST_TIME_SCALE})
+  FPRM_TEST_TIME_SCALE=${FPRM_TEST_TIME_SCALE}
+  FPRM_TEST_SANITIZED=$<BOOL:${FPRM_SANITIZE}>)
 
 # fprm_add_test_suite(NAME SOURCES ... LIBS ...): one executable per module, each test
 # registered with CTest individually.

@@ -1,5 +1,5 @@
 // fprm plan on the bundled scenes end to end (the acceptance in CI): each is solved within the
-// scenes' own 60 s budget (scaled under sanitizers, tests/support/time_scale.hpp) and fprm
+// scenes' own 60 s budget (scaled under sanitizers, tests/support/sanitizer_scale.hpp) and fprm
 // validate accepts the path; the box scene — solved by edge turns and slides run in parallel —
 // gives the same path for one and two threads.
 
@@ -10,7 +10,7 @@
 #include <string>
 
 #include "tests/apps/cli_runner.hpp"
-#include "tests/support/time_scale.hpp"
+#include "tests/support/sanitizer_scale.hpp"
 
 namespace fprm {
 namespace {

@@ -12,6 +12,7 @@
 #include "fprm/geometry/plate_surface.hpp"
 #include "fprm/geometry/triangle_distance.hpp"
 #include "tests/geometry/test_meshes.hpp"
+#include "tests/support/sanitizer_scale.hpp"
 
 namespace fprm {
 namespace {
@@ -119,7 +120,7 @@ TEST(CollisionWorld, AgreesWithBruteForceOnRandomPoses) {
        {triangulate_plate(curve, 0.05), triangulate_plate(curve, 0.05, solid),
         triangulate_plate(test::straight_line(0.12), 0.03)}) {
     const PlateCollisionModel model(local);
-    for (int trial = 0; trial < 100; ++trial, ++poses) {
+    for (int trial = 0; trial < test::case_count(100, 15); ++trial, ++poses) {
       const Pose pose = random_pose(rng);
       const TriangleMesh placed = transformed(local, pose);
       const bool expected = scene.brute.in_collision(placed);
@@ -159,8 +160,8 @@ TEST(CollisionWorld, AgreesWithBruteForceOnThePipesAssembly) {
   std::mt19937 rng(37);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int collisions = 0;
-  constexpr int kPoses = 40;
-  for (int trial = 0; trial < kPoses; ++trial) {
+  const int pose_count = test::case_count(40, 8);
+  for (int trial = 0; trial < pose_count; ++trial) {
     Pose pose = random_pose(rng);
     for (int k = 0; k < 3; ++k)
       pose.translation[k] = region.min()[k] + unit(rng) * region.sizes()[k];
@@ -171,8 +172,8 @@ TEST(CollisionWorld, AgreesWithBruteForceOnThePipesAssembly) {
         << trial;
     collisions += expected;
   }
-  EXPECT_GT(collisions, kPoses / 5);
-  EXPECT_LT(collisions, kPoses * 4 / 5);
+  EXPECT_GT(collisions, pose_count / 5);
+  EXPECT_LT(collisions, pose_count * 4 / 5);
 }
 
 TEST(CollisionWorld, PlateAboveAPlaneIsAtItsHeight) {

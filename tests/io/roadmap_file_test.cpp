@@ -15,7 +15,7 @@
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/planning/collision_validator.hpp"
 #include "fprm/planning/equilibrium_shape_solver.hpp"
-#include "tests/support/time_scale.hpp"
+#include "tests/support/sanitizer_scale.hpp"
 
 namespace fprm {
 namespace {
