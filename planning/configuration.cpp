@@ -31,21 +31,34 @@ Grasp interpolate(const Grasp& a, const Grasp& b, double s) {
                (1.0 - s) * a.theta + s * b.theta};
 }
 
-double displacement_bound(const Plate& plate, const Configuration& a, const Configuration& b) {
-  const Eigen::Matrix3d ra = rotation_matrix(a.pose.rotation);
-  const Eigen::Matrix3d rb = rotation_matrix(b.pose.rotation);
+Eigen::Matrix3Xd edge_control_points(const Plate& plate, const ControlPoints& shape,
+                                     const Pose& pose) {
+  const Eigen::Matrix3d rotation = rotation_matrix(pose.rotation);
   const Eigen::Vector3d edge = Eigen::Vector3d::UnitY() * (0.5 * plate.width);
-  double worst = 0.0;
-  for (Eigen::Index i = 0; i < a.shape.cols(); ++i) {
-    const Eigen::Vector3d pa(a.shape(0, i), 0.0, a.shape(1, i));
-    const Eigen::Vector3d pb(b.shape(0, i), 0.0, b.shape(1, i));
-    for (const double side : {-1.0, 1.0}) {
-      const Eigen::Vector3d wa = ra * (pa + side * edge) + a.pose.translation;
-      const Eigen::Vector3d wb = rb * (pb + side * edge) + b.pose.translation;
-      worst = std::max(worst, (wb - wa).norm());
+  Eigen::Matrix3Xd points(3, 2 * shape.cols());
+  for (Eigen::Index i = 0; i < shape.cols(); ++i) {
+    const Eigen::Vector3d p(shape(0, i), 0.0, shape(1, i));
+    for (const int side : {0, 1}) {
+      const Eigen::Vector3d world =
+          rotation * (p + (side == 0 ? -1.0 : 1.0) * edge) + pose.translation;
+      points.col(2 * i + side) = world;
     }
   }
+  return points;
+}
+
+double largest_column_distance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b) {
+  double worst = 0.0;
+  for (Eigen::Index j = 0; j < a.cols(); ++j) {
+    const Eigen::Vector3d d = b.col(j) - a.col(j);
+    worst = std::max(worst, d.norm());
+  }
   return worst;
+}
+
+double displacement_bound(const Plate& plate, const Configuration& a, const Configuration& b) {
+  return largest_column_distance(edge_control_points(plate, a.shape, a.pose),
+                                 edge_control_points(plate, b.shape, b.pose));
 }
 
 double max_control_point_distance(const ControlPoints& a, const ControlPoints& b) {

@@ -34,6 +34,16 @@ Grasp interpolate(const Grasp& a, const Grasp& b, double s);
 /// width. Preconditions: both shapes have plate.control_points columns.
 double displacement_bound(const Plate& plate, const Configuration& a, const Configuration& b);
 
+/// The world-frame control points of `shape` under `pose` on both width edges, x2 = -W/2 and
+/// +W/2 in turn (3 x 2 plate.control_points): what displacement_bound compares, for a caller
+/// that compares one configuration with several.
+Eigen::Matrix3Xd edge_control_points(const Plate& plate, const ControlPoints& shape,
+                                     const Pose& pose);
+
+/// Largest distance between corresponding columns of two point sets of equal size;
+/// displacement_bound(a, b) is that of their edge_control_points.
+double largest_column_distance(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b);
+
 /// Largest distance (metres) between corresponding control points of two shapes of equal size.
 double max_control_point_distance(const ControlPoints& a, const ControlPoints& b);
 

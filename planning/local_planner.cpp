@@ -116,13 +116,18 @@ LocalPlanOutcome LocalPlanner::rigid_phase(const Configuration& from, const Pose
   // (rotation chords), so refine until every consecutive pair satisfies it.
   auto steps = static_cast<std::size_t>(std::ceil(total / options_.resolution));
   std::vector<Configuration> grid;
+  const Eigen::Matrix3Xd from_points = edge_control_points(plate_, from.shape, from.pose);
   for (;;) {
     grid.assign(1, from);
     bool fine = true;
+    // displacement_bound of consecutive poses, each pose's points computed once.
+    Eigen::Matrix3Xd previous = from_points;
     for (std::size_t k = 1; k <= steps && fine; ++k) {
       Configuration next = from;
       next.pose = k == steps ? target : interpolate(from.pose, target, double(k) / double(steps));
-      fine = displacement_bound(plate_, grid.back(), next) <= options_.resolution;
+      Eigen::Matrix3Xd points = edge_control_points(plate_, from.shape, next.pose);
+      fine = largest_column_distance(previous, points) <= options_.resolution;
+      previous = std::move(points);
       grid.push_back(std::move(next));
     }
     if (fine) break;
