@@ -153,8 +153,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
   }
 }
 
-nlohmann::json read_json_file(const std::string& path) {
-  return parse_json_text(read_regular_file(path, kMaxJsonFileBytes), path);
+nlohmann::json read_json_file(const std::string& path, std::uintmax_t max_bytes) {
+  return parse_json_text(read_regular_file(path, max_bytes), path);
 }
 
 JsonObjectReader::JsonObjectReader(const nlohmann::json& object, std::string source,

@@ -11,9 +11,16 @@
 
 namespace fprm {
 
-/// Largest JSON input file read whole into memory (bytes): a path of a million waypoints
-/// takes about 400 MB; the parsed document then takes several times more.
+/// Largest JSON input file read whole into memory (bytes): roadmaps, which grow with the planner's
+/// node budget. A parsed document takes up to some 20 times its text (an array of small numbers:
+/// a 54 MB one peaked at 1.2 GB), so the files that need not be large have smaller bounds.
 inline constexpr std::uintmax_t kMaxJsonFileBytes = std::uintmax_t{1} << 30;
+/// Largest scene or plate file: the bundled scenes take about 2 kB, and 1 MiB holds some 5,000
+/// obstacle parts; a hostile one then costs at most some 25 MB parsed.
+inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{1} << 20;
+/// Largest path file: the bundled box scene's path is 0.9 MB for 636 waypoints, so 64 MiB holds
+/// some 45,000 waypoints.
+inline constexpr std::uintmax_t kMaxPathFileBytes = std::uintmax_t{64} << 20;
 
 /// Parses JSON text strictly. InputError naming `source` for: a syntax error (with line, column
 /// and a short excerpt), a number beyond the range of a double, a key repeated in one object
@@ -23,8 +30,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
                                const nlohmann::json::parser_callback_t& callback = nullptr);
 
 /// Reads a whole file as JSON as parse_json_text does; the file must be a regular file of at
-/// most kMaxJsonFileBytes (InputError otherwise).
-nlohmann::json read_json_file(const std::string& path);
+/// most `max_bytes` (InputError otherwise).
+nlohmann::json read_json_file(const std::string& path, std::uintmax_t max_bytes);
 
 /// A JSON value as error messages quote it: compact, at most limits::kMaxExcerpt characters,
 /// without ever writing out more than that of a large array, object or string.

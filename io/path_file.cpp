@@ -47,7 +47,7 @@ void write_path_file(const std::string& file, const PathFile& path) {
 }
 
 PathFile read_path_file(const std::string& file) {
-  const nlohmann::json document = read_json_file(file);
+  const nlohmann::json document = read_json_file(file, kMaxPathFileBytes);
   const JsonObjectReader reader(document, file, "");
   reader.reject_unknown_keys({"format", "version", "plate", "waypoints", "stats"});
   if (reader.string("format") != kFormat) reader.fail("format", "must be \"fprm-path\"");

@@ -73,7 +73,7 @@ PlateSpec parse_plate(const nlohmann::json& object, const std::string& source,
 }
 
 PlateSpec read_plate_file(const std::string& path) {
-  const nlohmann::json document = read_json_file(path);
+  const nlohmann::json document = read_json_file(path, kMaxSceneFileBytes);
   if (document.is_object() && document.contains("plate"))
     return parse_plate(document["plate"], path, "plate");
   return parse_plate(document, path, "");

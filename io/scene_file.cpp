@@ -99,7 +99,9 @@ ConfigurationSpec read_configuration(const JsonObjectReader& parent, const std::
 
 }  // namespace
 
-Scene read_scene(const std::string& path) { return parse_scene(read_json_file(path), path); }
+Scene read_scene(const std::string& path) {
+  return parse_scene(read_json_file(path, kMaxSceneFileBytes), path);
+}
 
 Scene parse_scene(const nlohmann::json& document, const std::string& path) {
   const JsonObjectReader reader(document, path, "");

@@ -302,11 +302,15 @@ std::vector<Case> catalogue() {
                       {scene, "'plate.thickness'", "1e999", "range of a double"}};
   });
   add("SceneHugeStringIsCutInTheMessage", 2, [](W w) {
-    const std::string scene = w.scene(set("/format", std::string(2'000'000, 'x')));
-    return Invocation{check_args(scene), {scene, "'format'", "2000000 characters"}};
+    const std::string scene = w.scene(set("/format", std::string(500'000, 'x')));
+    return Invocation{check_args(scene), {scene, "'format'", "500000 characters"}};
+  });
+  add("SceneFileBeyondOneMebibyte", 2, [](W w) {
+    const std::string scene = w.scene(set("/extra", std::string(2'000'000, 'x')));
+    return Invocation{check_args(scene), {scene, "bytes", "1048576"}};
   });
   add("SceneHugeUnknownArrayIsCutInTheMessage", 2, [](W w) {
-    const std::string scene = w.scene(set("/extra", json(std::vector<int>(500'000, 7))));
+    const std::string scene = w.scene(set("/extra", json(std::vector<int>(200'000, 7))));
     return Invocation{check_args(scene), {scene, "'extra'", "[7,7,7", "unknown key"}};
   });
   add("SceneUnknownKey", 2, [](W w) {

@@ -50,7 +50,7 @@ TEST(JsonReader, BadTextAndMissingFilesNameTheSource) {
     EXPECT_EQ(error.source(), "broken.json");
   }
   try {
-    read_json_file("/nonexistent/fprm.json");
+    read_json_file("/nonexistent/fprm.json", kMaxJsonFileBytes);
     FAIL();
   } catch (const InputError& error) {
     EXPECT_EQ(error.source(), "/nonexistent/fprm.json");
