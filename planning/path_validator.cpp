@@ -211,7 +211,8 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
     const double moved = largest_displacement(plate, a, b);
     report.largest_step = std::max(report.largest_step, moved);
     report.length += moved;
-    if (!(moved <= rules.resolution * (1.0 + 1e-9)))
+    const bool within_resolution = moved <= rules.resolution * (1.0 + 1e-9);
+    if (!within_resolution)
       problem(i, step + "moves the plate up to " + metres(moved) + ", more than the resolution " +
                      metres(rules.resolution));
 
@@ -244,8 +245,10 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
       problem(i,
               step + "may leave the elastic limits between its waypoints: " + blend_excess(along));
 
+    // A step already refused for its length is not followed along its branch: the check bisects
+    // the grasp step, and over a long one it can take up to 4^branch_depth solves.
     std::string why;
-    if (!branch.same_branch(a.grasp, a.shape, b.grasp, b.shape, 0, why))
+    if (within_resolution && !branch.same_branch(a.grasp, a.shape, b.grasp, b.shape, 0, why))
       problem(i, step + "does not stay on one equilibrium branch: " + why);
   }
   if (waypoints.size() == 1 && margin[0] >= 0.0) least_margin = margin[0];

@@ -70,6 +70,22 @@ struct GrazingScene {
   }
 };
 
+// Found by fuzz_configuration_check: a path whose one step jumps far (here 0.5 m, 100 times the
+// resolution) to another grasp spent minutes in the branch check; the step is refused for its
+// length, and no equilibrium is followed along it.
+TEST(PathValidator, AStepBeyondTheResolutionIsRefusedWithoutABranchCheck) {
+  const GrazingScene scene;
+  const Configuration a = standing_belt(scene.plate, scene.solver, -0.0025, 0.01);
+  Configuration b = standing_belt(scene.plate, scene.solver, 0.4975, 0.01);
+  b.grasp = Grasp{0.9 * scene.plate.length, 0.0, 0.0};
+  b.shape = scene.solver.solve(b.grasp).control_points;
+  const PathReport report =
+      validate_path({a, b}, a, b, scene.solver, scene.validator, scene.path_rules);
+  EXPECT_FALSE(report.valid());
+  EXPECT_TRUE(mentions(report, 0, "more than the resolution")) << all_problems(report);
+  EXPECT_EQ(report.branch_solves, 0u);
+}
+
 TEST(PathValidator, GrazingBetweenWaypointsIsRejectedNamingTheStep) {
   const GrazingScene scene;
   // Within h/2 = 0.25 mm: the solid touches the cube halfway, though no waypoint does.
