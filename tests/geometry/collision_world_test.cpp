@@ -101,8 +101,13 @@ Pose random_pose(std::mt19937& rng) {
       angle(-std::numbers::pi, std::numbers::pi);
   std::normal_distribution<double> normal;
   Pose pose;
-  pose.translation = V(position(rng), position(rng), height(rng));
-  pose.rotation = V(normal(rng), normal(rng), normal(rng)).normalized() * std::abs(angle(rng));
+  // One draw per statement: the order in which a call's arguments are evaluated differs between
+  // compilers (GCC and clang), and the poses must not.
+  for (int k = 0; k < 2; ++k) pose.translation[k] = position(rng);
+  pose.translation[2] = height(rng);
+  Eigen::Vector3d axis;
+  for (int k = 0; k < 3; ++k) axis[k] = normal(rng);
+  pose.rotation = axis.normalized() * std::abs(angle(rng));
   return pose;
 }
 
@@ -160,7 +165,7 @@ TEST(CollisionWorld, AgreesWithBruteForceOnThePipesAssembly) {
   std::mt19937 rng(37);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int collisions = 0;
-  const int pose_count = test::case_count(40, 8);
+  const int pose_count = test::case_count(40, 16);
   for (int trial = 0; trial < pose_count; ++trial) {
     Pose pose = random_pose(rng);
     for (int k = 0; k < 3; ++k)
