@@ -86,6 +86,23 @@ TEST(PathValidator, AStepBeyondTheResolutionIsRefusedWithoutABranchCheck) {
   EXPECT_EQ(report.branch_solves, 0u);
 }
 
+// The belt with no obstacle in a 4 m workspace, its path resolution `resolution_lengths` L:
+// the mechanical checks of a path alone.
+struct EmptyWorld {
+  explicit EmptyWorld(double resolution_lengths) {
+    rules.resolution = resolution_lengths * plate.length;
+  }
+  Plate plate = test::spring_steel_belt();
+  EquilibriumSolver solver{plate, validation_solve_options(plate)};
+  BoxWorld empty = [] {
+    BoxWorld w;
+    w.workspace = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2));
+    return w;
+  }();
+  BoxWorldValidator validator{plate, empty};
+  PathRules rules;
+};
+
 TEST(PathValidator, GrazingBetweenWaypointsIsRejectedNamingTheStep) {
   const GrazingScene scene;
   // Within h/2 = 0.25 mm: the solid touches the cube halfway, though no waypoint does.
@@ -132,14 +149,11 @@ TEST(PathValidator, RigidSlideInFreeSpaceIsValid) {
 // are both stable equilibria, and their step moves the plate less than the (generous)
 // resolution; the branch check must still find that they lie on different branches.
 TEST(PathValidator, FoldCrossedBetweenWaypointsIsRejected) {
-  const Plate plate = test::spring_steel_belt();
-  const EquilibriumSolver solver(plate, validation_solve_options(plate));
-  BoxWorld empty;
-  empty.workspace =
-      Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2));
-  const BoxWorldValidator validator(plate, empty);
-  PathRules rules;
-  rules.resolution = 0.5 * plate.length;
+  const EmptyWorld world(0.5);
+  const Plate& plate = world.plate;
+  const EquilibriumSolver& solver = world.solver;
+  const BoxWorldValidator& validator = world.validator;
+  const PathRules& rules = world.rules;
 
   for (const double direction : {1.0, -1.0}) {
     Grasp grasp{0.95 * plate.length, 0.0, 0.0};
@@ -183,14 +197,11 @@ TEST(PathValidator, FoldCrossedBetweenWaypointsIsRejected) {
 // between them passes through the straight midline 0.1 L short of its length, a strain far
 // beyond the yield strain, though neither waypoint leaves the limits.
 TEST(PathValidator, StepWhoseBlendLeavesTheElasticLimitsIsRejectedNamingTheStep) {
-  const Plate plate = test::spring_steel_belt();
-  const EquilibriumSolver solver(plate, validation_solve_options(plate));
-  BoxWorld empty;
-  empty.workspace =
-      Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2));
-  const BoxWorldValidator validator(plate, empty);
-  PathRules rules;
-  rules.resolution = plate.length;
+  const EmptyWorld world(1.0);
+  const Plate& plate = world.plate;
+  const EquilibriumSolver& solver = world.solver;
+  const BoxWorldValidator& validator = world.validator;
+  const PathRules& rules = world.rules;
   Configuration up, down;
   up.grasp = down.grasp = Grasp{0.9 * plate.length, 0.0, 0.0};
   up.shape = solver.solve(up.grasp).control_points;
