@@ -10,6 +10,7 @@ namespace {
 
 using Vector4 = Eigen::Vector4d;
 using Matrix4 = Eigen::Matrix4d;
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Energy density per unit area at one node and, when asked, its gradient and Hessian with respect
 // to the node variables v = (t_x, t'_x, t_z, t'_z) (this order keeps the x1 and x3 blocks apart).
@@ -112,113 +113,82 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
       throw std::invalid_argument("ElasticEnergy: expected " +
                                   std::to_string(plate_.control_points) + " control points, got " +
                                   std::to_string(points->cols()));
-  // One fused pass over the nodes, on raw arrays: this is the planner's hot path, and for the
-  // small sizes here (m = 4 .. 47 free points) loops the compiler vectorizes beat Eigen's GEMM
-  // with its packing overhead several times over.
+  // Three phases, so that the work proportional to nodes x control points (x control points)
+  // is matrix products, which Eigen blocks for registers: the node variables of every node at
+  // once, then the node densities and their derivatives node by node, then their spread over
+  // the control points. Row 2j of the node arrays belongs to t (basis a = d/du B) at node j,
+  // row 2j+1 to t' (basis b = d2/du2 B); column 0 to x1, column 1 to x3.
   const int nodes = quadrature_nodes();
   const int m = free_points_;
   const int count = plate_.control_points;
-  const int size = 2 * m;
-  // Gradient entries are accumulated over all control points or the free ones only; `first`
-  // is the first point whose derivative is kept.
-  const int kept = all_points ? count : m;
-  const int first = all_points ? 0 : 2;
-  double* grad_x = nullptr;
-  double* grad_z = nullptr;
-  if (gradient) {
-    gradient->setZero(2 * kept);
-    grad_x = gradient->data();
-    grad_z = grad_x + kept;
-  }
-  double* h = nullptr;
-  if (hessian) {
-    hessian->setZero(size, size);
-    h = hessian->data();  // column-major: H(r, c) = h[c * size + r]
-  }
-  double* rate_x = nullptr;
-  double* rate_z = nullptr;
-  if (gradient_rate) {
-    gradient_rate->setZero(size);
-    rate_x = gradient_rate->data();
-    rate_z = rate_x + m;
-  }
-  const double* x = p.data();  // column-major 2 x (n+1): x1 of P_i at x[2i], x3 at x[2i+1]
-  const double* y = motion ? motion->data() : nullptr;
+  const bool want_gradient = gradient != nullptr;
+  const bool want_second = hessian != nullptr || gradient_rate != nullptr;
+  // (t_x, t_z) in row 2j and (t'_x, t'_z) in row 2j+1.
+  const Eigen::MatrixX2d variables = weights_ * p.transpose();
+  Eigen::MatrixX2d rates;  // the same for `motion`
+  if (gradient_rate) rates.noalias() = weights_ * motion->transpose();
+  // Node-variable derivatives of the weighted density, laid out like `variables`.
+  Eigen::MatrixX2d node_gradient(want_gradient ? 2 * nodes : 0, 2);
+  Eigen::MatrixX2d node_rate(gradient_rate ? 2 * nodes : 0, 2);
+  // Rows 2j, 2j+1: the node Hessian's blocks (x1 x1 | x3 x1 | x3 x3) times the free points'
+  // basis rows, so that H = (free basis)^T times this, block by block.
+  RowMatrix node_hessian(hessian ? 2 * nodes : 0, 3 * m);
   const double inv_length = 1.0 / plate_.length;
   EnergyParts parts;
   for (int j = 0; j < nodes; ++j) {
-    const double* a = weights_.data() + (2 * j) * count;  // d/du B_n^i(u_j)
-    const double* b = a + count;                          // d2/du2 B_n^i(u_j)
-    double tx = 0.0, tz = 0.0, dx = 0.0, dz = 0.0;
-    for (int i = 0; i < count; ++i) {
-      tx += a[i] * x[2 * i];
-      tz += a[i] * x[2 * i + 1];
-      dx += b[i] * x[2 * i];
-      dz += b[i] * x[2 * i + 1];
-    }
+    const double tx = variables(2 * j, 0), tz = variables(2 * j, 1);
+    const double dx = variables(2 * j + 1, 0), dz = variables(2 * j + 1, 1);
     const double w = node_weights_[j];
-    const NodeDensity d =
-        node_density(tx, dx, tz, dz, inv_length, bending_modulus_, stretching_modulus_,
-                     gradient != nullptr, hessian != nullptr || gradient_rate != nullptr);
+    const NodeDensity d = node_density(tx, dx, tz, dz, inv_length, bending_modulus_,
+                                       stretching_modulus_, want_gradient, want_second);
     parts.bending += w * bending_modulus_ * d.bending;
     parts.stretching += w * stretching_modulus_ * d.stretching;
-    if (gradient) {
-      const Vector4 g = w * d.gradient;
-      const double* ak = a + first;
-      const double* bk = b + first;
-      for (int k = 0; k < kept; ++k) {
-        grad_x[k] += g[0] * ak[k] + g[1] * bk[k];
-        grad_z[k] += g[2] * ak[k] + g[3] * bk[k];
-      }
+    if (want_gradient) {
+      node_gradient.row(2 * j) << w * d.gradient[0], w * d.gradient[2];
+      node_gradient.row(2 * j + 1) << w * d.gradient[1], w * d.gradient[3];
     }
     if (gradient_rate) {
-      // The node variables' rate along the motion, through the node Hessian, spread over the
-      // free points like the gradient.
-      Vector4 v = Vector4::Zero();  // (t_x, t'_x, t_z, t'_z) rates
-      for (int i = 0; i < count; ++i) {
-        v[0] += a[i] * y[2 * i];
-        v[1] += b[i] * y[2 * i];
-        v[2] += a[i] * y[2 * i + 1];
-        v[3] += b[i] * y[2 * i + 1];
-      }
+      const Vector4 v(rates(2 * j, 0), rates(2 * j + 1, 0), rates(2 * j, 1), rates(2 * j + 1, 1));
       const Vector4 r = w * (d.hessian * v);
-      const double* af = a + 2;
-      const double* bf = b + 2;
-      for (int k = 0; k < m; ++k) {
-        rate_x[k] += r[0] * af[k] + r[1] * bf[k];
-        rate_z[k] += r[2] * af[k] + r[3] * bf[k];
-      }
+      node_rate.row(2 * j) << r[0], r[2];
+      node_rate.row(2 * j + 1) << r[1], r[3];
     }
     if (hessian) {
-      // H_{rs}(k, l) = sum over node variables (v, w) of basis_v(k) h_vw basis_w(l), with basis
-      // a for t and b for t'. Columns l of the x1 block get the xx and zx blocks, columns of
-      // the x3 block the zz block; xz is zx transposed at the end.
       const Matrix4 hn = w * d.hessian;
-      const double* af = a + 2;
-      const double* bf = b + 2;
-      for (int l = 0; l < m; ++l) {
-        const double al = af[l], bl = bf[l];
-        // Coefficients of a_k and b_k in column l of each block.
-        const double xx_a = hn(0, 0) * al + hn(0, 1) * bl, xx_b = hn(1, 0) * al + hn(1, 1) * bl;
-        const double zx_a = hn(2, 0) * al + hn(2, 1) * bl, zx_b = hn(3, 0) * al + hn(3, 1) * bl;
-        const double zz_a = hn(2, 2) * al + hn(2, 3) * bl, zz_b = hn(3, 2) * al + hn(3, 3) * bl;
-        double* column_x = h + l * size;
-        double* column_z = h + (m + l) * size + m;
-        // xx and zz are symmetric: only their lower triangles (k >= l) are accumulated.
-        for (int k = l; k < m; ++k) {
-          column_x[k] += af[k] * xx_a + bf[k] * xx_b;
-          column_z[k] += af[k] * zz_a + bf[k] * zz_b;
-        }
-        for (int k = 0; k < m; ++k) column_x[m + k] += af[k] * zx_a + bf[k] * zx_b;
-      }
+      const auto basis = weights_.block(2 * j, 2, 2, m);
+      auto rows = node_hessian.middleRows(2 * j, 2);
+      rows.leftCols(m).noalias() = hn.topLeftCorner<2, 2>() * basis;
+      rows.middleCols(m, m).noalias() = hn.bottomLeftCorner<2, 2>() * basis;
+      rows.rightCols(m).noalias() = hn.bottomRightCorner<2, 2>() * basis;
     }
   }
+  if (gradient) {
+    // Over all control points or the free ones only, as the x1 block then the x3 block: the
+    // column-major layout of a (kept x 2) matrix.
+    const int kept = all_points ? count : m;
+    gradient->resize(2 * kept);
+    Eigen::Map<Eigen::MatrixX2d>(gradient->data(), kept, 2).noalias() =
+        weights_.middleCols(all_points ? 0 : 2, kept).transpose() * node_gradient;
+  }
+  const auto free_basis = weights_.middleCols(2, m);
+  if (gradient_rate) {
+    gradient_rate->resize(2 * m);
+    Eigen::Map<Eigen::MatrixX2d>(gradient_rate->data(), m, 2).noalias() =
+        free_basis.transpose() * node_rate;
+  }
   if (hessian) {
-    Eigen::MatrixXd& hm = *hessian;
-    hm.topRightCorner(m, m) = hm.bottomLeftCorner(m, m).transpose();
-    for (int l = 0; l < size; ++l)
-      for (int k = l + 1; k < size; ++k)
-        if ((k < m) == (l < m)) hm(l, k) = hm(k, l);  // mirror the xx and zz lower triangles
+    // [H_x1x1 | H_x3x1 | H_x3x3] in one product; H_x1x3 is H_x3x1 transposed.
+    const Eigen::MatrixXd blocks = free_basis.transpose() * node_hessian;
+    Eigen::MatrixXd& h = *hessian;
+    h.resize(2 * m, 2 * m);
+    h.bottomLeftCorner(m, m) = blocks.middleCols(m, m);
+    h.topRightCorner(m, m) = blocks.middleCols(m, m).transpose();
+    // The diagonal blocks' lower triangles, mirrored so that H is exactly symmetric.
+    for (const int first : {0, m}) {
+      auto block = h.block(first, first, m, m);
+      block.triangularView<Eigen::Lower>() = blocks.middleCols(first == 0 ? 0 : 2 * m, m);
+      block.triangularView<Eigen::StrictlyUpper>() = block.transpose();
+    }
   }
   return parts;
 }
