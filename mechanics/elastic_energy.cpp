@@ -177,16 +177,17 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
         free_basis.transpose() * node_rate;
   }
   if (hessian) {
-    // [H_x1x1 | H_x3x1 | H_x3x3] in one product; H_x1x3 is H_x3x1 transposed.
-    const Eigen::MatrixXd blocks = free_basis.transpose() * node_hessian;
+    // H_x3x1 in full, of H_x1x1 and H_x3x3 only the lower triangles (mirrored after, so that H
+    // is exactly symmetric); H_x1x3 is H_x3x1 transposed.
     Eigen::MatrixXd& h = *hessian;
     h.resize(2 * m, 2 * m);
-    h.bottomLeftCorner(m, m) = blocks.middleCols(m, m);
-    h.topRightCorner(m, m) = blocks.middleCols(m, m).transpose();
-    // The diagonal blocks' lower triangles, mirrored so that H is exactly symmetric.
+    const auto basis_t = free_basis.transpose();
+    h.bottomLeftCorner(m, m).noalias() = basis_t * node_hessian.middleCols(m, m);
+    h.topRightCorner(m, m) = h.bottomLeftCorner(m, m).transpose();
     for (const int first : {0, m}) {
       auto block = h.block(first, first, m, m);
-      block.triangularView<Eigen::Lower>() = blocks.middleCols(first == 0 ? 0 : 2 * m, m);
+      block.triangularView<Eigen::Lower>() =
+          basis_t * node_hessian.middleCols(first == 0 ? 0 : 2 * m, m);
       block.triangularView<Eigen::StrictlyUpper>() = block.transpose();
     }
   }

@@ -15,9 +15,9 @@ struct MinimizerSettings {
   double step_tolerance = 0.0;      ///< m: Newton only, stop when the Newton step is this short
 };
 
-/// What a minimizer returns besides the control points it moved; the gradient is that of the
-/// final point, the Hessian that of the final point or (Newton's chord steps) of an iterate at
-/// most a few kFullStepLength * L from it, so the caller need not evaluate them again.
+/// What a minimizer returns besides the control points it moved; the gradient and the Hessian
+/// are those of the final point (the Hessian decides its stability), so the caller need not
+/// evaluate them again.
 struct MinimizerOutcome {
   int iterations = 0;
   bool converged = false;

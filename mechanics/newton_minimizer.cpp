@@ -73,7 +73,8 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
   Eigen::MatrixXd trial_hessian;
   double radius = tuning::kInitialTrustRadius * length;
   // After a short Newton step the Hessian is kept (chord steps: its change over such a step is
-  // negligible for the next one, and the gradient alone costs a fraction of the Hessian).
+  // negligible for the next one, and the gradient alone costs a fraction of the Hessian). It is
+  // evaluated again where the iteration stops, so the result is judged by its own Hessian.
   bool hessian_current = true;
   bool convex = false;
   for (;;) {
@@ -86,15 +87,18 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
     if (convex) {
       step = -cholesky.solve(out.gradient);
       const double move = step.lpNorm<Eigen::Infinity>();
-      if (out.gradient.lpNorm<Eigen::Infinity>() <= settings.gradient_tolerance ||
-          move <= settings.step_tolerance) {
-        out.converged = true;
-        break;
-      }
-      if (!hessian_current && move > short_step) {
-        energy.evaluate(points, nullptr, &out.hessian);  // left the chord regime: refresh
+      const bool stop = out.gradient.lpNorm<Eigen::Infinity>() <= settings.gradient_tolerance ||
+                        move <= settings.step_tolerance;
+      if (!hessian_current && (stop || move > short_step)) {
+        // At the result (its stability verdict and last step are the fresh Hessian's), or out
+        // of the chord regime.
+        energy.evaluate(points, nullptr, &out.hessian);
         hessian_current = true;
         continue;
+      }
+      if (stop) {
+        out.converged = true;
+        break;
       }
       if (out.iterations >= settings.max_iterations) break;
       ++out.iterations;
@@ -151,6 +155,7 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
       break;  // no model step decreases the energy: stalled at roundoff
     }
   }
+  if (!hessian_current) energy.evaluate(points, nullptr, &out.hessian);  // the iteration cap
   return out;
 }
 
