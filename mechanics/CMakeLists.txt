@@ -18,6 +18,8 @@ fprm_add_module(mechanics
     minimizer.hpp
     newton_minimizer.cpp
     quadrature.cpp
+    recent_equilibria.cpp
+    recent_equilibria.hpp
     solver_tuning.hpp
     grasp.cpp
     material.cpp

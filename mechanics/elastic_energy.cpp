@@ -203,10 +203,11 @@ double ElasticEnergy::evaluate(const ControlPoints& p, Eigen::VectorXd* gradient
   return integrate(p, gradient, false, hessian).total();
 }
 
-double ElasticEnergy::evaluate(const ControlPoints& p, Eigen::VectorXd& gradient,
-                               Eigen::MatrixXd& hessian, const ControlPoints& motion,
-                               Eigen::VectorXd& gradient_rate) const {
-  return integrate(p, &gradient, false, &hessian, &motion, &gradient_rate).total();
+Eigen::VectorXd ElasticEnergy::gradient_rate(const ControlPoints& p,
+                                             const ControlPoints& motion) const {
+  Eigen::VectorXd rate;
+  integrate(p, nullptr, false, nullptr, &motion, &rate);
+  return rate;
 }
 
 Eigen::Matrix2Xd ElasticEnergy::gradient_all(const ControlPoints& p) const {

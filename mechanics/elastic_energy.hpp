@@ -58,13 +58,11 @@ class ElasticEnergy {
   double evaluate(const ControlPoints& p, Eigen::VectorXd* gradient,
                   Eigen::MatrixXd* hessian) const;
 
-  /// U in J, the gradient and the Hessian as evaluate(), and in the same pass the rate of change
-  /// of that gradient when the control points move along `motion` (2 x (n+1), m):
-  /// d/ds dU/dq (p + s motion) at s = 0, size free_coordinates(), N/m. For a motion of the fixed
-  /// points only, this is the mixed derivative d2U/(dq dP) times the motion: the right-hand side
-  /// of an equilibrium's sensitivity to its grasp.
-  double evaluate(const ControlPoints& p, Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian,
-                  const ControlPoints& motion, Eigen::VectorXd& gradient_rate) const;
+  /// The rate of change of the gradient dU/dq when the control points move along `motion`
+  /// (2 x (n+1), m): d/ds dU/dq (p + s motion) at s = 0, size free_coordinates(), N/m. For a
+  /// motion of the fixed points only, this is the mixed derivative d2U/(dq dP) times the
+  /// motion: the right-hand side of an equilibrium's sensitivity to its grasp.
+  Eigen::VectorXd gradient_rate(const ControlPoints& p, const ControlPoints& motion) const;
 
   /// dU/dP_i for every control point, 2 x (n+1), N: column i = (dU/dx1_i, dU/dx3_i). Used for
   /// the forces at the grasped edges.

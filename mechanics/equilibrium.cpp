@@ -10,6 +10,7 @@
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/mechanics/default_start.hpp"
 #include "fprm/mechanics/minimizer.hpp"
+#include "fprm/mechanics/recent_equilibria.hpp"
 #include "fprm/mechanics/solver_tuning.hpp"
 
 namespace fprm {
@@ -63,7 +64,10 @@ std::string quadrature_description(const SolveOptions& options, int control_poin
 }
 
 EquilibriumSolver::EquilibriumSolver(const Plate& plate, SolveOptions options)
-    : plate_(validated(plate)), options_(options), energy_(energy_for(plate, options)) {
+    : plate_(validated(plate)),
+      options_(options),
+      energy_(energy_for(plate, options)),
+      identity_(new_solver_identity()) {
   ElasticaOptions start;
   start.steps = std::max(tuning::kStartElasticaSteps, 2 * plate.control_points);
   start.tolerance = tuning::kStartElasticaTolerance;
@@ -100,12 +104,13 @@ ControlPoints EquilibriumSolver::predicted_start(const Grasp& grasp,
   ControlPoints after = before;
   apply_grasp(plate_, grasp, after);
   const ControlPoints motion = after - before;  // nonzero at P(n-1) and Pn only
-  Eigen::VectorXd gradient, rate;
+  Eigen::VectorXd gradient;
   Eigen::MatrixXd hessian;
-  energy_.evaluate(before, gradient, hessian, motion, rate);
+  if (!recall_equilibrium(identity_, before, gradient, hessian))
+    energy_.evaluate(before, &gradient, &hessian);
   const Eigen::LLT<Eigen::MatrixXd> cholesky(hessian);
   if (cholesky.info() != Eigen::Success) return after;
-  Eigen::VectorXd step = -cholesky.solve(gradient + rate);
+  Eigen::VectorXd step = -cholesky.solve(gradient + energy_.gradient_rate(before, motion));
   const double move = step.lpNorm<Eigen::Infinity>();
   const double longest = tuning::kMaxPredictorStep * plate_.length;
   if (move > longest) step *= longest / move;
@@ -149,9 +154,13 @@ Equilibrium EquilibriumSolver::minimize_from(const Grasp& grasp, const ControlPo
   settings.gradient_tolerance =
       options_.gradient_tolerance * plate_.bending_stiffness() / (length * length);
   settings.step_tolerance = step_tolerance;
+  settings.fresh_hessian = !options_.chord_steps;
   const MinimizerOutcome outcome =
       newton ? newton_minimize(energy_, settings, result.control_points)
              : conjugate_gradient_minimize(energy_, settings, result.control_points);
+  // Both are evaluated at the result (MinimizerOutcome), for a continuation from it.
+  if (newton)
+    remember_equilibrium(identity_, result.control_points, outcome.gradient, outcome.hessian);
 
   result.energy = energy_.parts(result.control_points);
   result.converged = outcome.converged;

@@ -3,6 +3,7 @@
 /// energy over the free control points.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -54,6 +55,12 @@ struct SolveOptions {
   /// test (trace(H) >= the largest eigenvalue of a positive-definite H) at 1/7–1/9 of the cost.
   /// The planner's EquilibriumShapeSolver uses false.
   bool compute_min_eigenvalue = true;
+  /// Newton only. true (default): after a short step the Hessian is kept for the next ones
+  /// while they contract (chord steps, a gradient evaluation each: ~1/5 of a gradient and
+  /// Hessian at 16 control points). false: plain Newton, a fresh Hessian at every iterate, the
+  /// reference the chord steps are tested against. Either way the result is judged (`stable`,
+  /// and the last step of the stopping rule) by the Hessian at the result itself.
+  bool chord_steps = true;
 };
 
 /// The Simpson rule used for Quadrature::simpson when SolveOptions::simpson_intervals is 0:
@@ -176,6 +183,8 @@ class EquilibriumSolver {
   // The coarse exact elastica of the default start. Immutable, so copies of this solver may
   // share it.
   std::shared_ptr<const ElasticaSolver> start_model_;
+  // For the derivatives remembered at this solver's recent results (predicted_start()).
+  std::uint64_t identity_;
 };
 
 }  // namespace fprm

@@ -13,6 +13,8 @@ struct MinimizerSettings {
   int max_iterations = 0;
   double gradient_tolerance = 0.0;  ///< N: stop when max |dU/dq| is at most this
   double step_tolerance = 0.0;      ///< m: Newton only, stop when the Newton step is this short
+  /// Newton only: true evaluates the Hessian at every iterate (no chord steps).
+  bool fresh_hessian = false;
 };
 
 /// What a minimizer returns besides the control points it moved; the gradient and the Hessian

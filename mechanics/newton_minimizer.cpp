@@ -111,8 +111,8 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
         out.energy = energy.evaluate(points, &out.gradient, nullptr);
         // A chord step that reduces the gradient by less than kChordContraction means the kept
         // Hessian is too stale: a fresh one restores quadratic convergence.
-        hessian_current =
-            out.gradient.lpNorm<Eigen::Infinity>() > tuning::kChordContraction * before;
+        hessian_current = settings.fresh_hessian || out.gradient.lpNorm<Eigen::Infinity>() >
+                                                        tuning::kChordContraction * before;
         if (hessian_current) energy.evaluate(points, nullptr, &out.hessian);
         continue;
       }

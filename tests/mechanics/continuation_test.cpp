@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <thread>
 #include <vector>
 
 #include "fprm/mechanics/equilibrium.hpp"
@@ -154,6 +155,51 @@ TEST(Continuation, FallsBackToThePlainWarmStartWithoutAStableStartOrForConjugate
   EXPECT_TRUE(
       test::near(cg.solve(stepped, start.control_points, Grasp{0.4, 0.05, 0.5}).control_points,
                  cg.solve(stepped, start.control_points).control_points, 0.0));
+}
+
+// The planner's fast path (predictor, chord steps, derivatives remembered from the previous
+// result) against plain Newton (a fresh Hessian at every iterate, nothing remembered: another
+// solver) from the same equilibrium: the same equilibrium to the solver's tolerance and the
+// same stability verdict, on a buckle, an S-shape and tilted ends, for small and large steps.
+TEST(Continuation, ChordStepsGivePlainNewtonsEquilibriumAndVerdict) {
+  for (const int count : {8, 16, 24}) {
+    const Plate plate = belt(count);
+    SolveOptions fast_options;
+    fast_options.compute_min_eigenvalue = false;
+    SolveOptions plain_options = fast_options;
+    plain_options.chord_steps = false;
+    const EquilibriumSolver fast(plate, fast_options), plain(plate, plain_options);
+    const Grasp grasps[] = {{0.3, 0.0, 0.0}, {0.35, 0.1, 0.0}, {0.4, 0.05, 0.5}, {0.3, 0.15, 1.5}};
+    for (const Grasp& grasp : grasps) {
+      const Equilibrium from = fast.solve(grasp);
+      ASSERT_TRUE(from.converged && from.stable) << count;
+      for (const double scale : {1.0, 4.0}) {
+        const Grasp next = step_from(grasp, scale);
+        const Equilibrium a = fast.solve(next, from.control_points, grasp);
+        const Equilibrium b = plain.solve(next, from.control_points, grasp);
+        ASSERT_TRUE(a.converged && b.converged) << count;
+        EXPECT_EQ(a.stable, b.stable) << count << " control points, grasp x1 " << grasp.x1;
+        EXPECT_LT((a.control_points - b.control_points).cwiseAbs().maxCoeff(), 1e-7 * plate.length)
+            << count << " control points, grasp x1 " << grasp.x1 << ", step x" << scale;
+      }
+    }
+  }
+}
+
+// The derivatives remembered at a thread's recent results only save work: a continuation whose
+// start is remembered (solved just before on this thread) and one on a new thread (nothing
+// remembered) give the same result, bit for bit.
+TEST(Continuation, RememberedDerivativesChangeNoResult) {
+  const Plate plate = belt(16);
+  const EquilibriumSolver solver(plate);
+  const Grasp grasp{0.4, 0.05, 0.5}, next = step_from(grasp, 1.0);
+  const Equilibrium from = solver.solve(grasp);
+  const Equilibrium remembered = solver.solve(next, from.control_points, grasp);
+  Equilibrium fresh;
+  std::thread([&] { fresh = solver.solve(next, from.control_points, grasp); }).join();
+  EXPECT_TRUE(test::near(remembered.control_points, fresh.control_points, 0.0));
+  EXPECT_EQ(remembered.iterations, fresh.iterations);
+  EXPECT_EQ(remembered.min_hessian_eigenvalue, fresh.min_hessian_eigenvalue);
 }
 
 }  // namespace

@@ -122,8 +122,7 @@ TEST(ElasticEnergy, GradientAllMatchesCentralDifferencesOverEveryControlPoint) {
 }
 
 // The gradient's rate along a motion of every control point (the fixed ones included, as a
-// grasp step moves them) against central differences of the gradient, on thin and thick plates;
-// energy, gradient and Hessian of the same pass are those of evaluate().
+// grasp step moves them) against central differences of the gradient, on thin and thick plates.
 TEST(ElasticEnergy, GradientRateAlongAMotionMatchesCentralDifferences) {
   for (const double thickness : {0.0005, 0.05}) {
     for (const int count : {5, 8, 16}) {
@@ -131,12 +130,8 @@ TEST(ElasticEnergy, GradientRateAlongAMotionMatchesCentralDifferences) {
       const ElasticEnergy energy(plate, 64);
       const ControlPoints p = random_shape(plate, 5);
       const ControlPoints motion = random_shape(plate, 9) - random_shape(plate, 13);
-      Eigen::VectorXd g, rate, g_plain, up, down;
-      Eigen::MatrixXd h, h_plain;
-      const double u = energy.evaluate(p, g, h, motion, rate);
-      EXPECT_EQ(u, energy.evaluate(p, &g_plain, &h_plain));
-      EXPECT_TRUE(test::near(g, g_plain, 0.0));
-      EXPECT_TRUE(test::near(h, h_plain, 0.0));
+      Eigen::VectorXd up, down;
+      const Eigen::VectorXd rate = energy.gradient_rate(p, motion);
       const double step = 1e-6;  // times a motion of ~3 % of L per coordinate
       energy.evaluate(p + step * motion, &up, nullptr);
       energy.evaluate(p - step * motion, &down, nullptr);
