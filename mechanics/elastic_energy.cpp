@@ -113,45 +113,81 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
       throw std::invalid_argument("ElasticEnergy: expected " +
                                   std::to_string(plate_.control_points) + " control points, got " +
                                   std::to_string(points->cols()));
-  // Three phases, so that the work proportional to nodes x control points (x control points)
-  // is matrix products, which Eigen blocks for registers: the node variables of every node at
-  // once, then the node densities and their derivatives node by node, then their spread over
-  // the control points. Row 2j of the node arrays belongs to t (basis a = d/du B) at node j,
-  // row 2j+1 to t' (basis b = d2/du2 B); column 0 to x1, column 1 to x3.
+  // One pass over the nodes on raw arrays for the energy, the gradient and its rate (for these
+  // small sizes, loops the compiler vectorizes beat Eigen's products with their packing); the
+  // Hessian, the bulk of the work (nodes x free points^2), is left to matrix products, which
+  // Eigen blocks for registers.
   const int nodes = quadrature_nodes();
   const int m = free_points_;
   const int count = plate_.control_points;
-  const bool want_gradient = gradient != nullptr;
-  const bool want_second = hessian != nullptr || gradient_rate != nullptr;
-  // (t_x, t_z) in row 2j and (t'_x, t'_z) in row 2j+1.
-  const Eigen::MatrixX2d variables = weights_ * p.transpose();
-  Eigen::MatrixX2d rates;  // the same for `motion`
-  if (gradient_rate) rates.noalias() = weights_ * motion->transpose();
-  // Node-variable derivatives of the weighted density, laid out like `variables`.
-  Eigen::MatrixX2d node_gradient(want_gradient ? 2 * nodes : 0, 2);
-  Eigen::MatrixX2d node_rate(gradient_rate ? 2 * nodes : 0, 2);
-  // Rows 2j, 2j+1: the node Hessian's blocks (x1 x1 | x3 x1 | x3 x3) times the free points'
-  // basis rows, so that H = (free basis)^T times this, block by block.
+  // Gradient entries are accumulated over all control points or the free ones only; `first`
+  // is the first point whose derivative is kept.
+  const int kept = all_points ? count : m;
+  const int first = all_points ? 0 : 2;
+  double* grad_x = nullptr;
+  double* grad_z = nullptr;
+  if (gradient) {
+    gradient->setZero(2 * kept);
+    grad_x = gradient->data();
+    grad_z = grad_x + kept;
+  }
+  double* rate_x = nullptr;
+  double* rate_z = nullptr;
+  if (gradient_rate) {
+    gradient_rate->setZero(2 * m);
+    rate_x = gradient_rate->data();
+    rate_z = rate_x + m;
+  }
+  // Rows 2j, 2j+1: the weighted node Hessian's blocks (x1 x1 | x3 x1 | x3 x3) times the free
+  // points' basis rows at node j (a = d/du B, then b = d2/du2 B), so that each block of H is
+  // (free basis)^T times a block of this.
   RowMatrix node_hessian(hessian ? 2 * nodes : 0, 3 * m);
+  const double* x = p.data();  // column-major 2 x (n+1): x1 of P_i at x[2i], x3 at x[2i+1]
+  const double* y = motion ? motion->data() : nullptr;
   const double inv_length = 1.0 / plate_.length;
   EnergyParts parts;
   for (int j = 0; j < nodes; ++j) {
-    const double tx = variables(2 * j, 0), tz = variables(2 * j, 1);
-    const double dx = variables(2 * j + 1, 0), dz = variables(2 * j + 1, 1);
+    const double* a = weights_.data() + (2 * j) * count;  // d/du B_n^i(u_j)
+    const double* b = a + count;                          // d2/du2 B_n^i(u_j)
+    double tx = 0.0, tz = 0.0, dx = 0.0, dz = 0.0;
+    for (int i = 0; i < count; ++i) {
+      tx += a[i] * x[2 * i];
+      tz += a[i] * x[2 * i + 1];
+      dx += b[i] * x[2 * i];
+      dz += b[i] * x[2 * i + 1];
+    }
     const double w = node_weights_[j];
-    const NodeDensity d = node_density(tx, dx, tz, dz, inv_length, bending_modulus_,
-                                       stretching_modulus_, want_gradient, want_second);
+    const NodeDensity d =
+        node_density(tx, dx, tz, dz, inv_length, bending_modulus_, stretching_modulus_,
+                     gradient != nullptr, hessian != nullptr || gradient_rate != nullptr);
     parts.bending += w * bending_modulus_ * d.bending;
     parts.stretching += w * stretching_modulus_ * d.stretching;
-    if (want_gradient) {
-      node_gradient.row(2 * j) << w * d.gradient[0], w * d.gradient[2];
-      node_gradient.row(2 * j + 1) << w * d.gradient[1], w * d.gradient[3];
+    if (gradient) {
+      const Vector4 g = w * d.gradient;
+      const double* ak = a + first;
+      const double* bk = b + first;
+      for (int k = 0; k < kept; ++k) {
+        grad_x[k] += g[0] * ak[k] + g[1] * bk[k];
+        grad_z[k] += g[2] * ak[k] + g[3] * bk[k];
+      }
     }
     if (gradient_rate) {
-      const Vector4 v(rates(2 * j, 0), rates(2 * j + 1, 0), rates(2 * j, 1), rates(2 * j + 1, 1));
+      // The node variables' rate along the motion, through the node Hessian, spread over the
+      // free points like the gradient.
+      Vector4 v = Vector4::Zero();  // (t_x, t'_x, t_z, t'_z) rates
+      for (int i = 0; i < count; ++i) {
+        v[0] += a[i] * y[2 * i];
+        v[1] += b[i] * y[2 * i];
+        v[2] += a[i] * y[2 * i + 1];
+        v[3] += b[i] * y[2 * i + 1];
+      }
       const Vector4 r = w * (d.hessian * v);
-      node_rate.row(2 * j) << r[0], r[2];
-      node_rate.row(2 * j + 1) << r[1], r[3];
+      const double* af = a + 2;
+      const double* bf = b + 2;
+      for (int k = 0; k < m; ++k) {
+        rate_x[k] += r[0] * af[k] + r[1] * bf[k];
+        rate_z[k] += r[2] * af[k] + r[3] * bf[k];
+      }
     }
     if (hessian) {
       const Matrix4 hn = w * d.hessian;
@@ -162,20 +198,7 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
       rows.rightCols(m).noalias() = hn.bottomRightCorner<2, 2>() * basis;
     }
   }
-  if (gradient) {
-    // Over all control points or the free ones only, as the x1 block then the x3 block: the
-    // column-major layout of a (kept x 2) matrix.
-    const int kept = all_points ? count : m;
-    gradient->resize(2 * kept);
-    Eigen::Map<Eigen::MatrixX2d>(gradient->data(), kept, 2).noalias() =
-        weights_.middleCols(all_points ? 0 : 2, kept).transpose() * node_gradient;
-  }
   const auto free_basis = weights_.middleCols(2, m);
-  if (gradient_rate) {
-    gradient_rate->resize(2 * m);
-    Eigen::Map<Eigen::MatrixX2d>(gradient_rate->data(), m, 2).noalias() =
-        free_basis.transpose() * node_rate;
-  }
   if (hessian) {
     // H_x3x1 in full, of H_x1x1 and H_x3x3 only the lower triangles (mirrored after, so that H
     // is exactly symmetric); H_x1x3 is H_x3x1 transposed.

@@ -3,7 +3,10 @@
 //            (the previous shape as it is);
 //   ours:    Newton, Gauss–Legendre (the default), predictor warm start (BM_*Predictor*: the
 //            previous shape moved along the equilibrium's grasp sensitivity); BM_NewtonWarmPlanner
-//            adds the planner's Cholesky stability test (no eigendecomposition).
+//            adds the planner's Cholesky stability test (no eigendecomposition), also at 24
+//            points. Every warm row repeats one step from one equilibrium, so from the second
+//            solve on the predictor finds the gradient and Hessian at its start remembered, as
+//            the planner's steps along an edge (each from the result before) do.
 //   before:  *Composite rows: the Gauss–Legendre rule fprm used before (4 points on each of
 //            2 (n+1) equal spans, 8 (n+1) nodes) instead of the default one span of 3 (n+1).
 // Every row's label names its configuration. Spring-steel belt L = 0.5 m, W = 0.06 m,
@@ -245,6 +248,13 @@ void warm_steps(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMicrosecond);
 }
 
+// The planner's rows: also at 24 control points.
+void planner_warm_steps(benchmark::internal::Benchmark* b) {
+  warm_steps(b);
+  for (const int grasp : {0, 1})
+    for (const int scale : {1, 4}) b->Args({24, grasp, scale});
+}
+
 void paper_warm_steps(benchmark::internal::Benchmark* b) {
   for (const int grasp : {0, 1}) b->Args({8, grasp, 1});
   b->Unit(benchmark::kMicrosecond);
@@ -260,7 +270,7 @@ BENCHMARK(BM_NewtonWarm)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmPredictor)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmGauss)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmPredictorGauss)->Apply(warm_steps);
-BENCHMARK(BM_NewtonWarmPlanner)->Apply(warm_steps);
+BENCHMARK(BM_NewtonWarmPlanner)->Apply(planner_warm_steps);
 BENCHMARK(BM_NewtonWarmPlannerComposite)->Apply(warm_steps);
 // CG needs thousands of iterations beyond 8 control points (tens of ms to seconds per solve),
 // so only the paper's count is timed.
