@@ -23,13 +23,13 @@ target_compile_definitions(fprm_test_support INTERFACE
   FPRM_TEST_SANITIZED=$<BOOL:${FPRM_SANITIZE}>)
 
 # fprm_add_test_suite(NAME SOURCES ... LIBS ...): one executable per module, each test
-# registered with CTest individually.
+# registered with CTest individually and labelled NAME (ctest -L NAME runs one suite).
 function(fprm_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE fprm_test_support ${ARG_LIBS})
   fprm_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
 add_subdirectory(geometry)
