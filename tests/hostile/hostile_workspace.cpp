@@ -20,16 +20,46 @@ fs::path suite_root() {
   return root;
 }
 
+// Every case runs in a process of its own (one CTest test each), and a plan under sanitizers
+// takes some 10 s, so the planned files are kept on disk for the whole test run. The key is the
+// fprm executable's size and time and the open scene's text: a rebuilt fprm or a changed scene
+// plans again. The files are written under a name of the process's own and renamed into place,
+// so a case running in parallel never reads half of them.
+fs::path planned_files_cache() {
+  const fs::path executable(FPRM_EXECUTABLE);
+  const std::string key =
+      std::to_string(fs::file_size(executable)) + "_" +
+      std::to_string(fs::last_write_time(executable).time_since_epoch().count()) + "_" +
+      std::to_string(std::hash<std::string>{}(slurp(open_scene())));
+  return fs::temp_directory_path() / ("fprm_hostile_planned_" + key);
+}
+
+PlannedFiles plan_open_scene() {
+  const HostileWorkspace planned("planned");
+  const std::string scene = planned.scene();
+  const auto run = run_fprm("plan " + scene + " --quiet --out " + planned.at("path.json") +
+                            " --roadmap " + planned.at("roadmap.json"));
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return PlannedFiles{slurp(planned.at("path.json")), slurp(planned.at("roadmap.json"))};
+}
+
 }  // namespace
 
 const PlannedFiles& planned_files() {
   static const PlannedFiles files = [] {
-    const HostileWorkspace planned("planned");
-    const std::string scene = planned.scene();
-    const auto run = run_fprm("plan " + scene + " --quiet --out " + planned.at("path.json") +
-                              " --roadmap " + planned.at("roadmap.json"));
-    EXPECT_EQ(run.exit_code, 0) << run.err;
-    return PlannedFiles{slurp(planned.at("path.json")), slurp(planned.at("roadmap.json"))};
+    const fs::path cache = planned_files_cache();
+    if (fs::is_regular_file(cache / "path.json") && fs::is_regular_file(cache / "roadmap.json"))
+      return PlannedFiles{slurp(cache / "path.json"), slurp(cache / "roadmap.json")};
+    PlannedFiles planned = plan_open_scene();
+    if (planned.path_text.empty() || planned.roadmap_text.empty()) return planned;
+    const fs::path partial = cache.string() + "." + std::to_string(::getpid());
+    fs::create_directories(partial);
+    std::ofstream(partial / "path.json", std::ios::binary) << planned.path_text;
+    std::ofstream(partial / "roadmap.json", std::ios::binary) << planned.roadmap_text;
+    std::error_code taken;  // another case renamed its copy first: the same files
+    fs::rename(partial, cache, taken);
+    if (taken) fs::remove_all(partial);
+    return planned;
   }();
   return files;
 }
