@@ -7,7 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <ompl/util/Console.h>
+#include <optional>
 #include <stdexcept>
+#if FPRM_TEST_SANITIZED
+#include <sanitizer/lsan_interface.h>
+#endif
 
 #include "fprm/bridges/ompl/planner_names.hpp"
 #include "fprm/geometry/input_error.hpp"
@@ -73,12 +77,28 @@ TEST_F(OmplPlannerTest, RrtConnectSolvesSlotWorldForMostSeeds) {
   EXPECT_GE(solved, 5u) << "of " << seeds << " seeds";
 }
 
+#if FPRM_TEST_SANITIZED
+// OMPL 1.5's LazyPRM::solve leaks the states it clones (ompl/ompl issue 833, fixed after the
+// 1.5 releases that Debian 12 ships; LazyPRMstar inherits it). Under LeakSanitizer what those two
+// planners allocate while solving is not leak-checked; every other planner's run is.
+bool leaks_inside_ompl(const std::string& planner) {
+  return planner == "LazyPRM" || planner == "LazyPRMstar";
+}
+#endif
+
 TEST_F(OmplPlannerTest, EveryPlannerRunsAndItsPathsAreValid) {
   for (const std::string& name : ompl_bridge::planner_names()) {
     SCOPED_TRACE(name);
     OmplPlanner planner(plate, solver, validator, options(2), name);
     planner.set_query(test::slot_start(), test::slot_goal());
+#if FPRM_TEST_SANITIZED
+    std::optional<__lsan::ScopedDisabler> known_ompl_leak;
+    if (leaks_inside_ompl(name)) known_ompl_leak.emplace();
+#endif
     const PlannerStatus status = planner.solve(TerminationCondition().with_max_steps(300));
+#if FPRM_TEST_SANITIZED
+    known_ompl_leak.reset();
+#endif
     EXPECT_TRUE(status == PlannerStatus::solved || status == PlannerStatus::budget_exhausted);
     EXPECT_GT(planner.stats().motions_checked, 0u);
     if (status == PlannerStatus::solved) expect_valid_path(planner);

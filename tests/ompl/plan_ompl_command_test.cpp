@@ -12,6 +12,7 @@
 #include "tests/apps/cli_runner.hpp"
 #include "tests/apps/interrupted_run.hpp"
 #include "tests/apps/walled_scene.hpp"
+#include "tests/support/sanitizer_scale.hpp"
 
 namespace fprm {
 namespace {
@@ -20,15 +21,17 @@ namespace fs = std::filesystem;
 
 TEST(PlanOmplCommand, RrtConnectPathsPassTheValidatorForMostSeeds) {
   const std::string scene = test::open_scene();
-  const int seeds = 4;
+  // Fewer seeds under sanitizers, where each run is some 25 times slower; the budget scales.
+  const int seeds = test::case_count(4, 2);
   int solved = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     const std::string out =
         (fs::temp_directory_path() / ("fprm_ompl_plan_" + std::to_string(seed) + ".json")).string();
     fs::remove(out);
     const auto plan = test::run_fprm("plan " + scene + " --planner ompl:RRTConnect --seed " +
-                                     std::to_string(seed) + " --max-time 120 --quiet --out " + out +
-                                     " --json-stats");
+                                     std::to_string(seed) + " --max-time " +
+                                     std::to_string(test::time_budget(120)) + " --quiet --out " +
+                                     out + " --json-stats");
     ASSERT_TRUE(plan.exit_code == 0 || plan.exit_code == 3) << plan.err;
     const auto stats = nlohmann::json::parse(plan.out);
     EXPECT_EQ(stats["planner"], "ompl:RRTConnect");
@@ -39,7 +42,7 @@ TEST(PlanOmplCommand, RrtConnectPathsPassTheValidatorForMostSeeds) {
     ASSERT_EQ(validate.exit_code, 0) << validate.out << validate.err;
     EXPECT_TRUE(nlohmann::json::parse(validate.out)["valid"].get<bool>());
   }
-  EXPECT_GE(solved, 3) << "of " << seeds << " seeds";
+  EXPECT_GE(solved, seeds - 1) << "of " << seeds << " seeds";
 }
 
 TEST(PlanOmplCommand, UnknownPlannerNamesExitTwoNamingThem) {
