@@ -78,9 +78,9 @@ TEST_F(OmplPlannerTest, RrtConnectSolvesSlotWorldForMostSeeds) {
 }
 
 #if FPRM_TEST_SANITIZED
-// OMPL 1.5's LazyPRM::solve leaks the states it clones (ompl/ompl issue 833, fixed after the
-// 1.5 releases that Debian 12 ships; LazyPRMstar inherits it). Under LeakSanitizer what those two
-// planners allocate while solving is not leak-checked; every other planner's run is.
+// OMPL 1.5's LazyPRM::solve leaks the states it clones (docs/testing.md, "Sanitizers"; LazyPRMstar
+// inherits it). Under LeakSanitizer what those two planners allocate while solving is not
+// leak-checked; every other planner's run is.
 bool leaks_inside_ompl(const std::string& planner) {
   return planner == "LazyPRM" || planner == "LazyPRMstar";
 }
