@@ -10,21 +10,24 @@ namespace fprm {
 
 namespace {
 
-// Upper bound of max over u in [0, 1] of |sum_j B_j(u) controls_j| (3 x (n+1) controls): the
-// largest sample, plus the most the curve can leave the chord between two neighbouring samples,
-// du^2 / 8 max |B''| with |B''| <= n (n - 1) max_j |controls_{j+2} - 2 controls_{j+1} +
-// controls_j| (the second hodograph's convex hull); the norm along the chord is at most its
-// larger end's.
+// Upper bound of max over u in [0, 1] of |sum_j B_j(u) controls_j| (3 x (n+1) controls), the
+// smaller of two: the largest sample plus the most the curve can leave the chord between two
+// neighbouring samples, du^2 / 8 max |B''| with |B''| <= n (n - 1) max_j |controls_{j+2} -
+// 2 controls_{j+1} + controls_j| (the second hodograph's convex hull; the norm along the chord
+// is at most its larger end's), and the largest control vector (the curve's convex hull). The
+// first is the tighter for smooth controls; the second for alternating ones, and it is what the
+// planner steps by (displacement_bound), so that no bound here refuses a step it took.
 double bezier_norm_bound(const Eigen::Matrix3Xd& controls) {
   const int n = static_cast<int>(controls.cols()) - 1;
-  if (n < 2) return controls.colwise().norm().maxCoeff();
+  const double hull = controls.colwise().norm().maxCoeff();
+  if (n < 2) return hull;
   const Eigen::Matrix3Xd samples =
       controls * uniform_bernstein_values(n, kMotionSamples).transpose();
   const Eigen::Matrix3Xd second =
       controls.rightCols(n - 1) - 2.0 * controls.middleCols(1, n - 1) + controls.leftCols(n - 1);
   const double gap = 1.0 / (kMotionSamples - 1);
-  return samples.colwise().norm().maxCoeff() +
-         gap * gap / 8.0 * n * (n - 1) * second.colwise().norm().maxCoeff();
+  return std::min(hull, samples.colwise().norm().maxCoeff() +
+                            gap * gap / 8.0 * n * (n - 1) * second.colwise().norm().maxCoeff());
 }
 
 // Plate-frame points (x1, x2, x3) of the control points on the width edge x2 = side.

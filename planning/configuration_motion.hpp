@@ -16,8 +16,9 @@ Configuration interpolate(const Configuration& a, const Configuration& b, double
 /// (the midsurface, x2 in [-W/2, W/2]) moves from a to b: max over (u, x2) of |p_b - p_a|. The
 /// displacement is a Bézier curve in u (affine in x2, so extreme at the width edges); it is
 /// evaluated at kMotionSamples parameters and the gap between samples bounded through its
-/// second hodograph. Never below the true value; displacement_bound's control-point hull bound can
-/// be larger by half.
+/// second hodograph, unless its control vectors' hull bound (displacement_bound, which can be
+/// larger by half for smooth changes) is smaller. Never below the true value, never above
+/// displacement_bound: a step the planner takes by displacement_bound is never too long here.
 double largest_displacement(const Plate& plate, const Configuration& a, const Configuration& b);
 
 /// An upper bound (m) of the speed of the plate's points along the motion from a to b: every

@@ -85,6 +85,28 @@ TEST(ConfigurationMotion, LargestDisplacementIsTightUpperBound) {
   EXPECT_LT(worst_ratio, 1.05);
 }
 
+// A shape change whose control vectors alternate in direction (as between two wiggly
+// equilibria) has a large second hodograph, so the sampled bound exceeds the control-point hull
+// bound; the tight bound is then the hull's, which the planner steps by and which is the true
+// largest displacement here (reached where the curve meets its end control vectors).
+TEST(ConfigurationMotion, LargestDisplacementNeverExceedsTheControlPointBound) {
+  const Plate plate = test::spring_steel_belt();
+  std::mt19937_64 engine = random_stream(7, 0, 0);
+  const Configuration a = random_configuration(plate, engine, 0.3);
+  Configuration b = a;
+  constexpr double kWiggle = 0.004;
+  for (Eigen::Index j = 0; j < b.shape.cols(); ++j) b.shape(1, j) += j % 2 ? -kWiggle : kWiggle;
+  EXPECT_NEAR(displacement_bound(plate, a, b), kWiggle, 1e-15);
+  EXPECT_NEAR(largest_displacement(plate, a, b), kWiggle, 1e-15);
+  for (int trial = 0; trial < 60; ++trial) {
+    const Configuration c = random_configuration(plate, engine, 0.3);
+    const Configuration d = nearby(c, plate, engine, 0.005);
+    // The two differ in rounding: world points subtracted, or their motion summed.
+    EXPECT_LE(largest_displacement(plate, c, d), displacement_bound(plate, c, d) * (1 + 1e-12))
+        << trial;
+  }
+}
+
 // Along the motion no point moves faster than the speed bound: sampled at 64 sub-steps, every
 // sub-step's largest point motion is at most the bound times its length.
 TEST(ConfigurationMotion, SpeedBoundHoldsAlongTheMotion) {
