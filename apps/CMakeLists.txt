@@ -8,6 +8,7 @@ add_executable(fprm
   main.cpp
   mesh_command.cpp
   plan_command.cpp
+  refused_path.cpp
   render_command.cpp
   solve_command.cpp
   study_command.cpp

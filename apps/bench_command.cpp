@@ -26,6 +26,7 @@
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/ompl_plan.hpp"
+#include "apps/refused_path.hpp"
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/atomic_file.hpp"
 #include "fprm/io/planner_settings.hpp"
@@ -131,9 +132,12 @@ struct RunFiles {
 };
 
 /// One `fprm plan` run and, if it wrote a path, `fprm validate` of it, as OMPL run properties;
-/// nothing once `cancel` is set.
+/// nothing once `cancel` is set. A path the validator refuses is kept in the directory
+/// `refused` (keep_refused_path), and `refusal` says where and why.
 std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::string& planner,
                                       int seed, const BenchFlags& flags, const RunFiles& files,
+                                      const std::string& refused,
+                                      std::optional<RefusedPath>& refusal,
                                       const std::atomic<bool>& cancel) {
   const std::string exe = own_executable();
   fs::remove(files.path);
@@ -184,6 +188,8 @@ std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::strin
   if (validate.cancelled) return std::nullopt;
   const nlohmann::json report = read_json(files.out);
   run["correct solution BOOLEAN"] = validate.exit_code == exit_code::ok ? "1" : "0";
+  if (validate.exit_code != exit_code::ok)
+    refusal = keep_refused_path(refused, planner, seed, files.path, files.out);
   if (report.is_object()) {
     run["solution length REAL"] = text(report.value("length", 0.0));
     run["waypoints INTEGER"] = std::to_string(report.value("waypoints", 0));
@@ -255,8 +261,10 @@ int run_bench(const BenchFlags& flags) {
       experiment.planners.push_back(BenchmarkPlanner{planner, {}, {}});
       for (int seed = 1; seed <= flags.runs; ++seed) {
         std::optional<BenchmarkRun> measured;
+        std::optional<RefusedPath> refusal;
         try {
-          measured = bench_run(scene.path, planner, seed, flags, files, cancellation.flag());
+          measured = bench_run(scene.path, planner, seed, flags, files, refused_directory(log),
+                               refusal, cancellation.flag());
         } catch (const std::exception& error) {
           // Whatever went wrong with this run (its output unreadable, say) costs only this run.
           std::cerr << "fprm bench: " << experiment.name << " " << planner << " seed " << seed
@@ -278,15 +286,15 @@ int run_bench(const BenchFlags& flags) {
         }
         BenchmarkRun run = std::move(*measured);
         ++done;
-        std::cerr << "fprm bench: [" << done << "/" << total << "] " << experiment.name << " "
-                  << planner << " seed " << seed << ": "
-                  << (run["solved BOOLEAN"] == "1" ? "solved" : "not solved") << " in "
-                  << std::fixed << std::setprecision(2) << std::stod(run["time REAL"]) << " s"
-                  << (run.count("correct solution BOOLEAN")
-                          ? (run["correct solution BOOLEAN"] == "1" ? ", path valid"
-                                                                    : ", path NOT valid")
-                          : "")
-                  << "\n";
+        std::cerr
+            << "fprm bench: [" << done << "/" << total << "] " << experiment.name << " " << planner
+            << " seed " << seed << ": " << (run["solved BOOLEAN"] == "1" ? "solved" : "not solved")
+            << " in " << std::fixed << std::setprecision(2) << std::stod(run["time REAL"]) << " s"
+            << (run.count("correct solution BOOLEAN")
+                    ? (run["correct solution BOOLEAN"] == "1" ? ", path valid" : ", path NOT valid")
+                    : "")
+            << (refusal ? " (" + refusal->first_problem + "; kept as " + refusal->kept + ")" : "")
+            << "\n";
         experiment.planners.back().runs.push_back(std::move(run));
         experiment.total_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
