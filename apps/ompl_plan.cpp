@@ -6,6 +6,8 @@
 #include <ompl/util/RandomNumbers.h>
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 
 #include "apps/exit_codes.hpp"
 #include "fprm/bridges/ompl/ompl_planner.hpp"
@@ -26,12 +28,15 @@ std::string choices_text() {
   return text;
 }
 
-nlohmann::json stats_json(const ompl_bridge::OmplPlannerStats& stats, PlannerStatus status,
+nlohmann::json stats_json(const ompl_bridge::OmplPlanner& planner, PlannerStatus status,
                           double seconds, const OmplPlanRun& run) {
+  const ompl_bridge::OmplPlannerStats stats = planner.stats();
+  const nlohmann::json settings(planner.planner_settings());
   nlohmann::json failures = nlohmann::json::object();
   for (const auto& [why, count] : stats.motion_failures) failures[why] = count;
   return {{"status", std::string(to_string(status))},
           {"planner", run.planner},
+          {"planner_settings", settings},
           {"ompl_status", stats.ompl_status},
           {"seed", run.settings.options.seed},
           {"seconds", seconds},
@@ -73,8 +78,26 @@ int run_ompl_plan(const OmplPlanRun& run) {
   // OMPL seeds its process-wide generator once, before the first OMPL object exists.
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(run.settings.options.seed & 0xffffffffu));
   const std::string name = run.planner.substr(kOmplPrefix.size());
-  ompl_bridge::OmplPlanner planner(run.scene.plate, run.solver, run.setup.validator,
-                                   run.settings.options, name);
+  ompl_bridge::PlannerParameters parameters;
+  for (const std::string& text : run.planner_parameters) {
+    const std::size_t equals = text.find('=');
+    if (equals == 0 || equals == std::string::npos)
+      throw InputError("", "--planner-param", text, "must be NAME=VALUE, e.g. range=0.05");
+    parameters.emplace_back(text.substr(0, equals), text.substr(equals + 1));
+  }
+  // The planner name and options are checked above: what the bridge refuses here is a
+  // parameter, which its message names.
+  std::unique_ptr<ompl_bridge::OmplPlanner> owned;
+  try {
+    owned = std::make_unique<ompl_bridge::OmplPlanner>(
+        run.scene.plate, run.solver, run.setup.validator, run.settings.options, name, parameters);
+  } catch (const std::invalid_argument& error) {
+    std::string given;
+    for (const std::string& text : run.planner_parameters)
+      given += (given.empty() ? "" : " ") + text;
+    throw InputError("", "--planner-param", given, error.what());
+  }
+  ompl_bridge::OmplPlanner& planner = *owned;
   planner.set_query(run.setup.start, run.setup.goal);
   const PlannerStatus status =
       planner.solve(TerminationCondition::after_seconds(run.settings.max_time)
@@ -85,7 +108,7 @@ int run_ompl_plan(const OmplPlanRun& run) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - run.started).count();
-  nlohmann::json stats = stats_json(planner.stats(), status, seconds, run);
+  nlohmann::json stats = stats_json(planner, status, seconds, run);
   if (!run.quiet)
     std::cerr << "fprm plan: " << run.planner << " " << stats["status"].get<std::string>() << " in "
               << std::fixed << std::setprecision(2) << seconds << " s ("

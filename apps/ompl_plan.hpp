@@ -28,6 +28,8 @@ struct OmplPlanRun {
   const SceneSetup& setup;
   const EquilibriumShapeSolver& solver;
   std::string planner;  ///< "ompl:NAME"
+  /// --planner-param NAME=VALUE, in order: OMPL planner parameters (docs/ompl.md).
+  std::vector<std::string> planner_parameters;
   std::string out;
   bool roadmap = false;  ///< --roadmap given (f-PRM only)
   bool quiet = false, smooth = true, json_stats = false;

@@ -28,9 +28,10 @@ namespace {
 struct PlanFlags {
   std::string scene;
   std::string out = "path.json";
-  std::string roadmap;           ///< empty: plan from scratch and save nothing
-  std::string planner = "fprm";  ///< or "ompl:NAME" (apps/ompl_plan.hpp)
-  std::string seed;              ///< empty: the scene's planner.seed
+  std::string roadmap;                          ///< empty: plan from scratch and save nothing
+  std::string planner = "fprm";                 ///< or "ompl:NAME" (apps/ompl_plan.hpp)
+  std::vector<std::string> planner_parameters;  ///< NAME=VALUE, for ompl:NAME
+  std::string seed;                             ///< empty: the scene's planner.seed
   std::optional<double> max_time;
   int threads = 0;
   bool rigid = false;
@@ -117,6 +118,10 @@ int run_plan(const PlanFlags& flags) {
   inputs.push_back(flags.roadmap);
   require_safe_output(flags.out, "--out", inputs);
 
+  if (flags.planner == "fprm" && !flags.planner_parameters.empty())
+    throw InputError("", "--planner-param", flags.planner_parameters.front(),
+                     "sets an OMPL planner's parameter: only with --planner ompl:NAME (f-PRM's "
+                     "settings are the scene's planner object)");
   if (flags.planner != "fprm") {
     const int threads =
         flags.threads > 0
@@ -125,9 +130,9 @@ int run_plan(const PlanFlags& flags) {
     const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, threads);
     const SceneSetup setup(scene);
     const EquilibriumShapeSolver solver(scene.plate, SolveOptions{});
-    return run_ompl_plan({scene, settings, setup, solver, flags.planner, flags.out,
-                          !flags.roadmap.empty(), flags.quiet, flags.smooth, flags.json_stats,
-                          started, cancellation});
+    return run_ompl_plan({scene, settings, setup, solver, flags.planner, flags.planner_parameters,
+                          flags.out, !flags.roadmap.empty(), flags.quiet, flags.smooth,
+                          flags.json_stats, started, cancellation});
   }
   ProgressLine progress(!flags.quiet, started);
   request.progress = [&progress](const PlannerStats& now) { progress.update(now); };
@@ -185,6 +190,9 @@ void add_plan_command(CLI::App& app, Action& action) {
                    "(docs/ompl.md)")
       ->check(CLI::Validator([](std::string& value) { return planner_choice_error(value); },
                              "PLANNER"));
+  command->add_option("--planner-param", flags->planner_parameters,
+                      "NAME=VALUE: set the OMPL planner's parameter NAME (OMPL's name, e.g. "
+                      "range=0.05); repeatable; only with --planner ompl:NAME");
   command->add_option("--seed", flags->seed, "Random seed (default: the scene's planner.seed)");
   command->add_option("--max-time", flags->max_time,
                       "Wall-time budget, s (default: the scene's planner.max_time, else 60)");

@@ -16,6 +16,37 @@ namespace fprm::ompl_bridge {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+namespace {
+
+/// Sets `parameters` on `planner` through its ParamSet; throws std::invalid_argument naming the
+/// first one it does not have or whose value it refuses.
+void set_parameters(ob::Planner& planner, const std::string& name,
+                    const PlannerParameters& parameters) {
+  for (const auto& [key, value] : parameters) {
+    ob::ParamSet& known = planner.params();
+    if (!known.hasParam(key)) {
+      std::vector<std::string> names;
+      known.getParamNames(names);
+      std::string list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw std::invalid_argument(name + " has no parameter '" + key +
+                                  "' (it has: " + (list.empty() ? "none" : list) + ")");
+    }
+    // OMPL says no by returning false or, for a value that is not a number, by throwing.
+    std::string why;
+    try {
+      if (!known.setParam(key, value)) why = "refused";
+    } catch (const std::exception& error) {
+      why = error.what();
+    }
+    if (!why.empty())
+      throw std::invalid_argument(name + " refuses the value '" + value + "' of its parameter '" +
+                                  key + "': " + why);
+  }
+}
+
+}  // namespace
+
 struct OmplPlanner::Problem {
   ob::SpaceInformationPtr si;
   ob::ProblemDefinitionPtr pdef;
@@ -24,15 +55,21 @@ struct OmplPlanner::Problem {
 
 OmplPlanner::OmplPlanner(const Plate& plate, const ShapeSolver& solver,
                          const ConfigurationValidator& validator, const PlannerOptions& options,
-                         const std::string& name)
+                         const std::string& name, PlannerParameters parameters)
     : plate_(plate),
       solver_(solver),
       validator_(validator),
       options_(resolved(options, plate)),
       name_(name),
+      parameters_(std::move(parameters)),
       local_planner_(plate, solver, validator, local_planner_options(options_)) {
   if (!is_planner_name(name)) throw std::invalid_argument("unknown OMPL planner " + name);
   if (options_.rigid) throw std::invalid_argument("OMPL planners have no rigid baseline");
+  // Bad parameters fail here, before a query's start and goal are solved.
+  if (!parameters_.empty())
+    set_parameters(*make_planner(name_, make_space_information(plate_, solver_, validator_,
+                                                               local_planner_, options_)),
+                   name_, parameters_);
 }
 
 OmplPlanner::~OmplPlanner() = default;
@@ -46,8 +83,11 @@ void OmplPlanner::set_query(const Configuration& start, const Configuration& goa
   problem_->si = make_space_information(plate_, solver_, validator_, local_planner_, options_);
   problem_->pdef = make_problem_definition(problem_->si, s, g);
   problem_->planner = make_planner(name_, problem_->si);
+  set_parameters(*problem_->planner, name_, parameters_);
   problem_->planner->setProblemDefinition(problem_->pdef);
   problem_->planner->setup();
+  settings_.clear();
+  problem_->planner->params().getParams(settings_);
 }
 
 PlannerStatus OmplPlanner::solve(const TerminationCondition& condition) {

@@ -3,6 +3,7 @@
 /// FlexiblePrm's and without OMPL headers, so that callers compile without OMPL.
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -13,6 +14,10 @@
 #include "fprm/planning/termination_condition.hpp"
 
 namespace fprm::ompl_bridge {
+
+/// OMPL planner parameters by OMPL's names and in its text form ("range", "0.05"), set through
+/// the planner's ParamSet in this order; the planner's defaults for the others.
+using PlannerParameters = std::vector<std::pair<std::string, std::string>>;
 
 /// Counters of the last solve(), for logs and benchmarks.
 struct OmplPlannerStats {
@@ -27,16 +32,18 @@ struct OmplPlannerStats {
 };
 
 /// Plans with the OMPL planner `name` (ompl_bridge::planner_names()) in the space of
-/// make_space_information(), with OMPL's default planner settings. The referenced plate, solver
+/// make_space_information(), with OMPL's default planner settings but for `parameters`. The
+/// referenced plate, solver
 /// and validator must outlive it. Not thread-safe; OMPL's own random streams are seeded once per
 /// process (ompl::RNG::setSeed, which the fprm command calls), the state samplers by
 /// options.seed.
 class OmplPlanner {
  public:
-  /// Throws std::invalid_argument for an unknown planner name or bad options.
+  /// Throws std::invalid_argument for an unknown planner name, bad options, or a parameter the
+  /// planner does not have or refuses the value of (naming it, and the planner's parameters).
   OmplPlanner(const Plate& plate, const ShapeSolver& solver,
               const ConfigurationValidator& validator, const PlannerOptions& options,
-              const std::string& name);
+              const std::string& name, PlannerParameters parameters = {});
   ~OmplPlanner();
   OmplPlanner(const OmplPlanner&) = delete;
   OmplPlanner& operator=(const OmplPlanner&) = delete;
@@ -54,6 +61,9 @@ class OmplPlanner {
   const std::vector<Configuration>& path() const { return path_; }
 
   OmplPlannerStats stats() const { return stats_; }
+  /// Every parameter of the planner set up by the last set_query(), by OMPL's names, in OMPL's
+  /// text form: the defaults OMPL derived from the space (e.g. "range") and those given.
+  const std::map<std::string, std::string>& planner_settings() const { return settings_; }
   const LocalPlanner& local_planner() const { return local_planner_; }
   const PlannerOptions& options() const { return options_; }
 
@@ -65,10 +75,12 @@ class OmplPlanner {
   const ConfigurationValidator& validator_;
   PlannerOptions options_;
   std::string name_;
+  PlannerParameters parameters_;
   LocalPlanner local_planner_;
   std::unique_ptr<Problem> problem_;
   std::vector<Configuration> path_;
   OmplPlannerStats stats_;
+  std::map<std::string, std::string> settings_;
 };
 
 }  // namespace fprm::ompl_bridge

@@ -115,5 +115,36 @@ TEST_F(OmplPlannerTest, RefusesUnknownPlannersAndBadQueries) {
   EXPECT_THROW(planner.set_query(inside_wall, test::slot_goal()), InputError);
 }
 
+// A parameter given is what the planner runs with; the others keep OMPL's defaults, derived
+// from the space at setup (RRTConnect's range: 0.2 of the space's extent).
+TEST_F(OmplPlannerTest, PlannerParametersAreSetAndReported) {
+  OmplPlanner with_default(plate, solver, validator, options(1), "RRTConnect");
+  with_default.set_query(test::slot_start(), test::slot_goal());
+  const double default_range = std::stod(with_default.planner_settings().at("range"));
+  EXPECT_GT(default_range, 0.0);
+  OmplPlanner with_range(plate, solver, validator, options(1), "RRTConnect",
+                         {{"range", "0.0123"}, {"intermediate_states", "0"}});
+  with_range.set_query(test::slot_start(), test::slot_goal());
+  EXPECT_EQ(std::stod(with_range.planner_settings().at("range")), 0.0123);
+  EXPECT_EQ(with_range.planner_settings().size(), with_default.planner_settings().size());
+}
+
+TEST_F(OmplPlannerTest, UnknownParametersAndRefusedValuesThrowNamingThem) {
+  try {
+    OmplPlanner(plate, solver, validator, options(1), "RRTConnect", {{"rnge", "0.1"}});
+    ADD_FAILURE() << "an unknown parameter was accepted";
+  } catch (const std::invalid_argument& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("'rnge'"), std::string::npos) << what;
+    EXPECT_NE(what.find("range"), std::string::npos) << what;  // the known ones are listed
+  }
+  try {
+    OmplPlanner(plate, solver, validator, options(1), "PRM", {{"max_nearest_neighbors", "many"}});
+    ADD_FAILURE() << "a value that is not a number was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("'many'"), std::string::npos) << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace fprm

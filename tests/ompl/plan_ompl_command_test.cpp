@@ -1,5 +1,6 @@
 // fprm plan --planner ompl:NAME end to end on the small open scene: RRTConnect finds paths for
-// most seeds and fprm validate accepts every one; unknown planner names are refused (exit 2);
+// most seeds and fprm validate accepts every one; unknown planner names and bad planner
+// parameters are refused (exit 2);
 // Ctrl-C stops an OMPL planner at work without writing a path.
 
 #include <gtest/gtest.h>
@@ -63,6 +64,39 @@ TEST(PlanOmplCommand, FprmOnlyFlagsAreRefusedWithOmplPlanners) {
   const auto run = test::run_fprm("plan " + scene + " --planner ompl:PRM --rigid");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("--rigid"), std::string::npos) << run.err;
+}
+
+TEST(PlanOmplCommand, PlannerParametersReachThePlannerAndTheStatistics) {
+  const std::string scene = test::open_scene();
+  const std::string out =
+      (fs::temp_directory_path() / ("fprm_ompl_param_" + std::to_string(::getpid()) + ".json"))
+          .string();
+  const auto plan = test::run_fprm("plan " + scene +
+                                   " --planner ompl:RRTConnect --planner-param range=0.25 "
+                                   "--max-time 0.5 --quiet --no-smooth --json-stats --out " +
+                                   out);
+  ASSERT_TRUE(plan.exit_code == 0 || plan.exit_code == 3) << plan.err;
+  const auto stats = nlohmann::json::parse(plan.out);
+  EXPECT_EQ(std::stod(stats["planner_settings"]["range"].get<std::string>()), 0.25);
+  EXPECT_TRUE(stats["planner_settings"].contains("intermediate_states")) << stats.dump();
+  fs::remove(out);
+}
+
+TEST(PlanOmplCommand, BadPlannerParametersExitTwoNamingThem) {
+  const std::string scene = test::open_scene();
+  const std::string plan = "plan " + scene + " --planner ompl:RRTConnect --planner-param ";
+  for (const auto& [given, named] :
+       std::vector<std::pair<std::string, std::string>>{{"rnge=0.1", "'rnge'"},
+                                                        {"range=abc", "'abc'"},
+                                                        {"range", "NAME=VALUE"},
+                                                        {"=0.1", "NAME=VALUE"}}) {
+    const auto run = test::run_fprm(plan + given);
+    EXPECT_EQ(run.exit_code, 2) << given << "\n" << run.err;
+    EXPECT_NE(run.err.find(named), std::string::npos) << given << "\n" << run.err;
+  }
+  const auto fprm = test::run_fprm("plan " + scene + " --planner-param range=0.1");
+  EXPECT_EQ(fprm.exit_code, 2);
+  EXPECT_NE(fprm.err.find("--planner-param"), std::string::npos) << fprm.err;
 }
 
 TEST(PlanOmplCommand, SigintStopsThePlannerWithoutAPath) {
