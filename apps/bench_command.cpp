@@ -57,8 +57,7 @@ std::vector<std::string> planner_list(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream in(text);
   for (std::string name; std::getline(in, name, ',');) {
-    if (const std::string error = planner_choice_error(name); !error.empty())
-      throw InputError("", "--planners", name, error);
+    parse_planner_spec(name, "--planners");
     if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
   }
   if (out.empty()) throw InputError("", "--planners", text, "names no planner");
@@ -141,11 +140,29 @@ std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::strin
                                       const std::atomic<bool>& cancel) {
   const std::string exe = own_executable();
   fs::remove(files.path);
-  const ChildResult plan =
-      run_child({exe, "plan", scene, "--planner", planner, "--seed", std::to_string(seed),
-                 "--max-time", text(flags.max_time), "--threads", std::to_string(flags.threads),
-                 "--quiet", "--no-smooth", "--json-stats", "--out", files.path},
-                files.out, files.err, kKillFactor * flags.max_time + kKillGrace, &cancel);
+  const PlannerSpec spec = parse_planner_spec(planner, "--planners");
+  std::vector<std::string> arguments = {exe,
+                                        "plan",
+                                        scene,
+                                        "--planner",
+                                        spec.planner,
+                                        "--seed",
+                                        std::to_string(seed),
+                                        "--max-time",
+                                        text(flags.max_time),
+                                        "--threads",
+                                        std::to_string(flags.threads),
+                                        "--quiet",
+                                        "--no-smooth",
+                                        "--json-stats",
+                                        "--out",
+                                        files.path};
+  for (const std::string& parameter : spec.parameters) {
+    arguments.push_back("--planner-param");
+    arguments.push_back(parameter);
+  }
+  const ChildResult plan = run_child(arguments, files.out, files.err,
+                                     kKillFactor * flags.max_time + kKillGrace, &cancel);
   if (plan.cancelled) return std::nullopt;
   BenchmarkRun run;
   run["seed INTEGER"] = std::to_string(seed);
@@ -161,7 +178,7 @@ std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::strin
   run["cpu time REAL"] = text(plan.cpu_seconds);
   const nlohmann::json stats = read_json(files.out);
   if (stats.is_object()) {
-    const bool fprm = planner == "fprm";
+    const bool fprm = spec.planner == "fprm";
     const auto count = [&](const char* key) {
       return stats.contains(key) ? std::to_string(stats[key].get<std::uint64_t>()) : "";
     };

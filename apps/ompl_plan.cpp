@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "apps/exit_codes.hpp"
@@ -50,7 +51,41 @@ nlohmann::json stats_json(const ompl_bridge::OmplPlanner& planner, PlannerStatus
           {"solution_states", stats.solution_states}};
 }
 
+/// KEY=VALUE texts as the bridge takes them; throws InputError naming `flag` and `given` (the
+/// flag's whole value), or the text at fault if `given` is empty.
+ompl_bridge::PlannerParameters parsed_parameters(const std::vector<std::string>& texts,
+                                                 const std::string& flag,
+                                                 const std::string& given = "") {
+  ompl_bridge::PlannerParameters parameters;
+  for (const std::string& text : texts) {
+    const std::size_t equals = text.find('=');
+    if (equals == 0 || equals == std::string::npos)
+      throw InputError("", flag, given.empty() ? text : given,
+                       "parameter '" + text + "' must be NAME=VALUE, e.g. range=0.05");
+    parameters.emplace_back(text.substr(0, equals), text.substr(equals + 1));
+  }
+  return parameters;
+}
+
 }  // namespace
+
+PlannerSpec parse_planner_spec(const std::string& text, const std::string& flag) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ':');) parts.push_back(part);
+  PlannerSpec spec{text, {}};
+  if (parts.size() > 2) {
+    spec.planner = parts[0] + ":" + parts[1];
+    spec.parameters.assign(parts.begin() + 2, parts.end());
+  }
+  if (const std::string error = planner_choice_error(spec.planner); !error.empty())
+    throw InputError("", flag, text, error);
+  const std::string error = ompl_bridge::planner_parameters_error(
+      spec.planner.substr(std::min(spec.planner.size(), kOmplPrefix.size())),
+      parsed_parameters(spec.parameters, flag, text));
+  if (!error.empty()) throw InputError("", flag, text, error);
+  return spec;
+}
 
 std::vector<std::string> ompl_planner_choices() {
   std::vector<std::string> out;
@@ -78,13 +113,8 @@ int run_ompl_plan(const OmplPlanRun& run) {
   // OMPL seeds its process-wide generator once, before the first OMPL object exists.
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(run.settings.options.seed & 0xffffffffu));
   const std::string name = run.planner.substr(kOmplPrefix.size());
-  ompl_bridge::PlannerParameters parameters;
-  for (const std::string& text : run.planner_parameters) {
-    const std::size_t equals = text.find('=');
-    if (equals == 0 || equals == std::string::npos)
-      throw InputError("", "--planner-param", text, "must be NAME=VALUE, e.g. range=0.05");
-    parameters.emplace_back(text.substr(0, equals), text.substr(equals + 1));
-  }
+  const ompl_bridge::PlannerParameters parameters =
+      parsed_parameters(run.planner_parameters, "--planner-param");
   // The planner name and options are checked above: what the bridge refuses here is a
   // parameter, which its message names.
   std::unique_ptr<ompl_bridge::OmplPlanner> owned;

@@ -21,6 +21,18 @@ std::vector<std::string> ompl_planner_choices();
 /// Empty if `planner` is "fprm" or one of ompl_planner_choices(); else why not, naming it.
 std::string planner_choice_error(const std::string& planner);
 
+/// A planner as `fprm bench --planners` names it: "fprm", "ompl:NAME", or
+/// "ompl:NAME:KEY=VALUE:..." with OMPL planner parameters (those `fprm plan --planner-param`
+/// takes), so that one planner can be benchmarked under several settings.
+struct PlannerSpec {
+  std::string planner;                  ///< "fprm" or "ompl:NAME"
+  std::vector<std::string> parameters;  ///< KEY=VALUE, in order
+};
+
+/// Parses `text`; throws InputError (flag `flag`, value `text`) for an unknown planner, a
+/// parameter that is not KEY=VALUE, or one the planner does not have or accept.
+PlannerSpec parse_planner_spec(const std::string& text, const std::string& flag);
+
 /// What run_plan has prepared, and its output flags.
 struct OmplPlanRun {
   const Scene& scene;

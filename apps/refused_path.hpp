@@ -15,7 +15,7 @@ struct RefusedPath {
 std::string refused_directory(const std::string& log);
 
 /// Copies `path_file` to DIRECTORY/PLANNER.seedS.path.json and the validator's `--json` report
-/// `report_file` to DIRECTORY/PLANNER.seedS.validate.json (':' of ompl:NAME written '-'), each
+/// `report_file` to DIRECTORY/PLANNER.seedS.validate.json (each ':' written '-'), each
 /// atomically, creating the directory. Never throws: a benchmark records its run whether or not
 /// the path could be kept.
 RefusedPath keep_refused_path(const std::string& directory, const std::string& planner, int seed,

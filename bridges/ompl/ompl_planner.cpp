@@ -2,7 +2,9 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
 #include <stdexcept>
 
 #include "fprm/bridges/ompl/local_planner_motion_validator.hpp"
@@ -47,6 +49,26 @@ void set_parameters(ob::Planner& planner, const std::string& name,
 
 }  // namespace
 
+std::string planner_parameters_error(const std::string& name, const PlannerParameters& parameters) {
+  if (parameters.empty()) return "";
+  // A planner declares its parameters whatever its space; a one-dimensional one is enough to
+  // ask it.
+  auto space = std::make_shared<ompl::base::RealVectorStateSpace>(1);
+  space->setBounds(0.0, 1.0);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  // Asking is not planning: OMPL's messages about the throwaway planner are not the caller's.
+  const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  std::string error;
+  try {
+    set_parameters(*make_planner(name, si), name, parameters);
+  } catch (const std::invalid_argument& refused) {
+    error = refused.what();
+  }
+  ompl::msg::setLogLevel(level);
+  return error;
+}
+
 struct OmplPlanner::Problem {
   ob::SpaceInformationPtr si;
   ob::ProblemDefinitionPtr pdef;
@@ -66,10 +88,8 @@ OmplPlanner::OmplPlanner(const Plate& plate, const ShapeSolver& solver,
   if (!is_planner_name(name)) throw std::invalid_argument("unknown OMPL planner " + name);
   if (options_.rigid) throw std::invalid_argument("OMPL planners have no rigid baseline");
   // Bad parameters fail here, before a query's start and goal are solved.
-  if (!parameters_.empty())
-    set_parameters(*make_planner(name_, make_space_information(plate_, solver_, validator_,
-                                                               local_planner_, options_)),
-                   name_, parameters_);
+  if (const std::string error = planner_parameters_error(name_, parameters_); !error.empty())
+    throw std::invalid_argument(error);
 }
 
 OmplPlanner::~OmplPlanner() = default;

@@ -19,6 +19,10 @@ namespace fprm::ompl_bridge {
 /// the planner's ParamSet in this order; the planner's defaults for the others.
 using PlannerParameters = std::vector<std::pair<std::string, std::string>>;
 
+/// Empty if the OMPL planner `name` has every parameter of `parameters` and accepts its value;
+/// else why not, naming the parameter (and, for an unknown one, those the planner has).
+std::string planner_parameters_error(const std::string& name, const PlannerParameters& parameters);
+
 /// Counters of the last solve(), for logs and benchmarks.
 struct OmplPlannerStats {
   std::size_t graph_states = 0, graph_motions = 0;       ///< the planner's PlannerData

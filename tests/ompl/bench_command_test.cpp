@@ -93,5 +93,39 @@ TEST(BenchCommand, RunsThatFindNoPathAreRecordedToo) {
   fs::remove(log);
 }
 
+// One planner under two settings is two planners of the log, each run with its parameters.
+TEST(BenchCommand, PlannerParametersMakeConfigurationsOfTheirOwn) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("fprm_bench_spec_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string log = (dir / "open.log").string();
+  const auto bench = test::run_fprm(
+      "bench " + test::open_scene() +
+      " --planners ompl:RRTConnect:range=0.3:intermediate_states=0,ompl:RRTConnect --runs 1 "
+      "--max-time 20 --out " +
+      log);
+  ASSERT_EQ(bench.exit_code, 0) << bench.err;
+  const std::string text = test::slurp(log);
+  EXPECT_NE(text.find("ompl:RRTConnect:range=0.3:intermediate_states=0\n"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("ompl:RRTConnect\n"), std::string::npos) << text;
+  EXPECT_NE(bench.out.find("open_scene,ompl:RRTConnect:range=0.3:intermediate_states=0,1,"),
+            std::string::npos)
+      << bench.out;
+  fs::remove_all(dir);
+}
+
+TEST(BenchCommand, BadPlannerParametersExitTwoBeforeAnyRun) {
+  for (const std::string planners :
+       {"ompl:RRTConnect:rnge=1", "ompl:RRTConnect:range", "fprm:range=1", "ompl:PRM:range=1"}) {
+    const auto bench =
+        test::run_fprm("bench " + test::open_scene() + " --planners " + planners + " --runs 1");
+    EXPECT_EQ(bench.exit_code, 2) << planners << "\n" << bench.err;
+    EXPECT_NE(bench.err.find(planners), std::string::npos) << bench.err;
+    EXPECT_EQ(bench.err.find("[1/"), std::string::npos) << bench.err;  // no run started
+  }
+}
+
 }  // namespace
 }  // namespace fprm

@@ -129,6 +129,15 @@ TEST_F(OmplPlannerTest, PlannerParametersAreSetAndReported) {
   EXPECT_EQ(with_range.planner_settings().size(), with_default.planner_settings().size());
 }
 
+TEST(OmplPlannerParameters, ErrorsNameTheParameterWithoutAScene) {
+  EXPECT_EQ(ompl_bridge::planner_parameters_error("RRTConnect", {{"range", "0.1"}}), "");
+  EXPECT_EQ(ompl_bridge::planner_parameters_error("PRM", {}), "");
+  EXPECT_NE(ompl_bridge::planner_parameters_error("PRM", {{"range", "0.1"}}).find("'range'"),
+            std::string::npos);
+  EXPECT_NE(ompl_bridge::planner_parameters_error("KPIECE1", {{"goal_bias", "x"}}).find("'x'"),
+            std::string::npos);
+}
+
 TEST_F(OmplPlannerTest, UnknownParametersAndRefusedValuesThrowNamingThem) {
   try {
     OmplPlanner(plate, solver, validator, options(1), "RRTConnect", {{"rnge", "0.1"}});
