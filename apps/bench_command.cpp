@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -130,13 +131,32 @@ struct RunFiles {
   std::string path, out, err;
 };
 
+/// What a run tells beside its properties.
+struct RunNotes {
+  std::optional<RefusedPath> refusal;  ///< set if the validator refused the path
+  /// An OMPL planner's parameters as it ran (`planner_settings` of its statistics).
+  std::map<std::string, std::string> planner_settings;
+};
+
+/// The f-PRM settings of the scene, as OMPL logs a planner's parameters.
+std::map<std::string, std::string> fprm_settings(const PlannerOptions& o) {
+  return {{"strategy", o.strategy == PlannerStrategy::paper ? "paper" : "fprm"},
+          {"resolution", text(o.resolution)},
+          {"grasps_per_step", std::to_string(o.grasps_per_step)},
+          {"poses_per_grasp", std::to_string(o.poses_per_grasp)},
+          {"neighbors", std::to_string(o.neighbors)},
+          {"enhancement_nodes", std::to_string(o.enhancement_nodes)},
+          {"max_walk_steps", std::to_string(o.max_walk_steps)},
+          {"max_reflections", std::to_string(o.max_reflections)},
+          {"slide_origins", std::to_string(o.slide_origins)}};
+}
+
 /// One `fprm plan` run and, if it wrote a path, `fprm validate` of it, as OMPL run properties;
 /// nothing once `cancel` is set. A path the validator refuses is kept in the directory
-/// `refused` (keep_refused_path), and `refusal` says where and why.
+/// `refused` (keep_refused_path), and `notes` says where and why.
 std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::string& planner,
                                       int seed, const BenchFlags& flags, const RunFiles& files,
-                                      const std::string& refused,
-                                      std::optional<RefusedPath>& refusal,
+                                      const std::string& refused, RunNotes& notes,
                                       const std::atomic<bool>& cancel) {
   const std::string exe = own_executable();
   fs::remove(files.path);
@@ -197,6 +217,9 @@ std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::strin
           name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, ' ');
       run[name + " INTEGER"] = std::to_string(it.value().get<std::uint64_t>());
     }
+    const nlohmann::json settings = stats.value("planner_settings", nlohmann::json::object());
+    for (auto it = settings.begin(); it != settings.end(); ++it)
+      if (it.value().is_string()) notes.planner_settings[it.key()] = it.value().get<std::string>();
   }
   if (!solved) return run;
   const ChildResult validate =
@@ -206,7 +229,7 @@ std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::strin
   const nlohmann::json report = read_json(files.out);
   run["correct solution BOOLEAN"] = validate.exit_code == exit_code::ok ? "1" : "0";
   if (validate.exit_code != exit_code::ok)
-    refusal = keep_refused_path(refused, planner, seed, files.path, files.out);
+    notes.refusal = keep_refused_path(refused, planner, seed, files.path, files.out);
   if (report.is_object()) {
     run["solution length REAL"] = text(report.value("length", 0.0));
     run["waypoints INTEGER"] = std::to_string(report.value("waypoints", 0));
@@ -275,13 +298,19 @@ int run_bench(const BenchFlags& flags) {
     const std::string log = log_path(flags.out, experiment.name, scenes.size() > 1);
     const auto started = std::chrono::steady_clock::now();
     for (const std::string& planner : planners) {
-      experiment.planners.push_back(BenchmarkPlanner{planner, {}, {}});
+      // Its settings, as OMPL's own logs give a planner's parameters: the scene's for f-PRM, the
+      // first run's report for an OMPL planner (OMPL derives its defaults from the scene).
+      experiment.planners.push_back(BenchmarkPlanner{planner,
+                                                     planner == "fprm"
+                                                         ? fprm_settings(settings.options)
+                                                         : std::map<std::string, std::string>{},
+                                                     {}});
       for (int seed = 1; seed <= flags.runs; ++seed) {
         std::optional<BenchmarkRun> measured;
-        std::optional<RefusedPath> refusal;
+        RunNotes notes;
         try {
           measured = bench_run(scene.path, planner, seed, flags, files, refused_directory(log),
-                               refusal, cancellation.flag());
+                               notes, cancellation.flag());
         } catch (const std::exception& error) {
           // Whatever went wrong with this run (its output unreadable, say) costs only this run.
           std::cerr << "fprm bench: " << experiment.name << " " << planner << " seed " << seed
@@ -303,15 +332,20 @@ int run_bench(const BenchFlags& flags) {
         }
         BenchmarkRun run = std::move(*measured);
         ++done;
-        std::cerr
-            << "fprm bench: [" << done << "/" << total << "] " << experiment.name << " " << planner
-            << " seed " << seed << ": " << (run["solved BOOLEAN"] == "1" ? "solved" : "not solved")
-            << " in " << std::fixed << std::setprecision(2) << std::stod(run["time REAL"]) << " s"
-            << (run.count("correct solution BOOLEAN")
-                    ? (run["correct solution BOOLEAN"] == "1" ? ", path valid" : ", path NOT valid")
-                    : "")
-            << (refusal ? " (" + refusal->first_problem + "; kept as " + refusal->kept + ")" : "")
-            << "\n";
+        std::cerr << "fprm bench: [" << done << "/" << total << "] " << experiment.name << " "
+                  << planner << " seed " << seed << ": "
+                  << (run["solved BOOLEAN"] == "1" ? "solved" : "not solved") << " in "
+                  << std::fixed << std::setprecision(2) << std::stod(run["time REAL"]) << " s"
+                  << (run.count("correct solution BOOLEAN")
+                          ? (run["correct solution BOOLEAN"] == "1" ? ", path valid"
+                                                                    : ", path NOT valid")
+                          : "")
+                  << (notes.refusal ? " (" + notes.refusal->first_problem + "; kept as " +
+                                          notes.refusal->kept + ")"
+                                    : "")
+                  << "\n";
+        if (experiment.planners.back().common.empty())
+          experiment.planners.back().common = notes.planner_settings;
         experiment.planners.back().runs.push_back(std::move(run));
         experiment.total_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -49,7 +49,8 @@ rows = c.execute('SELECT plannerConfigs.name, runs.seed, runs.solved, runs.statu
                  'runs.correct_solution, runs.solution_length, runs.waypoints '
                  'FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id').fetchall()
 experiments = c.execute('SELECT name, timelimit, runcount FROM experiments').fetchall()
-print(json.dumps({'runs': rows, 'experiments': experiments})))";
+settings = dict(c.execute('SELECT name, settings FROM plannerConfigs').fetchall())
+print(json.dumps({'runs': rows, 'experiments': experiments, 'settings': settings})))";
   const fs::path script = dir / "query.py";
   std::ofstream(script) << query;
   const auto db_json = nlohmann::json::parse(
@@ -59,6 +60,12 @@ print(json.dumps({'runs': rows, 'experiments': experiments})))";
   EXPECT_EQ(db_json["experiments"][0][1], 60.0);
   EXPECT_EQ(db_json["experiments"][0][2], 2);
   ASSERT_EQ(db_json["runs"].size(), 4u);
+  // Each planner's settings, as OMPL's own logs give a planner's parameters.
+  const std::string fprm_settings = db_json["settings"]["fprm"];
+  EXPECT_NE(fprm_settings.find("resolution = "), std::string::npos) << fprm_settings;
+  EXPECT_NE(fprm_settings.find("poses_per_grasp = 200"), std::string::npos) << fprm_settings;
+  const std::string rrt_settings = db_json["settings"]["ompl:RRTConnect"];
+  EXPECT_NE(rrt_settings.find("range = "), std::string::npos) << rrt_settings;
   int fprm_solved = 0;
   for (const auto& run : db_json["runs"]) {
     const std::string planner = run[0];
