@@ -161,26 +161,13 @@ std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::strin
   const std::string exe = own_executable();
   fs::remove(files.path);
   const PlannerSpec spec = parse_planner_spec(planner, "--planners");
-  std::vector<std::string> arguments = {exe,
-                                        "plan",
-                                        scene,
-                                        "--planner",
-                                        spec.planner,
-                                        "--seed",
-                                        std::to_string(seed),
-                                        "--max-time",
-                                        text(flags.max_time),
-                                        "--threads",
-                                        std::to_string(flags.threads),
-                                        "--quiet",
-                                        "--no-smooth",
-                                        "--json-stats",
-                                        "--out",
-                                        files.path};
-  for (const std::string& parameter : spec.parameters) {
-    arguments.push_back("--planner-param");
-    arguments.push_back(parameter);
-  }
+  std::vector<std::string> arguments = {exe, "plan", scene, "--planner", spec.planner};
+  for (const std::string& parameter : spec.parameters)
+    arguments.insert(arguments.end(), {"--planner-param", parameter});
+  arguments.insert(arguments.end(),
+                   {"--seed", std::to_string(seed), "--max-time", text(flags.max_time), "--threads",
+                    std::to_string(flags.threads), "--quiet", "--no-smooth", "--json-stats",
+                    "--out", files.path});
   const ChildResult plan = run_child(arguments, files.out, files.err,
                                      kKillFactor * flags.max_time + kKillGrace, &cancel);
   if (plan.cancelled) return std::nullopt;

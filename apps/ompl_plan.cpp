@@ -6,9 +6,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <iomanip>
 #include <iostream>
-#include <memory>
 #include <sstream>
-#include <stdexcept>
 
 #include "apps/exit_codes.hpp"
 #include "fprm/bridges/ompl/ompl_planner.hpp"
@@ -115,19 +113,15 @@ int run_ompl_plan(const OmplPlanRun& run) {
   const std::string name = run.planner.substr(kOmplPrefix.size());
   const ompl_bridge::PlannerParameters parameters =
       parsed_parameters(run.planner_parameters, "--planner-param");
-  // The planner name and options are checked above: what the bridge refuses here is a
-  // parameter, which its message names.
-  std::unique_ptr<ompl_bridge::OmplPlanner> owned;
-  try {
-    owned = std::make_unique<ompl_bridge::OmplPlanner>(
-        run.scene.plate, run.solver, run.setup.validator, run.settings.options, name, parameters);
-  } catch (const std::invalid_argument& error) {
+  if (const std::string error = ompl_bridge::planner_parameters_error(name, parameters);
+      !error.empty()) {
     std::string given;
     for (const std::string& text : run.planner_parameters)
       given += (given.empty() ? "" : " ") + text;
-    throw InputError("", "--planner-param", given, error.what());
+    throw InputError("", "--planner-param", given, error);
   }
-  ompl_bridge::OmplPlanner& planner = *owned;
+  ompl_bridge::OmplPlanner planner(run.scene.plate, run.solver, run.setup.validator,
+                                   run.settings.options, name, parameters);
   planner.set_query(run.setup.start, run.setup.goal);
   const PlannerStatus status =
       planner.solve(TerminationCondition::after_seconds(run.settings.max_time)
