@@ -6,6 +6,7 @@ fprm_add_module(geometry
     input_file.cpp
     input_text.cpp
     mesh_header_check.cpp
+    off_reader.cpp
     ply_reader.cpp
     mesh_reader.cpp
     midline_self_contact.cpp
@@ -26,7 +27,9 @@ fprm_add_module(geometry
     input_limits.hpp
     input_text.hpp
     mesh_header_check.hpp
+    off_reader.hpp
     ply_reader.hpp
+    polygon_soup.hpp
     mesh_reader.hpp
     midline_self_contact.hpp
     obstacle_assembly.hpp

@@ -27,4 +27,11 @@ InputError InputError::with_source(std::string source) const {
   return InputError(std::move(source), field_, value_, reason_);
 }
 
+InputError too_many_elements(std::string source, std::string field, std::string declared,
+                             std::uintmax_t remaining) {
+  return InputError(std::move(source), std::move(field), std::move(declared),
+                    "declares more elements than the " + std::to_string(remaining) +
+                        " bytes after the header can hold (a truncated or corrupt file)");
+}
+
 }  // namespace fprm

@@ -2,6 +2,7 @@
 /// The one exception type for bad user input, shared by every module (geometry is the bottom of
 /// the dependency chain, so it lives here). Commands map it to exit code 2.
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -24,5 +25,11 @@ class InputError : public std::runtime_error {
  private:
   std::string source_, field_, value_, reason_;
 };
+
+/// The error for a header whose `field` (an element or count) declares `declared` elements
+/// where the `remaining` bytes after the header cannot hold that many (a truncated or corrupt
+/// file): readers check this before they reserve anything.
+InputError too_many_elements(std::string source, std::string field, std::string declared,
+                             std::uintmax_t remaining);
 
 }  // namespace fprm

@@ -19,6 +19,7 @@
 #include "fprm/geometry/input_limits.hpp"
 #include "fprm/geometry/input_text.hpp"
 #include "fprm/geometry/mesh_header_check.hpp"
+#include "fprm/geometry/off_reader.hpp"
 #include "fprm/geometry/ply_reader.hpp"
 
 namespace fprm {
@@ -57,9 +58,10 @@ void triangulate_polygon(const std::vector<Eigen::Vector3d>& points, const Polyg
                          static_cast<int>(polygon[t.third])});
 }
 
-/// PLY through fprm's own reader; OFF, OBJ and STL through CGAL's, after their headers' counts
-/// are checked against the file's size.
+/// OFF and PLY through fprm's own readers; OBJ and STL through CGAL's, after a binary STL's
+/// facet count is checked against the file's size.
 PolygonSoup read_soup(const std::string& path, const std::string& extension, std::uintmax_t size) {
+  if (extension == ".off") return read_off(path, size);
   if (extension == ".ply") return read_ply(path, size);
   check_mesh_header(path, extension, size);
   std::vector<Point> cgal_points;

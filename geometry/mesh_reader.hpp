@@ -1,5 +1,6 @@
 #pragma once
-/// Reading obstacle meshes from files (CGAL I/O inside mesh_reader.cpp).
+/// Reading obstacle meshes from files: OFF and PLY with fprm's own readers (off_reader.hpp,
+/// ply_reader.hpp), OBJ and STL with CGAL's I/O inside mesh_reader.cpp.
 
 #include <cstdint>
 #include <string>
@@ -16,7 +17,7 @@ inline constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{1} << 30;
 /// triangulation otherwise) and vertices with identical coordinates merged (STL repeats them per
 /// facet). Throws InputError naming the file when it is not a regular file of at most
 /// kMaxMeshFileBytes, cannot be opened or parsed, has an unsupported extension, a header that
-/// declares more elements than the file holds (check_mesh_header), a coordinate that is not
+/// declares more elements than the file holds, a coordinate that is not
 /// finite or beyond +-limits::kMaxCoordinate, a face with fewer than three vertices or a repeated
 /// vertex, or a vertex index out of range. Geometric validation is ObstacleAssembly's job.
 TriangleMesh read_mesh(const std::string& path);

@@ -170,9 +170,8 @@ Header read_header(const std::string& path, std::ifstream& in, std::uintmax_t si
   for (const Element& element : header.elements) {
     const std::uintmax_t least = least_bytes(element, header.format);
     if (element.count > (remaining - std::min(remaining, needed)) / least)
-      throw InputError(path, "element " + element.name, std::to_string(element.count),
-                       "declares more elements than the " + std::to_string(remaining) +
-                           " bytes after the header can hold (a truncated or corrupt file)");
+      throw too_many_elements(path, "element " + element.name, std::to_string(element.count),
+                              remaining);
     needed += element.count * least;
   }
   return header;

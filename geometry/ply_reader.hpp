@@ -5,18 +5,12 @@
 /// `vertex_index`) of any integer type; every other element and property is skipped. Nothing is
 /// allocated for what the header declares beyond what the bytes after it can hold.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <string>
-#include <vector>
+
+#include "fprm/geometry/polygon_soup.hpp"
 
 namespace fprm {
-
-/// Points and polygons (vertex indices into `points`) as a file holds them.
-struct PolygonSoup {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::vector<std::size_t>> polygons;
-};
 
 /// Reads the PLY file `path` of `size` bytes. Throws InputError naming the file, the header line
 /// or the element, property and index at fault, and the value: a malformed header, an element

@@ -3,17 +3,16 @@
 // the same triangles; values that do not fit their declared type are refused by name.
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <bit>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/geometry/mesh_reader.hpp"
+#include "tests/geometry/temp_mesh_file.hpp"
 
 namespace fprm {
 namespace {
@@ -105,19 +104,13 @@ std::string tetrahedron_ply(const std::string& type, Format format) {
   return text;
 }
 
-std::string write_temp(const std::string& name, const std::string& bytes) {
-  const fs::path path =
-      fs::temp_directory_path() / ("fprm_ply_" + std::to_string(::getpid()) + "_" + name);
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path.string();
-}
-
 class PlyCoordinates : public ::testing::TestWithParam<Case> {};
 
 TEST_P(PlyCoordinates, ReadsTheSameTetrahedron) {
   const Case c = GetParam();
-  const std::string file = write_temp(std::string(c.type) + "_" + format_name(c.format) + ".ply",
-                                      tetrahedron_ply(c.type, c.format));
+  const std::string file =
+      test::write_temp_mesh(std::string(c.type) + "_" + format_name(c.format) + ".ply",
+                            tetrahedron_ply(c.type, c.format));
   const TriangleMesh mesh = read_mesh(file);
   fs::remove(file);
   ASSERT_EQ(mesh.vertices.rows(), 4);
@@ -149,15 +142,7 @@ INSTANTIATE_TEST_SUITE_P(TypesAndFormats, PlyCoordinates,
 
 /// The message of read_mesh's InputError for `text`, or "" if it reads.
 std::string refusal(const std::string& name, const std::string& text) {
-  const std::string file = write_temp(name, text);
-  std::string message;
-  try {
-    read_mesh(file);
-  } catch (const InputError& error) {
-    message = error.what();
-  }
-  fs::remove(file);
-  return message;
+  return test::refusal(name, text, read_mesh);
 }
 
 const char* kIntHeader =

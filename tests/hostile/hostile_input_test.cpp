@@ -549,6 +549,16 @@ std::vector<Case> catalogue() {
        "m.off",
        "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n",
        {"face 0", "-3", "vertex count"}},
+      // Found by fuzz_off_mesh: CGAL converted the facet index -5 of "0-5" to unsigned long
+      // (undefined behaviour); fprm's reader takes "0-5" as one word that is not an index.
+      {"OffIndicesJoinedByAMinus",
+       "m.off",
+       "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0-5 4\n",
+       {"face 0", "0-5", "vertex index"}},
+      {"OffNegativeIndex",
+       "m.off",
+       "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -5 4\n",
+       {"face 0", "-5", "negative"}},
       // Found by fuzz_ply_mesh: a property before any element crashed CGAL's PLY reader.
       {"PlyPropertyBeforeElement",
        "m.ply",
