@@ -37,19 +37,18 @@ class Lines {
     return false;
   }
 
-  /// The current line's next word; none when the line has no more.
+  /// The current line's next word (valid until next()); none when the line has no more.
   std::optional<std::string_view> word() {
     if (at_ >= line_.size()) return std::nullopt;
     const std::size_t end = std::min(line_.size(), line_.find_first_of(kSpace, at_));
     const std::string_view word(line_.data() + at_, end - at_);
+    word_end_ = start_ + end;
     at_ = std::min(line_.size(), line_.find_first_not_of(kSpace, end));
     return word;
   }
 
-  /// The byte offset in the file just after `word`, a word of the current line.
-  std::uintmax_t offset_after(std::string_view word) const {
-    return start_ + static_cast<std::uintmax_t>(word.data() + word.size() - line_.data());
-  }
+  /// The byte offset in the file just after the last word taken.
+  std::uintmax_t offset() const { return word_end_; }
 
   const std::string& line() const { return line_; }
 
@@ -57,7 +56,7 @@ class Lines {
   std::ifstream& in_;
   std::string line_;
   std::size_t at_ = std::string::npos;
-  std::uintmax_t start_ = 0, read_ = 0;
+  std::uintmax_t start_ = 0, read_ = 0, word_end_ = 0;
 };
 
 /// Parses a whole, non-negative decimal number that is all of `word`; false for anything else.
@@ -96,42 +95,43 @@ Header read_header(const std::string& path, Lines& lines, std::uintmax_t size) {
                      "is not an OFF file (its first word must be OFF, optionally after the "
                      "prefixes ST, C, N, 4 and n in that order)");
 
+  // Copied: the next value may come from a line read over this one.
   const auto value = [&](const char* field) {
     std::optional<std::string_view> word = lines.word();
     if (!word && lines.next()) word = lines.word();
     if (!word) throw InputError(path, field, "", "is missing: the file ends before it");
-    return *word;
+    return std::string(*word);
   };
-  const auto count = [&](const char* field, std::string_view word) {
+  const auto count = [&](const char* field, const std::string& word) {
     std::uintmax_t number = 0;
     if (!parse_count(word, number))
-      throw InputError(path, field, std::string(word), "must be a whole number, 0 or more");
+      throw InputError(path, field, word, "must be a whole number, 0 or more");
     return number;
   };
-  std::string_view word = value(dimensional ? "dimension" : "vertex count");
+  std::string word = value(dimensional ? "dimension" : "vertex count");
   // Its counts and values are binary words; no CAD tool needs the variant.
   if (word == "BINARY")
     throw InputError(path, "format", keyword + " BINARY",
                      "binary OFF is not supported (use ASCII OFF)");
   if (dimensional) {
     if (count("dimension", word) != 3)
-      throw InputError(path, "dimension", std::string(word),
-                       "only 3-dimensional nOFF meshes can be read");
+      throw InputError(path, "dimension", word, "only 3-dimensional nOFF meshes can be read");
     word = value("vertex count");
   }
-  const std::string_view vertices = word, faces = value("face count");
+  const std::string vertices = word, faces = value("face count");
   header.vertices = count("vertex count", vertices);
   header.faces = count("face count", faces);
-  const std::uintmax_t remaining = size - std::min(size, lines.offset_after(faces));
-  if (const std::optional<std::string_view> edges = lines.word()) count("edge count", *edges);
+  const std::uintmax_t remaining = size - std::min(size, lines.offset());
+  if (const std::optional<std::string_view> edges = lines.word())
+    count("edge count", std::string(*edges));
   if (lines.word())
     throw InputError(path, "header", lines.line(),
                      "holds more than the counts: vertices, faces and edges");
 
   if (header.vertices > (remaining + 1) / kVertexBytes)
-    throw too_many_elements(path, "vertex count", std::string(vertices), remaining);
+    throw too_many_elements(path, "vertex count", vertices, remaining);
   if (header.faces > (remaining + 1 - header.vertices * kVertexBytes) / kFaceBytes)
-    throw too_many_elements(path, "face count", std::string(faces), remaining);
+    throw too_many_elements(path, "face count", faces, remaining);
   return header;
 }
 

@@ -62,7 +62,10 @@ TEST(OffReader, ReadsCountsOnTheKeywordLineAndWithoutTheEdgeCount) {
   const std::string body = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3";
   expect_tetrahedron(read_text("keyword_line.off", "OFF 4 4 6\n" + body));
   expect_tetrahedron(read_text("no_edges.off", "OFF\n4 4\n" + body));
-  expect_tetrahedron(read_text("split.off", "OFF\n4\n4 0\n" + body));
+  // The face count's line is longer than the vertex count's, so that a vertex count kept from a
+  // line read over would be freed memory.
+  expect_tetrahedron(read_text("split.off", "OFF\n4 # vertices, then faces and edges\n4 0 # " +
+                                                std::string(200, '-') + "\n" + body));
 }
 
 TEST(OffReader, SkipsColoursNormalsAndTextureCoordinates) {
