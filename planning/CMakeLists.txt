@@ -6,6 +6,7 @@ fprm_add_module(planning
     configuration_metric.cpp
     configuration_motion.cpp
     configuration_validator.cpp
+    edge_validator.cpp
     equilibrium_shape_solver.cpp
     flexible_prm.cpp
     local_planner.cpp
@@ -15,9 +16,11 @@ fprm_add_module(planning
     path_validator.cpp
     planner_options.cpp
     plate_moves.cpp
+    query_bridge.cpp
     query_endpoint.cpp
     random_streams.cpp
     roadmap.cpp
+    roadmap_connector.cpp
     shape_solver.cpp
     termination_condition.cpp
   HEADERS
@@ -27,6 +30,7 @@ fprm_add_module(planning
     configuration_metric.hpp
     configuration_motion.hpp
     configuration_validator.hpp
+    edge_validator.hpp
     equilibrium_shape_solver.hpp
     flexible_prm.hpp
     local_planner.hpp
@@ -36,9 +40,11 @@ fprm_add_module(planning
     path_validator.hpp
     planner_options.hpp
     plate_moves.hpp
+    query_bridge.hpp
     query_endpoint.hpp
     random_streams.hpp
     roadmap.hpp
+    roadmap_connector.hpp
     shape_solver.hpp
     termination_condition.hpp
   PUBLIC_DEPS fprm::mechanics Eigen3::Eigen

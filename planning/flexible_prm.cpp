@@ -38,28 +38,6 @@ class PhaseTimer {
   std::chrono::steady_clock::time_point begin_;
 };
 
-// Hash of what the grasp phase of a local plan depends on at one end: the grasp and the shape,
-// rounded to cells of `quantum` metres (theta: quantum / L radians). Nodes sampled from one
-// grasp share a cell exactly; nodes along a slide of a flat or circular plate, whose grasp and
-// shape agree to rounding, share one too.
-std::uint64_t mechanical_key(const Configuration& c, double quantum, double length) {
-  const auto cell = [&](double x, double q) {
-    return static_cast<std::uint64_t>(std::llround(x / q));
-  };
-  std::uint64_t h = splitmix64(cell(c.grasp.x1, quantum));
-  h = splitmix64(h ^ cell(c.grasp.x3, quantum));
-  h = splitmix64(h ^ cell(c.grasp.theta, quantum / length));
-  for (Eigen::Index i = 0; i < c.shape.size(); ++i)
-    h = splitmix64(h ^ cell(c.shape.data()[i], quantum));
-  return h;
-}
-
-// Outcomes of a local plan decided by the grasp phase's mechanics alone, not by the pose.
-bool mechanical_failure(LocalPlanOutcome outcome) {
-  return outcome == LocalPlanOutcome::inadmissible || outcome == LocalPlanOutcome::snap_through ||
-         outcome == LocalPlanOutcome::shape_mismatch;
-}
-
 }  // namespace
 
 std::string_view to_string(PlannerStatus status) {
@@ -83,7 +61,10 @@ FlexiblePrm::FlexiblePrm(const Plate& plate, const ShapeSolver& solver,
       validator_(validator),
       options_(resolved(options, plate)),
       local_planner_(plate, solver, validator, local_planner_options(options_)),
-      roadmap_(ConfigurationMetric(plate.length)) {
+      roadmap_(ConfigurationMetric(plate.length)),
+      edges_(local_planner_),
+      connector_(roadmap_, edges_, options_, plate.length),
+      bridge_(roadmap_, connector_, edges_) {
   clear();
 }
 
@@ -105,7 +86,7 @@ void FlexiblePrm::set_query(const Configuration& start, const Configuration& goa
   }
   query.goal = query_node(std::move(g), query.start);
   query_ = query;
-  connect({query.start, query.goal}, TerminationCondition());
+  connector_.connect({query.start, query.goal}, TerminationCondition(), counters_.basic_steps);
 }
 
 std::size_t FlexiblePrm::query_node(Configuration c, std::optional<std::size_t> exclude) {
@@ -131,14 +112,13 @@ void FlexiblePrm::clear() {
   clear_query();
   roadmap_.clear();
   next_grasp_sample_ = next_walk_ = 0;
-  mechanical_failures_.clear();
+  connector_.clear();
+  bridge_.clear();
+  edges_.reset_counts();
   counters_ = PlannerStats{};
-  local_plans_ = 0;
-  local_plan_successes_ = 0;
-  plan_solves_ = walk_solves_ = walk_legs_ = move_solves_ = 0;
+  walk_solves_ = walk_legs_ = move_solves_ = 0;
   slid_.clear();
   turned_.clear();
-  bridged_nodes_ = 0;
   solves_at_clear_ = solver_.solves();
   checks_at_clear_ = validator_.checks();
 }
@@ -193,15 +173,16 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   }
   {
     PhaseTimer timer(counters_.connection_seconds);
-    connect_fresh(fresh, condition);
+    connector_.connect_fresh(fresh, condition, counters_.basic_steps);
   }
   if (solved() || condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
   // Step 3 and the query retry.
   enhance(condition);
   if (solved()) return;
   PhaseTimer timer(counters_.connection_seconds);
-  connect({query_->start, query_->goal}, condition);
-  if (!solved() && !options_.rigid && !paper()) bridge_query_components(condition);
+  connector_.connect({query_->start, query_->goal}, condition, counters_.basic_steps);
+  if (!solved() && !options_.rigid && !paper())
+    bridge_.bridge(query_->start, query_->goal, condition);
 }
 
 std::vector<std::size_t> FlexiblePrm::sample_nodes() {
@@ -248,185 +229,6 @@ std::vector<std::size_t> FlexiblePrm::sample_nodes() {
   return added;
 }
 
-LocalPath FlexiblePrm::local_path(std::size_t from, std::size_t to) const {
-  local_plans_.fetch_add(1, std::memory_order_relaxed);
-  LocalPath path =
-      local_planner_.plan(roadmap_.node(from).configuration, roadmap_.node(to).configuration);
-  if (path.success()) local_plan_successes_.fetch_add(1, std::memory_order_relaxed);
-  plan_solves_.fetch_add(path.solves, std::memory_order_relaxed);
-  return path;
-}
-
-std::vector<std::size_t> FlexiblePrm::nearest_matching(
-    std::size_t v, std::size_t k, const std::function<bool(std::size_t)>& accept) const {
-  // The nearest K * kConnectionSearchFactor nodes, widened (doubling, up to
-  // kConnectionSearchLimit times K) while fewer than k are accepted: a node inside a dense chain
-  // of its own component may have hundreds of those nearest. A node closer than
-  // kCandidateSpacing resolutions to one of its component already chosen is left out: the chains
-  // of slides and walks put nodes a few resolutions apart, and consecutive nodes of one chain
-  // would fail (or succeed) alike.
-  const double spacing = planner_tuning::kCandidateSpacing * options_.resolution;
-  const std::size_t K = options_.neighbors;
-  std::vector<std::size_t> chosen;
-  for (std::size_t wanted = K * planner_tuning::kConnectionSearchFactor;; wanted *= 2) {
-    chosen.clear();
-    const std::vector<std::size_t> near =
-        roadmap_.nearest(roadmap_.node(v).configuration, wanted, v);
-    for (const std::size_t u : near) {
-      if (chosen.size() == k) break;
-      if (!accept(u)) continue;
-      const Configuration& c = roadmap_.node(u).configuration;
-      const bool crowded = std::any_of(chosen.begin(), chosen.end(), [&](std::size_t w) {
-        return roadmap_.same_component(u, w) &&
-               roadmap_.metric().distance(c, roadmap_.node(w).configuration) < spacing;
-      });
-      if (!crowded) chosen.push_back(u);
-    }
-    if (chosen.size() >= k || near.size() < wanted ||
-        wanted >= K * planner_tuning::kConnectionSearchLimit)
-      return chosen;
-  }
-}
-
-std::vector<std::size_t> FlexiblePrm::connection_candidates(std::size_t v) const {
-  // The paper: the K nearest nodes, those of other components tried (connect() drops the
-  // others as components merge).
-  if (paper()) return roadmap_.nearest(roadmap_.node(v).configuration, options_.neighbors, v);
-  // K nodes of other components, the nearest node of each other component first (cheap
-  // merging), then the others by distance.
-  const std::vector<std::size_t> near = nearest_matching(
-      v, options_.neighbors, [&](std::size_t u) { return !roadmap_.same_component(u, v); });
-  std::vector<std::size_t> firsts, others;
-  for (const std::size_t u : near) {
-    const bool seen = std::any_of(firsts.begin(), firsts.end(),
-                                  [&](std::size_t f) { return roadmap_.same_component(u, f); });
-    (seen ? others : firsts).push_back(u);
-  }
-  firsts.insert(firsts.end(), others.begin(), others.end());
-  return firsts;
-}
-
-std::array<std::vector<std::size_t>, 2> FlexiblePrm::query_component_nodes(
-    std::size_t first) const {
-  std::array<std::vector<std::size_t>, 2> sides;
-  for (std::size_t i = first; i < roadmap_.node_count(); ++i) {
-    if (roadmap_.same_component(i, query_->goal)) sides[0].push_back(i);
-    if (roadmap_.same_component(i, query_->start)) sides[1].push_back(i);
-  }
-  return sides;
-}
-
-void FlexiblePrm::bridge_query_components(const TerminationCondition& condition) {
-  // The query's two components grow toward each other (slides, one-handed walks), but their
-  // nodes' K candidates are mostly the many small components of free-space samples. So nodes
-  // each component gained since the last bridge, evenly spaced, try the nearest nodes of the
-  // other query component directly, as RRT-Connect joins its two trees.
-  const std::array<std::vector<std::size_t>, 2> gained = query_component_nodes(bridged_nodes_);
-  bridged_nodes_ = roadmap_.node_count();
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t side = 0; side < 2; ++side) {
-    const std::size_t other = side == 0 ? query_->start : query_->goal;
-    const std::size_t count = std::min(gained[side].size(), planner_tuning::kBridgeNodes);
-    for (std::size_t k = 1; k <= count; ++k) {
-      const std::size_t v = gained[side][gained[side].size() * k / count - 1];
-      for (const std::size_t u :
-           nearest_matching(v, planner_tuning::kBridgeCandidates,
-                            [&](std::size_t w) { return roadmap_.same_component(w, other); }))
-        if (roadmap_.mark_tried(u, v)) pairs.emplace_back(v, u);
-    }
-  }
-  const std::size_t wave_size = planner_tuning::kConnectionWave;
-  for (std::size_t begin = 0; begin < pairs.size() && !solved() && !condition.out_of_time();
-       begin += wave_size) {
-    const std::size_t end = std::min(pairs.size(), begin + wave_size);
-    std::vector<char> success(end - begin, 0);
-    tbb::parallel_for(begin, end, [&](std::size_t i) {
-      success[i - begin] = local_path(pairs[i].first, pairs[i].second).success();
-    });
-    for (std::size_t i = begin; i < end; ++i) {
-      roadmap_.record_attempt(pairs[i].first, pairs[i].second, success[i - begin]);
-      if (success[i - begin]) roadmap_.add_edge(pairs[i].first, pairs[i].second);
-    }
-  }
-}
-
-void FlexiblePrm::connect_fresh(const std::vector<std::size_t>& fresh,
-                                const TerminationCondition& condition) {
-  // Fresh samples come in groups sharing a grasp and shape (N poses each). First the local plans
-  // inside groups: rigid motions only, no equilibrium to solve. Then the others, which follow a
-  // grasp path (on the bundled scenes ~100 solves each), from at most K of each component's
-  // fresh nodes' attempts: one success merges the whole group, so trying every node of a group
-  // (the paper's step 2) spent the box scene's entire budget in its first basic step.
-  if (paper()) {
-    connect(fresh, condition);
-    return;
-  }
-  connect(fresh, condition, ConnectionScope::same_shape);
-  connect(fresh, condition, ConnectionScope::per_component_budget);
-}
-
-void FlexiblePrm::connect(const std::vector<std::size_t>& nodes,
-                          const TerminationCondition& condition, ConnectionScope scope) {
-  // Each node tries its candidates in waves of a fixed size evaluated in parallel and merged in
-  // order; before each wave, candidates already in the node's component are dropped (they would
-  // only add a cycle). Fixed waves keep the result independent of threads; the time budget is
-  // checked between waves, as one node's waves can take seconds of grasp phases.
-  const std::size_t wave_size = planner_tuning::kConnectionWave;
-  // Attempts spent per component (by a representative node), for per_component_budget.
-  std::vector<std::pair<std::size_t, std::size_t>> spent;
-  for (const std::size_t v : nodes) {
-    if (condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
-    std::size_t* attempts = nullptr;
-    if (scope == ConnectionScope::per_component_budget) {
-      auto it = std::find_if(spent.begin(), spent.end(), [&](const auto& entry) {
-        return roadmap_.same_component(entry.first, v);
-      });
-      if (it == spent.end()) it = spent.insert(spent.end(), {v, 0});
-      if (it->second >= options_.neighbors) continue;
-      attempts = &it->second;
-    }
-    const std::vector<std::size_t> candidates = connection_candidates(v);
-    const auto key_of = [&](std::size_t node) {
-      return mechanical_key(roadmap_.node(node).configuration, options_.shape_match_tolerance,
-                            plate_.length);
-    };
-    const std::uint64_t from_key = key_of(v);
-    std::size_t next = 0;
-    while (next < candidates.size() && !condition.out_of_time()) {
-      std::vector<std::size_t> wave;
-      std::vector<std::uint64_t> keys;
-      for (; next < candidates.size() && wave.size() < wave_size; ++next) {
-        const std::size_t u = candidates[next];
-        const std::uint64_t to_key = key_of(u);
-        if (scope == ConnectionScope::same_shape && to_key != from_key) continue;
-        if (roadmap_.same_component(u, v) || !roadmap_.mark_tried(u, v)) continue;
-        // A grasp phase that failed mechanically between these two (grasp, shape) cells fails
-        // at every pose, and almost surely between the cells' other members: skip it (the
-        // memo only removes edges, never adds one).
-        const std::uint64_t key = splitmix64(from_key ^ splitmix64(to_key));
-        if (!paper() && mechanical_failures_.contains(key)) {
-          roadmap_.record_attempt(v, u, false);
-          ++counters_.local_plans_skipped;
-          continue;
-        }
-        wave.push_back(u);
-        keys.push_back(key);
-      }
-      if (attempts) *attempts += wave.size();
-      std::vector<LocalPlanOutcome> outcome(wave.size());
-      tbb::parallel_for(std::size_t{0}, wave.size(),
-                        [&](std::size_t i) { outcome[i] = local_path(v, wave[i]).outcome; });
-      // The memo is written in order after each wave, so what a wave sees is thread-independent.
-      for (std::size_t i = 0; i < wave.size(); ++i) {
-        const bool success = outcome[i] == LocalPlanOutcome::success;
-        roadmap_.record_attempt(v, wave[i], success);
-        if (success) roadmap_.add_edge(v, wave[i]);
-        if (!paper() && mechanical_failure(outcome[i])) mechanical_failures_.insert(keys[i]);
-      }
-    }
-  }
-}
-
 void FlexiblePrm::enhance(const TerminationCondition& condition) {
   const std::size_t count = options_.enhancement_nodes;
   if (count == 0) return;
@@ -442,7 +244,8 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
   // next such one from the start's, alternately; the others from difficult nodes. The query's
   // walks are one-handed (except for the rigid baseline): fitting a part into an assembly ends
   // with moves of one held edge, which a 9-D random direction almost never follows.
-  const auto [goal_side, start_side] = query_component_nodes(0);
+  const auto [goal_side, start_side] =
+      query_component_nodes(roadmap_, query_->start, query_->goal, 0);
   std::vector<std::size_t> origins(count);
   for (std::size_t j = 0; j < count; ++j) {
     const std::size_t period = planner_tuning::kQueryWalkPeriod;
@@ -528,9 +331,10 @@ std::vector<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
     LocalPath path = local_planner_.extend(current, grasp, pose);
     walk_legs_.fetch_add(1, std::memory_order_relaxed);
     walk_solves_.fetch_add(path.solves, std::memory_order_relaxed);
-    // A leg that reached its target is exactly what local_path(current, end) replays (plan() is
-    // extend() plus the end-shape test, passed at distance zero). A blocked leg's end is kept
-    // only if the local planner connects it on its own terms, so that every chain edge replays.
+    // A leg that reached its target is exactly what the edge's local plan from current to end
+    // replays (plan() is extend() plus the end-shape test, passed at distance zero). A blocked
+    // leg's end is kept only if the local planner connects it on its own terms, so that every chain
+    // edge replays.
     bool keep = path.configurations.size() > 1 && path.success();
     if (path.configurations.size() > 1 && !keep) {
       const LocalPath replay = local_planner_.plan(current, path.configurations.back());
@@ -553,7 +357,8 @@ std::vector<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
 
 void FlexiblePrm::slide_query_components(const TerminationCondition& condition) {
   if (options_.rigid || options_.slide_origins == 0 || paper()) return;
-  const auto [goal_side, start_side] = query_component_nodes(0);
+  const auto [goal_side, start_side] =
+      query_component_nodes(roadmap_, query_->start, query_->goal, 0);
   std::mt19937_64 selection = random_stream(options_.seed, kSlideSelection, counters_.basic_steps);
   // Origins: nodes of the goal's and the start's components never slid from, uniformly, half on
   // each side; each slides both ways along the plate. Chains join their origin's component,
@@ -666,8 +471,8 @@ std::size_t FlexiblePrm::add_chain(std::size_t origin, std::vector<Configuration
 }
 
 void FlexiblePrm::connect_in_order(const ToConnect& nodes, const TerminationCondition& condition) {
-  connect(nodes.first, condition);
-  if (!solved()) connect(nodes.later, condition);
+  connector_.connect(nodes.first, condition, counters_.basic_steps);
+  if (!solved()) connector_.connect(nodes.later, condition, counters_.basic_steps);
 }
 
 void FlexiblePrm::add_slide_chain(std::size_t origin, std::vector<Configuration>& chain,
@@ -706,7 +511,7 @@ std::vector<Configuration> FlexiblePrm::slide(const Configuration& origin, Slide
   // Steps along the plate (kind.direction +1: toward Pn, -1: toward P0) until blocked or
   // kSlideLengthFraction L slid, each short enough for the local planner's rigid phase
   // (slide_step_length). Each step is a local plan toward its slide target; one that reaches it
-  // is what local_path() replays between the chain's nodes (as for walk legs).
+  // is what the edge's local plan replays between the chain's nodes (as for walk legs).
   const double swing = planner_tuning::kSlideSwingFraction * options_.resolution;
   const double length = planner_tuning::kSlideLengthFraction * plate_.length;
   std::vector<Configuration> chain;
@@ -761,7 +566,7 @@ void FlexiblePrm::build_path() {
   std::vector<LocalPath> pieces(edges->size());
   tbb::parallel_for(std::size_t{0}, edges->size(), [&](std::size_t i) {
     const RoadmapEdge& e = (*edges)[i];
-    pieces[i] = local_path(e.from, e.to);
+    pieces[i] = edges_.plan(roadmap_, e.from, e.to);
     if (e.from != sequence[i])
       std::reverse(pieces[i].configurations.begin(), pieces[i].configurations.end());
   });
@@ -778,9 +583,11 @@ PlannerStats FlexiblePrm::stats() const {
   out.nodes = roadmap_.node_count();
   out.edges = roadmap_.edge_count();
   out.components = roadmap_.component_count();
-  out.local_plans = local_plans_.load();
-  out.local_plan_successes = local_plan_successes_.load();
-  out.plan_equilibria = plan_solves_.load();
+  const EdgeValidator::Counts plans = edges_.counts();
+  out.local_plans = plans.plans;
+  out.local_plan_successes = plans.successes;
+  out.plan_equilibria = plans.solves;
+  out.local_plans_skipped = connector_.skipped();
   out.walk_equilibria = walk_solves_.load();
   out.walk_legs = walk_legs_.load();
   out.move_equilibria = move_solves_.load();

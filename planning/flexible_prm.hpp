@@ -13,10 +13,13 @@
 #include <unordered_set>
 #include <vector>
 
+#include "fprm/planning/edge_validator.hpp"
 #include "fprm/planning/local_planner.hpp"
 #include "fprm/planning/planner_options.hpp"
 #include "fprm/planning/plate_moves.hpp"
+#include "fprm/planning/query_bridge.hpp"
 #include "fprm/planning/roadmap.hpp"
+#include "fprm/planning/roadmap_connector.hpp"
 #include "fprm/planning/termination_condition.hpp"
 
 namespace fprm {
@@ -191,19 +194,6 @@ class FlexiblePrm {
                    const TerminationCondition& condition) const;
   /// add_chain() for a move and its slides (add_slide_chain()); returns the move's last node.
   std::size_t add_move_chain(std::size_t origin, MoveChain& move, ToConnect& to_connect);
-  /// Which local plans connect() tries: all of each node's candidates, only those sharing its
-  /// grasp and shape (rigid motions), or all but at most K per component of the given nodes.
-  enum class ConnectionScope { all, same_shape, per_component_budget };
-  void connect_fresh(const std::vector<std::size_t>& fresh, const TerminationCondition& condition);
-  void connect(const std::vector<std::size_t>& nodes, const TerminationCondition& condition,
-               ConnectionScope scope = ConnectionScope::all);
-  std::vector<std::size_t> nearest_matching(std::size_t v, std::size_t k,
-                                            const std::function<bool(std::size_t)>& accept) const;
-  std::vector<std::size_t> connection_candidates(std::size_t v) const;
-  /// Nodes from index `first` on in the goal's component and in the start's, in that order.
-  std::array<std::vector<std::size_t>, 2> query_component_nodes(std::size_t first) const;
-  void bridge_query_components(const TerminationCondition& condition);
-  LocalPath local_path(std::size_t from, std::size_t to) const;
   void build_path();
   bool solved() const;
   bool paper() const { return options_.strategy == PlannerStrategy::paper; }
@@ -215,21 +205,18 @@ class FlexiblePrm {
   PlannerOptions options_;
   LocalPlanner local_planner_;
   Roadmap roadmap_;
+  EdgeValidator edges_;
+  RoadmapConnector connector_;
+  QueryBridge bridge_;
   std::optional<Query> query_;
   std::vector<Configuration> path_;
   ProgressCallback progress_;  ///< of the running solve()
   std::uint64_t next_grasp_sample_ = 0, next_walk_ = 0;
-  /// Keys of (from, to) grasp-and-shape pairs whose grasp phase failed for a pose-independent
-  /// reason (inadmissible, snap-through, shape mismatch); see connect().
-  std::unordered_set<std::uint64_t> mechanical_failures_;
   /// Nodes slid from, or reached by a slide (sliding again along the same track repeats it).
   std::unordered_set<std::size_t> slid_;
   /// Query nodes whose edges turn_query_edges() has turned.
   std::unordered_set<std::size_t> turned_;
-  std::size_t bridged_nodes_ = 0;  ///< nodes already offered to bridge_query_components()
-  mutable std::atomic<std::uint64_t> local_plans_{0}, local_plan_successes_{0};
-  mutable std::atomic<std::uint64_t> plan_solves_{0}, walk_solves_{0}, walk_legs_{0},
-      move_solves_{0};
+  mutable std::atomic<std::uint64_t> walk_solves_{0}, walk_legs_{0}, move_solves_{0};
   PlannerStats counters_;  ///< fields other than the atomics and the live sizes
   std::uint64_t solves_at_clear_ = 0, checks_at_clear_ = 0;
 };
