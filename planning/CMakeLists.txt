@@ -9,6 +9,7 @@ fprm_add_module(planning
     edge_validator.cpp
     equilibrium_shape_solver.cpp
     flexible_prm.cpp
+    grasp_pose_sampler.cpp
     local_planner.cpp
     motion_certificate.cpp
     nearest_neighbors.cpp
@@ -33,6 +34,7 @@ fprm_add_module(planning
     edge_validator.hpp
     equilibrium_shape_solver.hpp
     flexible_prm.hpp
+    grasp_pose_sampler.hpp
     local_planner.hpp
     motion_certificate.hpp
     nearest_neighbors.hpp

@@ -16,14 +16,6 @@ namespace fprm {
 
 namespace {
 
-// Purposes of the random streams (random_stream's second key).
-enum Stream : std::uint64_t {
-  kGraspSample = 1,
-  kWalkSelection = 2,
-  kWalk = 3,
-  kSlideSelection = 4
-};
-
 class PhaseTimer {
  public:
   explicit PhaseTimer(double& total) : total_(total), begin_(std::chrono::steady_clock::now()) {}
@@ -62,6 +54,7 @@ FlexiblePrm::FlexiblePrm(const Plate& plate, const ShapeSolver& solver,
       options_(resolved(options, plate)),
       local_planner_(plate, solver, validator, local_planner_options(options_)),
       roadmap_(ConfigurationMetric(plate.length)),
+      sampler_(solver, validator, options_),
       edges_(local_planner_),
       connector_(roadmap_, edges_, options_, plate.length),
       bridge_(roadmap_, connector_, edges_) {
@@ -187,45 +180,13 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
 
 std::vector<std::size_t> FlexiblePrm::sample_nodes() {
   const std::size_t count = options_.grasps_per_step;
-  const std::uint64_t first = next_grasp_sample_;
+  GraspPoseSampler::Samples samples =
+      sampler_.sample(next_grasp_sample_, count, roadmap_.node(query_->start).configuration);
   next_grasp_sample_ += count;
-  const Configuration& start = roadmap_.node(query_->start).configuration;
-  std::vector<std::vector<Configuration>> found(count);
-  std::vector<char> admissible(count, 0);
-  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
-    std::mt19937_64 engine = random_stream(options_.seed, kGraspSample, first + i);
-    Configuration sample;
-    if (options_.rigid) {
-      sample.grasp = start.grasp;
-      sample.shape = start.shape;
-    } else {
-      const GraspBounds& b = options_.grasp_bounds;
-      sample.grasp = Grasp{uniform(engine, b.min.x1, b.max.x1), uniform(engine, b.min.x3, b.max.x3),
-                           uniform(engine, b.min.theta, b.max.theta)};
-      ShapeResult solved = solver_.solve(sample.grasp);
-      if (!solved.admissible) return;
-      sample.shape = std::move(solved.shape);
-    }
-    admissible[i] = 1;
-    std::vector<Pose> poses(options_.poses_per_grasp);
-    for (Pose& pose : poses) {
-      const Eigen::AlignedBox3d& w = options_.workspace;
-      for (int d = 0; d < 3; ++d) pose.translation[d] = uniform(engine, w.min()[d], w.max()[d]);
-      pose.rotation = uniform_rotation_vector(engine);
-    }
-    const std::vector<bool> valid = validator_.valid_poses(sample.shape, poses);
-    for (std::size_t k = 0; k < poses.size(); ++k) {
-      if (!valid[k]) continue;
-      found[i].push_back(sample);
-      found[i].back().pose = poses[k];
-    }
-  });
   counters_.grasps_sampled += count;
+  counters_.grasps_admissible += samples.admissible;
   std::vector<std::size_t> added;
-  for (std::size_t i = 0; i < count; ++i) {
-    counters_.grasps_admissible += admissible[i];
-    for (Configuration& c : found[i]) added.push_back(roadmap_.add_node(std::move(c)));
-  }
+  for (Configuration& c : samples.configurations) added.push_back(roadmap_.add_node(std::move(c)));
   return added;
 }
 
@@ -238,7 +199,8 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
     difficulty[i] = double(node.failures) / double(node.attempts + 1);
   }
   if (std::accumulate(difficulty.begin(), difficulty.end(), 0.0) <= 0.0) return;
-  std::mt19937_64 selection = random_stream(options_.seed, kWalkSelection, counters_.basic_steps);
+  std::mt19937_64 selection =
+      random_stream(options_.seed, kWalkSelectionStream, counters_.basic_steps);
   std::discrete_distribution<std::size_t> pick(difficulty.begin(), difficulty.end());
   // Query bias: every kQueryWalkPeriod-th walk starts from a node of the goal's component, the
   // next such one from the start's, alternately; the others from difficult nodes. The query's
@@ -272,7 +234,7 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
     {
       PhaseTimer timer(counters_.enhancement_seconds);
       tbb::parallel_for(begin, end, [&](std::size_t j) {
-        std::mt19937_64 engine = random_stream(options_.seed, kWalk, first + j);
+        std::mt19937_64 engine = random_stream(options_.seed, kWalkStream, first + j);
         const Configuration& origin = roadmap_.node(origins[j]).configuration;
         MoveChain& walk = walks[j - begin];
         if (!one_handed(j)) {
@@ -359,7 +321,8 @@ void FlexiblePrm::slide_query_components(const TerminationCondition& condition) 
   if (options_.rigid || options_.slide_origins == 0 || paper()) return;
   const auto [goal_side, start_side] =
       query_component_nodes(roadmap_, query_->start, query_->goal, 0);
-  std::mt19937_64 selection = random_stream(options_.seed, kSlideSelection, counters_.basic_steps);
+  std::mt19937_64 selection =
+      random_stream(options_.seed, kSlideSelectionStream, counters_.basic_steps);
   // Origins: nodes of the goal's and the start's components never slid from, uniformly, half on
   // each side; each slides both ways along the plate. Chains join their origin's component,
   // like random walks.

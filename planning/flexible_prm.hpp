@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fprm/planning/edge_validator.hpp"
+#include "fprm/planning/grasp_pose_sampler.hpp"
 #include "fprm/planning/local_planner.hpp"
 #include "fprm/planning/planner_options.hpp"
 #include "fprm/planning/plate_moves.hpp"
@@ -205,6 +206,7 @@ class FlexiblePrm {
   PlannerOptions options_;
   LocalPlanner local_planner_;
   Roadmap roadmap_;
+  GraspPoseSampler sampler_;
   EdgeValidator edges_;
   RoadmapConnector connector_;
   QueryBridge bridge_;

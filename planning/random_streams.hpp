@@ -11,6 +11,15 @@ namespace fprm {
 /// SplitMix64 finalizer (Steele, Lea, Flood 2014): a bijective 64-bit mixer.
 std::uint64_t splitmix64(std::uint64_t x);
 
+/// Purposes of the planner's streams (random_stream's second key), one per kind of random
+/// choice, so that no two parts of the planner draw from the same stream.
+enum PlannerStream : std::uint64_t {
+  kGraspSampleStream = 1,
+  kWalkSelectionStream = 2,
+  kWalkStream = 3,
+  kSlideSelectionStream = 4
+};
+
 /// The engine of stream `index` for `purpose` under `seed`.
 std::mt19937_64 random_stream(std::uint64_t seed, std::uint64_t purpose, std::uint64_t index);
 

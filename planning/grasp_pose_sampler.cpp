@@ -1,0 +1,49 @@
+#include "fprm/planning/grasp_pose_sampler.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include "fprm/planning/random_streams.hpp"
+
+namespace fprm {
+
+GraspPoseSampler::Samples GraspPoseSampler::sample(std::uint64_t first, std::size_t count,
+                                                   const Configuration& start) const {
+  std::vector<std::vector<Configuration>> found(count);
+  std::vector<char> admissible(count, 0);
+  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
+    std::mt19937_64 engine = random_stream(options_.seed, kGraspSampleStream, first + i);
+    Configuration sample;
+    if (options_.rigid) {
+      sample.grasp = start.grasp;
+      sample.shape = start.shape;
+    } else {
+      const GraspBounds& b = options_.grasp_bounds;
+      sample.grasp = Grasp{uniform(engine, b.min.x1, b.max.x1), uniform(engine, b.min.x3, b.max.x3),
+                           uniform(engine, b.min.theta, b.max.theta)};
+      ShapeResult solved = solver_.solve(sample.grasp);
+      if (!solved.admissible) return;
+      sample.shape = std::move(solved.shape);
+    }
+    admissible[i] = 1;
+    std::vector<Pose> poses(options_.poses_per_grasp);
+    for (Pose& pose : poses) {
+      const Eigen::AlignedBox3d& w = options_.workspace;
+      for (int d = 0; d < 3; ++d) pose.translation[d] = uniform(engine, w.min()[d], w.max()[d]);
+      pose.rotation = uniform_rotation_vector(engine);
+    }
+    const std::vector<bool> valid = validator_.valid_poses(sample.shape, poses);
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      if (!valid[k]) continue;
+      found[i].push_back(sample);
+      found[i].back().pose = poses[k];
+    }
+  });
+  Samples samples;
+  for (std::size_t i = 0; i < count; ++i) {
+    samples.admissible += admissible[i];
+    for (Configuration& c : found[i]) samples.configurations.push_back(std::move(c));
+  }
+  return samples;
+}
+
+}  // namespace fprm
