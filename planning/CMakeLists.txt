@@ -16,10 +16,12 @@ fprm_add_module(planning
     path_smoother.cpp
     path_validator.cpp
     planner_options.cpp
+    plate_move_chains.cpp
     plate_moves.cpp
     query_bridge.cpp
     query_endpoint.cpp
     random_streams.cpp
+    random_walk.cpp
     roadmap.cpp
     roadmap_connector.cpp
     shape_solver.cpp
@@ -37,14 +39,17 @@ fprm_add_module(planning
     grasp_pose_sampler.hpp
     local_planner.hpp
     motion_certificate.hpp
+    move_chain.hpp
     nearest_neighbors.hpp
     path_smoother.hpp
     path_validator.hpp
     planner_options.hpp
+    plate_move_chains.hpp
     plate_moves.hpp
     query_bridge.hpp
     query_endpoint.hpp
     random_streams.hpp
+    random_walk.hpp
     roadmap.hpp
     roadmap_connector.hpp
     shape_solver.hpp

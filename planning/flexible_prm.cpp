@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <cmath>
 #include <iterator>
 #include <numeric>
 
@@ -57,7 +56,9 @@ FlexiblePrm::FlexiblePrm(const Plate& plate, const ShapeSolver& solver,
       sampler_(solver, validator, options_),
       edges_(local_planner_),
       connector_(roadmap_, edges_, options_, plate.length),
-      bridge_(roadmap_, connector_, edges_) {
+      bridge_(roadmap_, connector_, edges_),
+      walker_({plate, local_planner_, options_}),
+      moves_({plate, local_planner_, options_}) {
   clear();
 }
 
@@ -109,7 +110,8 @@ void FlexiblePrm::clear() {
   bridge_.clear();
   edges_.reset_counts();
   counters_ = PlannerStats{};
-  walk_solves_ = walk_legs_ = move_solves_ = 0;
+  walker_.reset_counts();
+  moves_.reset_counts();
   slid_.clear();
   turned_.clear();
   solves_at_clear_ = solver_.solves();
@@ -236,15 +238,8 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
       tbb::parallel_for(begin, end, [&](std::size_t j) {
         std::mt19937_64 engine = random_stream(options_.seed, kWalkStream, first + j);
         const Configuration& origin = roadmap_.node(origins[j]).configuration;
-        MoveChain& walk = walks[j - begin];
-        if (!one_handed(j)) {
-          walk.configurations = random_walk(origin, engine, condition);
-          return;
-        }
-        // A one-handed walk's end is slid from at once, both ways: re-gripping an edge and
-        // then pulling the plate along itself is how a part leaves a slot it lies bent in.
-        walk.configurations = one_handed_walk(origin, engine, condition);
-        slide_along(walk, 1, kSlideKinds, condition);
+        walks[j - begin] = one_handed(j) ? moves_.one_handed_walk(origin, engine, condition)
+                                         : walker_.walk(origin, engine, condition);
       });
     }
     counters_.walks += end - begin;
@@ -261,60 +256,6 @@ void FlexiblePrm::enhance(const TerminationCondition& condition) {
     }
     report_progress();
   }
-}
-
-std::vector<Configuration> FlexiblePrm::random_walk(const Configuration& origin,
-                                                    std::mt19937_64& engine,
-                                                    const TerminationCondition& condition) const {
-  // Direction in metric coordinates: translation (3), rotation vector scaled by L (3), grasp
-  // (x1, x3, L theta), so a leg of `leg` metres moves every term comparably
-  // (ConfigurationMetric). Each leg is the local planner's extend() toward the point `leg`
-  // away, stopping where it is blocked; then the walk reflects.
-  const double L = plate_.length;
-  const double leg =
-      double(options_.max_walk_steps) * planner_tuning::kWalkStepFraction * options_.resolution;
-  const int dimension = options_.rigid ? 6 : 9;
-  std::vector<Configuration> chain;
-  Configuration current = origin;
-  Eigen::VectorXd direction = uniform_direction(engine, dimension);
-  for (std::size_t reflection = 0; reflection <= options_.max_reflections; ++reflection) {
-    if (condition.out_of_time()) break;
-    Pose pose = current.pose;
-    pose.translation += leg * direction.head<3>();
-    pose.rotation = rotation_vector(rotation_matrix(leg / L * direction.segment<3>(3)) *
-                                    rotation_matrix(current.pose.rotation));
-    Grasp grasp = current.grasp;
-    if (dimension == 9) {
-      const GraspBounds& b = options_.grasp_bounds;
-      grasp.x1 = std::clamp(grasp.x1 + leg * direction[6], b.min.x1, b.max.x1);
-      grasp.x3 = std::clamp(grasp.x3 + leg * direction[7], b.min.x3, b.max.x3);
-      grasp.theta = std::clamp(grasp.theta + leg / L * direction[8], b.min.theta, b.max.theta);
-    }
-    LocalPath path = local_planner_.extend(current, grasp, pose);
-    walk_legs_.fetch_add(1, std::memory_order_relaxed);
-    walk_solves_.fetch_add(path.solves, std::memory_order_relaxed);
-    // A leg that reached its target is exactly what the edge's local plan from current to end
-    // replays (plan() is extend() plus the end-shape test, passed at distance zero). A blocked
-    // leg's end is kept only if the local planner connects it on its own terms, so that every chain
-    // edge replays.
-    bool keep = path.configurations.size() > 1 && path.success();
-    if (path.configurations.size() > 1 && !keep) {
-      const LocalPath replay = local_planner_.plan(current, path.configurations.back());
-      walk_solves_.fetch_add(replay.solves, std::memory_order_relaxed);
-      keep = replay.success();
-    }
-    if (keep) {
-      current = std::move(path.configurations.back());
-      chain.push_back(current);
-    }
-    // Reflect: a fresh random direction, mirrored into the half-space away from the last one
-    // when that one was blocked.
-    Eigen::VectorXd fresh = uniform_direction(engine, dimension);
-    const double along = fresh.dot(direction);
-    if (!path.success() && along > 0.0) fresh -= 2.0 * along * direction;
-    direction = fresh.normalized();
-  }
-  return chain;
 }
 
 void FlexiblePrm::slide_query_components(const TerminationCondition& condition) {
@@ -343,8 +284,8 @@ void FlexiblePrm::slide_query_components(const TerminationCondition& condition) 
   {
     PhaseTimer timer(counters_.enhancement_seconds);
     tbb::parallel_for(std::size_t{0}, chains.size(), [&](std::size_t j) {
-      chains[j] = slide(roadmap_.node(origins[j / kSlideKinds]).configuration,
-                        slide_kind(j % kSlideKinds), condition);
+      chains[j] = moves_.slide(roadmap_.node(origins[j / kSlideKinds]).configuration,
+                               slide_kind(j % kSlideKinds), condition);
     });
   }
   ToConnect ends;
@@ -367,20 +308,13 @@ void FlexiblePrm::turn_query_edges(const TerminationCondition& condition) {
   for (const std::size_t node : {query_->goal, query_->start})
     if (turned_.insert(node).second) origins.push_back(node);
   if (origins.empty()) return;
-  const double step_turn =
-      planner_tuning::kOneHandedStepFraction * options_.resolution / plate_.length;
-  const auto steps = static_cast<std::size_t>(std::ceil(planner_tuning::kEdgeTurn / step_turn));
-  constexpr std::size_t kTurnsPerNode = 4;  // two edges, two ways
+  constexpr std::size_t kTurnsPerNode = PlateMoveChains::kEdgeTurns;
   std::vector<MoveChain> turns(kTurnsPerNode * origins.size());
   {
     PhaseTimer timer(counters_.enhancement_seconds);
     tbb::parallel_for(std::size_t{0}, turns.size(), [&](std::size_t j) {
-      const GraspedEdge edge = (j / 2) % 2 == 0 ? GraspedEdge::first : GraspedEdge::second;
-      const double way = j % 2 == 0 ? 1.0 : -1.0;
-      one_handed_leg(roadmap_.node(origins[j / kTurnsPerNode]).configuration, edge,
-                     Eigen::Vector3d(0.0, 0.0, way * planner_tuning::kEdgeTurn / double(steps)),
-                     steps, turns[j].configurations, condition);
-      slide_along(turns[j], planner_tuning::kEdgeTurnSlidePoints, kSlideKinds, condition);
+      turns[j] = moves_.edge_turn(roadmap_.node(origins[j / kTurnsPerNode]).configuration,
+                                  j % kTurnsPerNode, condition);
     });
   }
   counters_.edge_turns += turns.size();
@@ -393,21 +327,6 @@ void FlexiblePrm::turn_query_edges(const TerminationCondition& condition) {
   }
   PhaseTimer timer(counters_.connection_seconds);
   connect_in_order(ends, condition);
-}
-
-void FlexiblePrm::slide_along(MoveChain& move, std::size_t points, std::size_t kinds,
-                              const TerminationCondition& condition) const {
-  const std::size_t count = move.configurations.size();
-  for (std::size_t k = 1; k <= points; ++k) {
-    const std::size_t at = count * k / points;
-    if (at == 0 || (k > 1 && at == count * (k - 1) / points)) continue;
-    for (std::size_t kind = 0; kind < kinds; ++kind)
-      move.slides.push_back({at - 1, slide_kind(kind), {}});
-  }
-  tbb::parallel_for(std::size_t{0}, move.slides.size(), [&](std::size_t k) {
-    MoveChain::Slide& branch = move.slides[k];
-    branch.configurations = slide(move.configurations[branch.at], branch.kind, condition);
-  });
 }
 
 std::size_t FlexiblePrm::add_move_chain(std::size_t origin, MoveChain& move,
@@ -452,72 +371,6 @@ void FlexiblePrm::add_slide_chain(std::size_t origin, std::vector<Configuration>
         .push_back(last + 1 - count + (count * k) / planner_tuning::kSlideConnections - 1);
 }
 
-bool FlexiblePrm::step_toward(const SlideTarget& target, Configuration& current,
-                              std::vector<Configuration>& chain) const {
-  LocalPath path = local_planner_.extend(current, target.grasp, target.pose);
-  move_solves_.fetch_add(path.solves, std::memory_order_relaxed);
-  if (!path.success()) return false;
-  current = std::move(path.configurations.back());
-  chain.push_back(current);
-  return true;
-}
-
-FlexiblePrm::SlideKind FlexiblePrm::slide_kind(std::size_t k) {
-  // Both ways along the plate, the leading edge continuing on its circle (along a curved
-  // channel) or straight (out of a bend into the open: measured 2.9x shorter paths out of
-  // meshes/box and 1.3x out of meshes/pipes than circles alone).
-  return {k % 2 == 0 ? 1.0 : -1.0, (k / 2) % 2 == 0 ? SlideLead::straight : SlideLead::on_circle};
-}
-
-std::vector<Configuration> FlexiblePrm::slide(const Configuration& origin, SlideKind kind,
-                                              const TerminationCondition& condition) const {
-  // Steps along the plate (kind.direction +1: toward Pn, -1: toward P0) until blocked or
-  // kSlideLengthFraction L slid, each short enough for the local planner's rigid phase
-  // (slide_step_length). Each step is a local plan toward its slide target; one that reaches it
-  // is what the edge's local plan replays between the chain's nodes (as for walk legs).
-  const double swing = planner_tuning::kSlideSwingFraction * options_.resolution;
-  const double length = planner_tuning::kSlideLengthFraction * plate_.length;
-  std::vector<Configuration> chain;
-  Configuration current = origin;
-  for (double slid = 0.0; slid < length && !condition.out_of_time();) {
-    const double step = slide_step_length(plate_, current, swing);
-    if (!step_toward(slide_target(plate_, current, kind.direction * step, kind.lead), current,
-                     chain))
-      break;
-    slid += step;
-  }
-  return chain;
-}
-
-std::vector<Configuration> FlexiblePrm::one_handed_walk(
-    const Configuration& origin, std::mt19937_64& engine,
-    const TerminationCondition& condition) const {
-  // Legs in random directions of one edge's planar motion (d1, d3, L turn), each edge chosen at
-  // random per leg, in steps short enough that the local planner's rigid-then-grasp order stays
-  // close to the coordinated one-handed motion; a leg ends where a step is blocked.
-  const double L = plate_.length;
-  const double step = planner_tuning::kOneHandedStepFraction * options_.resolution;
-  std::vector<Configuration> chain;
-  for (std::size_t leg = 0; leg < planner_tuning::kOneHandedLegs; ++leg) {
-    const GraspedEdge edge =
-        std::bernoulli_distribution(0.5)(engine) ? GraspedEdge::first : GraspedEdge::second;
-    const Eigen::VectorXd direction = step * uniform_direction(engine, 3);
-    one_handed_leg(origin, edge, Eigen::Vector3d(direction[0], direction[1], direction[2] / L),
-                   planner_tuning::kOneHandedLegSteps, chain, condition);
-  }
-  return chain;
-}
-
-void FlexiblePrm::one_handed_leg(const Configuration& origin, GraspedEdge edge,
-                                 const Eigen::Vector3d& step, std::size_t steps,
-                                 std::vector<Configuration>& chain,
-                                 const TerminationCondition& condition) const {
-  Configuration current = chain.empty() ? origin : chain.back();
-  for (std::size_t k = 0; k < steps && !condition.out_of_time(); ++k)
-    if (!step_toward(one_handed_target(current, edge, step[0], step[1], step[2]), current, chain))
-      return;
-}
-
 void FlexiblePrm::build_path() {
   PhaseTimer timer(counters_.path_seconds);
   const std::optional<std::vector<RoadmapEdge>> edges =
@@ -551,9 +404,9 @@ PlannerStats FlexiblePrm::stats() const {
   out.local_plan_successes = plans.successes;
   out.plan_equilibria = plans.solves;
   out.local_plans_skipped = connector_.skipped();
-  out.walk_equilibria = walk_solves_.load();
-  out.walk_legs = walk_legs_.load();
-  out.move_equilibria = move_solves_.load();
+  out.walk_equilibria = walker_.solves();
+  out.walk_legs = walker_.legs();
+  out.move_equilibria = moves_.solves();
   out.equilibria = solver_.solves() - solves_at_clear_;
   out.collision_checks = validator_.checks() - checks_at_clear_;
   return out;

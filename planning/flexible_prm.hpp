@@ -3,12 +3,9 @@
 /// plate, with quasi-static local paths, enhancement by random walks in difficult regions, and
 /// queries answered by shortest paths.
 
-#include <array>
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <random>
 #include <string_view>
 #include <unordered_set>
 #include <vector>
@@ -16,9 +13,11 @@
 #include "fprm/planning/edge_validator.hpp"
 #include "fprm/planning/grasp_pose_sampler.hpp"
 #include "fprm/planning/local_planner.hpp"
+#include "fprm/planning/move_chain.hpp"
 #include "fprm/planning/planner_options.hpp"
-#include "fprm/planning/plate_moves.hpp"
+#include "fprm/planning/plate_move_chains.hpp"
 #include "fprm/planning/query_bridge.hpp"
+#include "fprm/planning/random_walk.hpp"
 #include "fprm/planning/roadmap.hpp"
 #include "fprm/planning/roadmap_connector.hpp"
 #include "fprm/planning/termination_condition.hpp"
@@ -134,25 +133,6 @@ class FlexiblePrm {
     std::size_t start = 0, goal = 0;
     bool goal_infeasible = false;  ///< rigid baseline only
   };
-  /// One of the kSlideKinds slides tried from a configuration: slide_kind(0 ... kSlideKinds - 1),
-  /// both ways with a straight lead, then both ways on the circle.
-  struct SlideKind {
-    double direction;  ///< +1: toward Pn, -1: toward P0
-    SlideLead lead;
-  };
-  static constexpr std::size_t kSlideKinds = 4;
-  static SlideKind slide_kind(std::size_t k);
-  /// A move from a roadmap node (a random or one-handed walk, an edge turn) and the slides
-  /// branching off it: `slides[k]` starts at `configurations[slides[k].at]`.
-  struct MoveChain {
-    struct Slide {
-      std::size_t at = 0;
-      SlideKind kind{};
-      std::vector<Configuration> configurations;
-    };
-    std::vector<Configuration> configurations;
-    std::vector<Slide> slides;
-  };
   /// New nodes to connect: `first` (move ends, straight slides), then, if the query is still
   /// unsolved, `later` (circle slides). The first connection between start and goal fixes the
   /// path's route, and straight slides measured shorter paths (see slide_kind()).
@@ -167,8 +147,6 @@ class FlexiblePrm {
   void basic_step(const TerminationCondition& condition);
   std::vector<std::size_t> sample_nodes();
   void enhance(const TerminationCondition& condition);
-  std::vector<Configuration> random_walk(const Configuration& origin, std::mt19937_64& engine,
-                                         const TerminationCondition& condition) const;
   void slide_query_components(const TerminationCondition& condition);
   void turn_query_edges(const TerminationCondition& condition);
   /// Adds `chain` (consumed) as nodes joined by edges from `origin`; returns the last node.
@@ -176,23 +154,6 @@ class FlexiblePrm {
   /// add_chain() for a slide: marks its nodes slid, counts it, and appends the nodes to connect.
   void add_slide_chain(std::size_t origin, std::vector<Configuration>& chain, SlideLead lead,
                        ToConnect& to_connect);
-  /// One step of a slide or one-handed walk: a local plan toward `target` from `current`; on
-  /// success `current` becomes the reached configuration and joins `chain`.
-  bool step_toward(const SlideTarget& target, Configuration& current,
-                   std::vector<Configuration>& chain) const;
-  std::vector<Configuration> slide(const Configuration& origin, SlideKind kind,
-                                   const TerminationCondition& condition) const;
-  std::vector<Configuration> one_handed_walk(const Configuration& origin, std::mt19937_64& engine,
-                                             const TerminationCondition& condition) const;
-  /// Up to `steps` one-handed steps of `edge`, each by (d1, d3, turn) (see one_handed_target),
-  /// from the last configuration of `chain` (or `origin` if it is empty) until one is blocked.
-  void one_handed_leg(const Configuration& origin, GraspedEdge edge, const Eigen::Vector3d& step,
-                      std::size_t steps, std::vector<Configuration>& chain,
-                      const TerminationCondition& condition) const;
-  /// Slides of kinds 0 ... kinds - 1 (slide_kind()) from `points` evenly spaced configurations
-  /// of `move`, its last included.
-  void slide_along(MoveChain& move, std::size_t points, std::size_t kinds,
-                   const TerminationCondition& condition) const;
   /// add_chain() for a move and its slides (add_slide_chain()); returns the move's last node.
   std::size_t add_move_chain(std::size_t origin, MoveChain& move, ToConnect& to_connect);
   void build_path();
@@ -210,6 +171,8 @@ class FlexiblePrm {
   EdgeValidator edges_;
   RoadmapConnector connector_;
   QueryBridge bridge_;
+  RandomWalk walker_;
+  PlateMoveChains moves_;
   std::optional<Query> query_;
   std::vector<Configuration> path_;
   ProgressCallback progress_;  ///< of the running solve()
@@ -218,8 +181,7 @@ class FlexiblePrm {
   std::unordered_set<std::size_t> slid_;
   /// Query nodes whose edges turn_query_edges() has turned.
   std::unordered_set<std::size_t> turned_;
-  mutable std::atomic<std::uint64_t> walk_solves_{0}, walk_legs_{0}, move_solves_{0};
-  PlannerStats counters_;  ///< fields other than the atomics and the live sizes
+  PlannerStats counters_;  ///< fields the parts and the roadmap do not count
   std::uint64_t solves_at_clear_ = 0, checks_at_clear_ = 0;
 };
 
