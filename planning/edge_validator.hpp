@@ -1,5 +1,5 @@
 #pragma once
-/// The planner's motion validator: the local plan of a roadmap edge (docs/planner.md, step 2),
+/// The planner's motion validator: the local plan of a roadmap edge (docs/planner.md, step 3),
 /// counted as OMPL's MotionValidator counts its checks.
 
 #include <atomic>

@@ -47,8 +47,7 @@ std::string_view to_string(PlannerStatus status) {
 
 FlexiblePrm::FlexiblePrm(const Plate& plate, const ShapeSolver& solver,
                          const ConfigurationValidator& validator, const PlannerOptions& options)
-    : plate_(plate),
-      solver_(solver),
+    : solver_(solver),
       validator_(validator),
       options_(resolved(options, plate)),
       local_planner_(plate, solver, validator, local_planner_options(options_)),

@@ -46,8 +46,8 @@ struct PlannerStats {
   std::uint64_t walk_nodes = 0;           ///< leg ends added to the roadmap as walk chains
   std::uint64_t plan_equilibria = 0;      ///< of `equilibria`, solved by local plans (edges)
   std::uint64_t walk_equilibria = 0;      ///< of `equilibria`, solved along random-walk legs
-  std::uint64_t slides = 0;               ///< follow-the-leader slides (see FlexiblePrm)
-  std::uint64_t one_handed_walks = 0;     ///< walks of one grasped edge (see FlexiblePrm)
+  std::uint64_t slides = 0;               ///< follow-the-leader slides (PlateMoveChains)
+  std::uint64_t one_handed_walks = 0;     ///< walks of one grasped edge (PlateMoveChains)
   std::uint64_t edge_turns = 0;           ///< turns in place of a query node's edge
   std::uint64_t move_nodes = 0;           ///< steps of both added to the roadmap as chains
   std::uint64_t move_equilibria = 0;      ///< of `equilibria`, solved along both
@@ -55,22 +55,19 @@ struct PlannerStats {
          path_seconds = 0.0;
 };
 
-/// The planner. Each basic step (section 3.1): sample grasps_per_step grasps, solve each
-/// equilibrium cold, keep admissible ones and the valid ones of N random poses each (step 1);
-/// connect every new node to up to K nearby nodes outside its component, the nearest of each other
-/// component first (step 2); then run M
-/// random walks with reflections from nodes picked with probability proportional to
-/// failures/(attempts+1) (every planner_tuning::kQueryWalkPeriod-th walk from the goal's or the
-/// start's component instead), add each walk to the roadmap as a chain of edges from its origin
-/// and connect the chain's end (step 3); finally retry the query's start and goal against their
-/// K nearest. Repeats until start and goal share a component. fprm adds follow-the-leader slides
-/// of the query's components and, once per query, turns of the start's and goal's edges before
-/// step 1, one-handed walks in step 3, and a bridge step after it (docs/planner.md).
-/// A walk (after the paper's reference [9]) is up to max_reflections + 1 straight legs in a
-/// random direction of the 9-D space, each max_walk_steps steps of kWalkStepFraction resolutions
-/// long at most and followed with LocalPlanner::extend() until blocked; every leg end the local
-/// planner replays becomes a chain node; after a blocked leg the next direction is mirrored away
-/// from it. The time budget is checked between nodes and between walk legs.
+/// The planner's core: it keeps the roadmap, the query, the random streams' positions and the
+/// counters, and each basic step (section 3.1) runs its parts in order, adding what they return
+/// to the roadmap. fprm's slides of the query's components and, once per query, turns of the
+/// start's and goal's edges (PlateMoveChains); step 1, grasps_per_step grasps with N valid poses
+/// each (GraspPoseSampler); step 2, connection of the new nodes to nodes of other components
+/// (RoadmapConnector, whose local plans EdgeValidator runs and counts); step 3, M random walks
+/// with reflections (RandomWalk) from nodes picked with probability failures/(attempts+1), every
+/// planner_tuning::kQueryWalkPeriod-th one instead a one-handed walk (PlateMoveChains) from the
+/// goal's or the start's component, each added as a chain of edges from its origin and its end
+/// connected; then start and goal retry their K nearest, and fprm's bridge step (QueryBridge)
+/// joins the query's components. Repeats until start and goal share a component. The time
+/// budget is checked between nodes, walk legs and move steps. docs/planner.md describes the step
+/// and its parts.
 ///
 /// Multi-threaded with TBB (the caller bounds the threads with tbb::global_control) and
 /// deterministic: every random choice comes from a stream keyed by (seed, purpose, index), work is
@@ -161,7 +158,6 @@ class FlexiblePrm {
   bool paper() const { return options_.strategy == PlannerStrategy::paper; }
   void report_progress() const;
 
-  const Plate& plate_;
   const ShapeSolver& solver_;
   const ConfigurationValidator& validator_;
   PlannerOptions options_;
