@@ -21,17 +21,27 @@ fs::path suite_root() {
 }
 
 // Every case runs in a process of its own (one CTest test each), and a plan under sanitizers
-// takes some 10 s, so the planned files are kept on disk for the whole test run. The key is the
-// fprm executable's size and time and the open scene's text: a rebuilt fprm or a changed scene
-// plans again. The files are written under a name of the process's own and renamed into place,
-// so a case running in parallel never reads half of them.
+// takes some 10 s, so the planned files are kept in the build tree between cases and runs. The
+// key is the fprm executable's size and time and the open scene's text: a rebuilt fprm or a
+// changed scene plans again, and the files of other keys are removed then. The files are written
+// under a name of the process's own and renamed into place, so a case running in parallel never
+// reads half of them.
 fs::path planned_files_cache() {
   const fs::path executable(FPRM_EXECUTABLE);
   const std::string key =
       std::to_string(fs::file_size(executable)) + "_" +
       std::to_string(fs::last_write_time(executable).time_since_epoch().count()) + "_" +
       std::to_string(std::hash<std::string>{}(slurp(open_scene())));
-  return fs::temp_directory_path() / ("fprm_hostile_planned_" + key);
+  return fs::path(FPRM_HOSTILE_CACHE_DIR) / key;
+}
+
+// Files planned by an earlier fprm or for an earlier scene; a case of this run only ever reads
+// `kept`, so removing the others cannot pull files from under it.
+void remove_stale_caches(const fs::path& kept) {
+  std::error_code ignored;
+  for (const fs::directory_entry& entry : fs::directory_iterator(kept.parent_path(), ignored))
+    if (entry.path().filename().string().rfind(kept.filename().string(), 0) != 0)
+      fs::remove_all(entry.path(), ignored);
 }
 
 PlannedFiles plan_open_scene() {
@@ -54,6 +64,7 @@ const PlannedFiles& planned_files() {
     if (planned.path_text.empty() || planned.roadmap_text.empty()) return planned;
     const fs::path partial = cache.string() + "." + std::to_string(::getpid());
     fs::create_directories(partial);
+    remove_stale_caches(cache);
     std::ofstream(partial / "path.json", std::ios::binary) << planned.path_text;
     std::ofstream(partial / "roadmap.json", std::ios::binary) << planned.roadmap_text;
     std::error_code taken;  // another case renamed its copy first: the same files
