@@ -6,11 +6,15 @@ fprm_add_test_suite(fprm_planning_tests
     configuration_test.cpp
     equilibrium_shape_solver_test.cpp
     flexible_prm_test.cpp
+    grasp_pose_sampler_test.cpp
     local_planner_test.cpp
     motion_certificate_test.cpp
-    path_validator_test.cpp
     nearest_neighbors_test.cpp
     path_smoother_test.cpp
+    path_validator_test.cpp
+    plate_move_chains_test.cpp
     plate_moves_test.cpp
+    random_walk_test.cpp
+    roadmap_connector_test.cpp
     roadmap_test.cpp
   LIBS fprm::planning TBB::tbb)

@@ -5,6 +5,7 @@
 
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/planning/box_world_validator.hpp"
+#include "tests/planning/planner_test_options.hpp"
 #include "tests/planning/slot_world.hpp"
 #include "tests/planning/toy_shape_solver.hpp"
 #include "tests/support/eigen_compare.hpp"
@@ -12,19 +13,7 @@
 namespace fprm {
 namespace {
 
-// Small per-step counts keep the suite fast; the paper's N, M, K are the defaults otherwise.
-PlannerOptions test_options(std::uint64_t seed, const BoxWorld& world) {
-  PlannerOptions options;
-  options.seed = seed;
-  options.grasps_per_step = 4;
-  options.poses_per_grasp = 100;
-  options.neighbors = 10;
-  options.enhancement_nodes = 10;
-  options.max_reflections = 4;
-  options.max_walk_steps = 30;
-  options.workspace = world.workspace;
-  return options;
-}
+using test::test_options;
 
 class FlexiblePrmTest : public ::testing::Test {
  protected:
