@@ -140,7 +140,7 @@ struct RunNotes {
 
 /// The f-PRM settings of the scene, as OMPL logs a planner's parameters.
 std::map<std::string, std::string> fprm_settings(const PlannerOptions& o) {
-  return {{"strategy", o.strategy == PlannerStrategy::paper ? "paper" : "fprm"},
+  return {{"strategy", std::string(to_string(o.strategy))},
           {"resolution", text(o.resolution)},
           {"grasps_per_step", std::to_string(o.grasps_per_step)},
           {"poses_per_grasp", std::to_string(o.poses_per_grasp)},

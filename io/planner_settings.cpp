@@ -73,8 +73,11 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
       options.strategy = PlannerStrategy::fprm;
     else if (strategy == "paper")
       options.strategy = PlannerStrategy::paper;
+    else if (strategy == "trees")
+      options.strategy = PlannerStrategy::trees;
     else
-      reader.fail("strategy", "must be \"fprm\" or \"paper\", not " + json_excerpt(strategy));
+      reader.fail("strategy",
+                  "must be \"fprm\", \"paper\" or \"trees\", not " + json_excerpt(strategy));
   }
   options.workspace = workspace;
   settings.options = resolved(options, plate);

@@ -19,9 +19,11 @@ fprm_add_module(planning
     plate_move_chains.cpp
     plate_moves.cpp
     query_bridge.cpp
+    query_trees.cpp
     query_endpoint.cpp
     random_streams.cpp
     random_walk.cpp
+    replayed_extension.cpp
     roadmap.cpp
     roadmap_connector.cpp
     shape_solver.cpp

@@ -57,7 +57,8 @@ FlexiblePrm::FlexiblePrm(const Plate& plate, const ShapeSolver& solver,
       connector_(roadmap_, edges_, options_, plate.length),
       bridge_(roadmap_, connector_, edges_),
       walker_({plate, local_planner_, options_}),
-      moves_({plate, local_planner_, options_}) {
+      moves_({plate, local_planner_, options_}),
+      trees_({plate, local_planner_, options_}) {
   clear();
 }
 
@@ -111,6 +112,7 @@ void FlexiblePrm::clear() {
   counters_ = PlannerStats{};
   walker_.reset_counts();
   moves_.reset_counts();
+  trees_.reset_counts();
   slid_.clear();
   turned_.clear();
   solves_at_clear_ = solver_.solves();
@@ -154,6 +156,10 @@ void FlexiblePrm::report_progress() const {
 
 void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   ++counters_.basic_steps;
+  if (trees()) {
+    grow_query_trees(condition);
+    return;
+  }
   // Slides first: they are cheap and grow the query's components through the narrow channels
   // and slots that uniform sampling hardly ever hits.
   slide_query_components(condition);
@@ -177,6 +183,54 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   connector_.connect({query_->start, query_->goal}, condition, counters_.basic_steps);
   if (!solved() && !options_.rigid && !paper())
     bridge_.bridge(query_->start, query_->goal, condition);
+}
+
+void FlexiblePrm::grow_query_trees(const TerminationCondition& condition) {
+  // Each round draws a target; one tree (the goal's and the start's in turn) takes a step
+  // toward it, and the other then steps toward that new node until it is blocked or within a
+  // step of it, where one local plan may join them. Sequential: every step depends on the
+  // trees so far. The rounds count as walks in the stream positions (no walk runs here).
+  const ConfigurationMetric& metric = roadmap_.metric();
+  for (std::size_t round = 0; round < options_.enhancement_nodes; ++round) {
+    if (solved() || condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
+    const std::uint64_t index = next_walk_++;
+    std::mt19937_64 engine = random_stream(options_.seed, kTreeTargetStream, index);
+    const Configuration target = trees_.target(engine);
+    const bool goal_first = index % 2 == 0;
+    const std::size_t grown = goal_first ? query_->goal : query_->start;
+    const std::size_t other = goal_first ? query_->start : query_->goal;
+    const std::size_t from = nearest_in_component(target, grown);
+    std::optional<Configuration> reached =
+        trees_.step(roadmap_.node(from).configuration, target, metric);
+    if (!reached) continue;
+    std::vector<Configuration> chain{std::move(*reached)};
+    const std::size_t tip = add_chain(from, chain);
+    ++counters_.move_nodes;
+    std::size_t toward = nearest_in_component(roadmap_.node(tip).configuration, other);
+    while (!condition.out_of_time()) {
+      const Configuration& here = roadmap_.node(toward).configuration;
+      if (metric.distance(here, roadmap_.node(tip).configuration) <= trees_.range()) {
+        if (edges_.plan(roadmap_, toward, tip).success()) roadmap_.add_edge(toward, tip);
+        break;
+      }
+      std::optional<Configuration> next =
+          trees_.step(here, roadmap_.node(tip).configuration, metric);
+      if (!next) break;
+      std::vector<Configuration> link{std::move(*next)};
+      toward = add_chain(toward, link);
+      ++counters_.move_nodes;
+    }
+    report_progress();
+  }
+}
+
+std::size_t FlexiblePrm::nearest_in_component(const Configuration& c, std::size_t root) const {
+  for (std::size_t wanted = planner_tuning::kConnectionSearchFactor;; wanted *= 4) {
+    const std::vector<std::size_t> near = roadmap_.nearest(c, wanted);
+    for (const std::size_t u : near)
+      if (roadmap_.same_component(u, root)) return u;
+    if (near.size() < wanted) return root;
+  }
 }
 
 std::vector<std::size_t> FlexiblePrm::sample_nodes() {
@@ -405,7 +459,7 @@ PlannerStats FlexiblePrm::stats() const {
   out.local_plans_skipped = connector_.skipped();
   out.walk_equilibria = walker_.solves();
   out.walk_legs = walker_.legs();
-  out.move_equilibria = moves_.solves();
+  out.move_equilibria = moves_.solves() + trees_.solves();
   out.equilibria = solver_.solves() - solves_at_clear_;
   out.collision_checks = validator_.checks() - checks_at_clear_;
   return out;

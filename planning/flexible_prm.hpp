@@ -17,6 +17,7 @@
 #include "fprm/planning/planner_options.hpp"
 #include "fprm/planning/plate_move_chains.hpp"
 #include "fprm/planning/query_bridge.hpp"
+#include "fprm/planning/query_trees.hpp"
 #include "fprm/planning/random_walk.hpp"
 #include "fprm/planning/roadmap.hpp"
 #include "fprm/planning/roadmap_connector.hpp"
@@ -49,8 +50,8 @@ struct PlannerStats {
   std::uint64_t slides = 0;               ///< follow-the-leader slides (PlateMoveChains)
   std::uint64_t one_handed_walks = 0;     ///< walks of one grasped edge (PlateMoveChains)
   std::uint64_t edge_turns = 0;           ///< turns in place of a query node's edge
-  std::uint64_t move_nodes = 0;           ///< steps of both added to the roadmap as chains
-  std::uint64_t move_equilibria = 0;      ///< of `equilibria`, solved along both
+  std::uint64_t move_nodes = 0;       ///< steps of both, and of the trees strategy, added as chains
+  std::uint64_t move_equilibria = 0;  ///< of `equilibria`, solved along them
   double sampling_seconds = 0.0, connection_seconds = 0.0, enhancement_seconds = 0.0,
          path_seconds = 0.0;
 };
@@ -144,6 +145,10 @@ class FlexiblePrm {
   void basic_step(const TerminationCondition& condition);
   std::vector<std::size_t> sample_nodes();
   void enhance(const TerminationCondition& condition);
+  /// The trees strategy's basic step: enhancement_nodes rounds of QueryTrees.
+  void grow_query_trees(const TerminationCondition& condition);
+  /// The node of `root`'s component nearest to `c` (root itself if the search finds none).
+  std::size_t nearest_in_component(const Configuration& c, std::size_t root) const;
   void slide_query_components(const TerminationCondition& condition);
   void turn_query_edges(const TerminationCondition& condition);
   /// Adds `chain` (consumed) as nodes joined by edges from `origin`; returns the last node.
@@ -156,6 +161,7 @@ class FlexiblePrm {
   void build_path();
   bool solved() const;
   bool paper() const { return options_.strategy == PlannerStrategy::paper; }
+  bool trees() const { return options_.strategy == PlannerStrategy::trees; }
   void report_progress() const;
 
   const ShapeSolver& solver_;
@@ -169,6 +175,7 @@ class FlexiblePrm {
   QueryBridge bridge_;
   RandomWalk walker_;
   PlateMoveChains moves_;
+  QueryTrees trees_;
   std::optional<Query> query_;
   std::vector<Configuration> path_;
   ProgressCallback progress_;  ///< of the running solve()

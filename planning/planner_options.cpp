@@ -19,6 +19,18 @@ bool is_empty(const GraspBounds& b) {
 
 }  // namespace
 
+std::string_view to_string(PlannerStrategy strategy) {
+  switch (strategy) {
+    case PlannerStrategy::fprm:
+      return "fprm";
+    case PlannerStrategy::paper:
+      return "paper";
+    case PlannerStrategy::trees:
+      return "trees";
+  }
+  return "unknown";
+}
+
 PlannerOptions resolved(const PlannerOptions& options, const Plate& plate) {
   using namespace planner_tuning;
   PlannerOptions out = options;

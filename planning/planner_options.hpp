@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 
 #include "fprm/mechanics/grasp.hpp"
 #include "fprm/mechanics/plate.hpp"
@@ -65,6 +66,10 @@ inline constexpr std::size_t kWalkBatch = 8;
 /// of 11 legs explores about 2 L around its difficult node. Measured on meshes/slot: legs of L/2
 /// spent the whole 60 s budget of the first basic step in the walks.
 inline constexpr double kWalkStepFraction = 0.2;
+/// Longest step of the trees strategy, in resolutions. Measured: OMPL's RRTConnect through the
+/// bridge with its range cut to 10 resolutions (0.05 m for the generated cavities' belt) solved
+/// two of six generated cavities, with the default (about 140) none.
+inline constexpr double kTreeStepResolutions = 10.0;
 /// Every kQueryWalkPeriod-th random walk of a basic step starts from the query's components
 /// (goal's and start's alternately) instead of a difficult node: the narrow passages of the
 /// bundled scenes lie at the goal, whose component the walks then grow (a quarter of the
@@ -136,7 +141,15 @@ enum class PlannerStrategy {
   /// K nearest nodes outside its component (step 2), random walks from difficult nodes (step 3),
   /// and the query's start and goal retried against their K nearest; nothing of fprm's moves.
   paper,
+  /// The query's start and goal components grown as two trees, RRT-Connect style: toward random
+  /// targets and toward each other by steps of planner_tuning::kTreeStepResolutions
+  /// resolutions (QueryTrees); nothing else. For narrow cavities and tubes of free space, where
+  /// sampled nodes are all in collision.
+  trees,
 };
+
+/// "fprm", "paper" or "trees".
+std::string_view to_string(PlannerStrategy strategy);
 
 /// Options of FlexiblePrm. Zero-valued lengths mean "derive from the plate" (documented per
 /// field); counts default to the paper's experiments (section 4).

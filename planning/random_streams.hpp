@@ -17,7 +17,8 @@ enum PlannerStream : std::uint64_t {
   kGraspSampleStream = 1,
   kWalkSelectionStream = 2,
   kWalkStream = 3,
-  kSlideSelectionStream = 4
+  kSlideSelectionStream = 4,
+  kTreeTargetStream = 5
 };
 
 /// The engine of stream `index` for `purpose` under `seed`.

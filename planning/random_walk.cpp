@@ -1,8 +1,11 @@
 #include "fprm/planning/random_walk.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <utility>
 
 #include "fprm/planning/random_streams.hpp"
+#include "fprm/planning/replayed_extension.hpp"
 
 namespace fprm {
 
@@ -33,28 +36,21 @@ MoveChain RandomWalk::walk(const Configuration& origin, std::mt19937_64& engine,
       grasp.x3 = std::clamp(grasp.x3 + leg * direction[7], b.min.x3, b.max.x3);
       grasp.theta = std::clamp(grasp.theta + leg / L * direction[8], b.min.theta, b.max.theta);
     }
-    LocalPath path = context_.planner.extend(current, grasp, pose);
     legs_.fetch_add(1, std::memory_order_relaxed);
-    solves_.fetch_add(path.solves, std::memory_order_relaxed);
-    // A leg that reached its target is exactly what the edge's local plan from current to end
-    // replays (plan() is extend() plus the end-shape test, passed at distance zero). A blocked
-    // leg's end is kept only if the local planner connects it on its own terms, so that every chain
-    // edge replays.
-    bool keep = path.configurations.size() > 1 && path.success();
-    if (path.configurations.size() > 1 && !keep) {
-      const LocalPath replay = context_.planner.plan(current, path.configurations.back());
-      solves_.fetch_add(replay.solves, std::memory_order_relaxed);
-      keep = replay.success();
-    }
-    if (keep) {
-      current = std::move(path.configurations.back());
+    std::uint64_t solves = 0;
+    bool reached = false;
+    std::optional<Configuration> end =
+        replayed_extension(context_.planner, current, grasp, pose, solves, &reached);
+    solves_.fetch_add(solves, std::memory_order_relaxed);
+    if (end) {
+      current = std::move(*end);
       chain.push_back(current);
     }
     // Reflect: a fresh random direction, mirrored into the half-space away from the last one
     // when that one was blocked.
     Eigen::VectorXd fresh = uniform_direction(engine, dimension);
     const double along = fresh.dot(direction);
-    if (!path.success() && along > 0.0) fresh -= 2.0 * along * direction;
+    if (!reached && along > 0.0) fresh -= 2.0 * along * direction;
     direction = fresh.normalized();
   }
   return walk;

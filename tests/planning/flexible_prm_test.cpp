@@ -1,7 +1,9 @@
 #include "fprm/planning/flexible_prm.hpp"
 
 #include <gtest/gtest.h>
+
 #include <tbb/global_control.h>
+#include <functional>
 
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/planning/box_world_validator.hpp"
@@ -21,6 +23,28 @@ class FlexiblePrmTest : public ::testing::Test {
   test::ToyShapeSolver solver{plate};
   BoxWorld world = test::slot_world();
   BoxWorldValidator validator{plate, world};
+
+  static constexpr std::uint64_t kStrategySeeds = 6;
+
+  // The slot world planned with `strategy` for seeds 1 .. kStrategySeeds within 40 basic steps:
+  // how many solved, every path checked and every run's stats handed to `check`.
+  std::uint64_t solve_slot_world(
+      PlannerStrategy strategy,
+      const std::function<void(const PlannerStats&, std::uint64_t)>& check) const {
+    std::uint64_t solved = 0;
+    for (std::uint64_t seed = 1; seed <= kStrategySeeds; ++seed) {
+      PlannerOptions options = test_options(seed, world);
+      options.strategy = strategy;
+      FlexiblePrm planner(plate, solver, validator, options);
+      planner.set_query(test::slot_start(), test::slot_goal());
+      if (planner.solve(TerminationCondition().with_max_steps(40)) == PlannerStatus::solved) {
+        ++solved;
+        expect_valid_path(planner);
+      }
+      check(planner.stats(), seed);
+    }
+    return solved;
+  }
 
   // Every property fprm-path promises: ends, density, validity, equilibrium on one branch.
   void expect_valid_path(const FlexiblePrm& planner) const {
@@ -61,25 +85,49 @@ TEST_F(FlexiblePrmTest, PaperStrategySolvesSlotWorldWithoutFprmMoves) {
   // The paper's f-PRM alone: sampling, connection to the K nearest, random walks from difficult
   // nodes. It must solve the slot world (its pocket is reached by bending through the hole) for
   // most seeds, and never slide, turn an edge, walk one-handed or skip a plan by the memo.
-  const std::uint64_t seeds = 6;
-  std::uint64_t solved = 0;
-  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
-    PlannerOptions options = test_options(seed, world);
-    options.strategy = PlannerStrategy::paper;
+  const std::uint64_t solved =
+      solve_slot_world(PlannerStrategy::paper, [](const PlannerStats& stats, std::uint64_t seed) {
+        EXPECT_EQ(stats.slides, 0u) << "seed " << seed;
+        EXPECT_EQ(stats.edge_turns, 0u) << "seed " << seed;
+        EXPECT_EQ(stats.one_handed_walks, 0u) << "seed " << seed;
+        EXPECT_EQ(stats.move_nodes, 0u) << "seed " << seed;
+        EXPECT_EQ(stats.local_plans_skipped, 0u) << "seed " << seed;
+      });
+  EXPECT_GE(solved, 4u) << "of " << kStrategySeeds << " seeds";
+}
+
+TEST_F(FlexiblePrmTest, TreesStrategyGrowsOnlyTheQueryTreesAndSolvesSlotWorld) {
+  // The start's and goal's components grown toward random targets and each other: every node is
+  // in one of the two (no sampled node, no walk), every path valid, and most seeds solve.
+  const std::uint64_t solved =
+      solve_slot_world(PlannerStrategy::trees, [](const PlannerStats& stats, std::uint64_t seed) {
+        EXPECT_EQ(stats.grasps_sampled, 0u) << "seed " << seed;
+        EXPECT_EQ(stats.walks, 0u) << "seed " << seed;
+        EXPECT_EQ(stats.slides, 0u) << "seed " << seed;
+        EXPECT_LE(stats.components, 2u) << "seed " << seed;
+        EXPECT_EQ(stats.move_nodes + 2, stats.nodes) << "seed " << seed;
+      });
+  EXPECT_GE(solved, 4u) << "of " << kStrategySeeds << " seeds";
+}
+
+TEST_F(FlexiblePrmTest, TreesStrategyGrowsTheSameRoadmapForOneAndTwoThreads) {
+  std::vector<Configuration> nodes[2];
+  for (int threads : {1, 2}) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    PlannerOptions options = test_options(4, world);
+    options.strategy = PlannerStrategy::trees;
     FlexiblePrm planner(plate, solver, validator, options);
     planner.set_query(test::slot_start(), test::slot_goal());
-    if (planner.solve(TerminationCondition().with_max_steps(40)) == PlannerStatus::solved) {
-      ++solved;
-      expect_valid_path(planner);
-    }
-    const PlannerStats stats = planner.stats();
-    EXPECT_EQ(stats.slides, 0u) << "seed " << seed;
-    EXPECT_EQ(stats.edge_turns, 0u) << "seed " << seed;
-    EXPECT_EQ(stats.one_handed_walks, 0u) << "seed " << seed;
-    EXPECT_EQ(stats.move_nodes, 0u) << "seed " << seed;
-    EXPECT_EQ(stats.local_plans_skipped, 0u) << "seed " << seed;
+    planner.solve(TerminationCondition().with_max_steps(3));
+    for (std::size_t i = 0; i < planner.roadmap().node_count(); ++i)
+      nodes[threads - 1].push_back(planner.roadmap().node(i).configuration);
   }
-  EXPECT_GE(solved, 4u) << "of " << seeds << " seeds";
+  ASSERT_EQ(nodes[0].size(), nodes[1].size());
+  ASSERT_GT(nodes[0].size(), 2u);
+  for (std::size_t i = 0; i < nodes[0].size(); ++i) {
+    ASSERT_TRUE(test::near(nodes[0][i].pose.translation, nodes[1][i].pose.translation, 0.0)) << i;
+    ASSERT_TRUE(test::near(nodes[0][i].shape, nodes[1][i].shape, 0.0)) << i;
+  }
 }
 
 std::vector<Configuration> plan_with_threads(const Plate& plate, const ShapeSolver& solver,

@@ -1,0 +1,39 @@
+#include "fprm/planning/query_trees.hpp"
+
+#include <algorithm>
+
+#include "fprm/planning/random_streams.hpp"
+#include "fprm/planning/replayed_extension.hpp"
+
+namespace fprm {
+
+QueryTrees::QueryTrees(const MoveContext& context)
+    : context_(context),
+      range_(planner_tuning::kTreeStepResolutions * context.options.resolution) {}
+
+Configuration QueryTrees::target(std::mt19937_64& engine) const {
+  const GraspBounds& b = context_.options.grasp_bounds;
+  const Eigen::AlignedBox3d& w = context_.options.workspace;
+  Configuration target;
+  target.grasp = Grasp{uniform(engine, b.min.x1, b.max.x1), uniform(engine, b.min.x3, b.max.x3),
+                       uniform(engine, b.min.theta, b.max.theta)};
+  for (int d = 0; d < 3; ++d) target.pose.translation[d] = uniform(engine, w.min()[d], w.max()[d]);
+  target.pose.rotation = uniform_rotation_vector(engine);
+  return target;
+}
+
+std::optional<Configuration> QueryTrees::step(const Configuration& from,
+                                              const Configuration& target,
+                                              const ConfigurationMetric& metric) const {
+  const double distance = metric.distance(from, target);
+  if (!(distance > 0.0)) return std::nullopt;
+  const double s = std::min(1.0, range_ / distance);
+  std::uint64_t solves = 0;
+  std::optional<Configuration> reached =
+      replayed_extension(context_.planner, from, interpolate(from.grasp, target.grasp, s),
+                         interpolate(from.pose, target.pose, s), solves);
+  solves_.fetch_add(solves, std::memory_order_relaxed);
+  return reached;
+}
+
+}  // namespace fprm
