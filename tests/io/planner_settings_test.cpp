@@ -47,6 +47,9 @@ TEST(PlannerSettings, StrategyIsFprmOrPaper) {
   EXPECT_EQ(
       parse_planner_settings({{"strategy", "fprm"}}, "s.json", belt, kWorkspace).options.strategy,
       PlannerStrategy::fprm);
+  EXPECT_EQ(
+      parse_planner_settings({{"strategy", "trees"}}, "s.json", belt, kWorkspace).options.strategy,
+      PlannerStrategy::trees);
   for (const nlohmann::json& bad :
        {nlohmann::json{{"strategy", "Paper"}}, nlohmann::json{{"strategy", 1}}}) {
     try {
