@@ -19,8 +19,8 @@ fprm_add_module(planning
     plate_move_chains.cpp
     plate_moves.cpp
     query_bridge.cpp
-    query_trees.cpp
     query_endpoint.cpp
+    query_trees.cpp
     random_streams.cpp
     random_walk.cpp
     replayed_extension.cpp
@@ -50,8 +50,10 @@ fprm_add_module(planning
     plate_moves.hpp
     query_bridge.hpp
     query_endpoint.hpp
+    query_trees.hpp
     random_streams.hpp
     random_walk.hpp
+    replayed_extension.hpp
     roadmap.hpp
     roadmap_connector.hpp
     shape_solver.hpp
