@@ -25,13 +25,16 @@ Configuration QueryTrees::target(std::mt19937_64& engine) const {
 std::optional<Configuration> QueryTrees::step(const Configuration& from,
                                               const Configuration& target,
                                               const ConfigurationMetric& metric) const {
-  const double distance = metric.distance(from, target);
+  // The rigid baseline keeps the grasp (and so the shape) of every node, bit for bit.
+  Configuration aim = target;
+  if (context_.options.rigid) aim.grasp = from.grasp;
+  const double distance = metric.distance(from, aim);
   if (!(distance > 0.0)) return std::nullopt;
   const double s = std::min(1.0, range_ / distance);
+  const Grasp grasp = context_.options.rigid ? from.grasp : interpolate(from.grasp, aim.grasp, s);
   std::uint64_t solves = 0;
-  std::optional<Configuration> reached =
-      replayed_extension(context_.planner, from, interpolate(from.grasp, target.grasp, s),
-                         interpolate(from.pose, target.pose, s), solves);
+  std::optional<Configuration> reached = replayed_extension(
+      context_.planner, from, grasp, interpolate(from.pose, aim.pose, s), solves);
   solves_.fetch_add(solves, std::memory_order_relaxed);
   return reached;
 }

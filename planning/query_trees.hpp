@@ -24,7 +24,8 @@ class QueryTrees {
 
   /// The step from `from` toward the grasp and pose of `target`, at most range() long in
   /// `metric`, followed with LocalPlanner::extend() (the shape continued from `from`): the
-  /// configuration it reached, if it moved and the local planner replays it from `from`.
+  /// configuration it reached, if it moved and the local planner replays it from `from`. The
+  /// rigid baseline steps in pose only.
   std::optional<Configuration> step(const Configuration& from, const Configuration& target,
                                     const ConfigurationMetric& metric) const;
 

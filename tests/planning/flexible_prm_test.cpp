@@ -263,17 +263,25 @@ TEST_F(FlexiblePrmTest, RigidBaselineWithoutPocketKeepsTheStartShape) {
   BoxWorld open = world;
   open.obstacles.pop_back();  // the back wall
   const BoxWorldValidator open_validator(plate, open);
-  PlannerOptions options = test_options(4, open);
-  options.rigid = true;
-  FlexiblePrm planner(plate, solver, open_validator, options);
-  planner.set_query(test::slot_start(), test::slot_goal());
-  ASSERT_EQ(planner.solve(TerminationCondition().with_max_steps(40)), PlannerStatus::solved);
-  for (const Configuration& c : planner.path()) {
-    ASSERT_EQ(c.grasp.x1, test::slot_start().grasp.x1);
-    ASSERT_TRUE(open_validator.is_valid(c));
+  // Off to the side of the hole, so the straight motion hits the wall and the planner must grow.
+  Configuration start = test::slot_start();
+  start.pose.translation.y() = 0.2;
+  for (const PlannerStrategy strategy : {PlannerStrategy::fprm, PlannerStrategy::trees}) {
+    PlannerOptions options = test_options(4, open);
+    options.rigid = true;
+    options.strategy = strategy;
+    FlexiblePrm planner(plate, solver, open_validator, options);
+    planner.set_query(start, test::slot_goal());
+    ASSERT_EQ(planner.solve(TerminationCondition().with_max_steps(40)), PlannerStatus::solved)
+        << to_string(strategy);
+    for (const Configuration& c : planner.path()) {
+      ASSERT_EQ(c.grasp.x1, test::slot_start().grasp.x1) << to_string(strategy);
+      ASSERT_EQ(c.grasp.theta, test::slot_start().grasp.theta) << to_string(strategy);
+      ASSERT_TRUE(open_validator.is_valid(c));
+    }
+    EXPECT_TRUE(test::near(planner.path().back().pose.translation,
+                           test::slot_goal().pose.translation, 0.0));
   }
-  EXPECT_TRUE(
-      test::near(planner.path().back().pose.translation, test::slot_goal().pose.translation, 0.0));
 }
 
 }  // namespace
