@@ -54,12 +54,19 @@ struct BenchFlags {
   std::string out = "bench.log";
 };
 
-std::vector<std::string> planner_list(const std::string& text) {
-  std::vector<std::string> out;
+/// A planner of --planners: its name in the log (as given) and what its runs are given.
+struct NamedPlanner {
+  std::string name;
+  PlannerSpec spec;
+};
+
+std::vector<NamedPlanner> planner_list(const std::string& text) {
+  std::vector<NamedPlanner> out;
   std::stringstream in(text);
   for (std::string name; std::getline(in, name, ',');) {
-    parse_planner_spec(name, "--planners");
-    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+    PlannerSpec spec = parse_planner_spec(name, "--planners");
+    if (std::none_of(out.begin(), out.end(), [&](const NamedPlanner& p) { return p.name == name; }))
+      out.push_back({name, std::move(spec)});
   }
   if (out.empty()) throw InputError("", "--planners", text, "names no planner");
   return out;
@@ -154,13 +161,13 @@ std::map<std::string, std::string> fprm_settings(const PlannerOptions& o) {
 /// One `fprm plan` run and, if it wrote a path, `fprm validate` of it, as OMPL run properties;
 /// nothing once `cancel` is set. A path the validator refuses is kept in the directory
 /// `refused` (keep_refused_path), and `notes` says where and why.
-std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::string& planner,
-                                      int seed, const BenchFlags& flags, const RunFiles& files,
+std::optional<BenchmarkRun> bench_run(const std::string& scene, const NamedPlanner& named, int seed,
+                                      const BenchFlags& flags, const RunFiles& files,
                                       const std::string& refused, RunNotes& notes,
                                       const std::atomic<bool>& cancel) {
   const std::string exe = own_executable();
   fs::remove(files.path);
-  const PlannerSpec spec = parse_planner_spec(planner, "--planners");
+  const PlannerSpec& spec = named.spec;
   std::vector<std::string> arguments = {exe, "plan", scene, "--planner", spec.planner};
   for (const std::string& parameter : spec.parameters)
     arguments.insert(arguments.end(), {"--planner-param", parameter});
@@ -216,7 +223,7 @@ std::optional<BenchmarkRun> bench_run(const std::string& scene, const std::strin
   const nlohmann::json report = read_json(files.out);
   run["correct solution BOOLEAN"] = validate.exit_code == exit_code::ok ? "1" : "0";
   if (validate.exit_code != exit_code::ok)
-    notes.refusal = keep_refused_path(refused, planner, seed, files.path, files.out);
+    notes.refusal = keep_refused_path(refused, named.name, seed, files.path, files.out);
   if (report.is_object()) {
     run["solution length REAL"] = text(report.value("length", 0.0));
     run["waypoints INTEGER"] = std::to_string(report.value("waypoints", 0));
@@ -257,7 +264,7 @@ int run_bench(const BenchFlags& flags) {
     throw InputError("", "--max-time", text(flags.max_time), "must be positive");
   if (flags.threads < 1)
     throw InputError("", "--threads", std::to_string(flags.threads), "must be >= 1");
-  const std::vector<std::string> planners = planner_list(flags.planners);
+  const std::vector<NamedPlanner> planners = planner_list(flags.planners);
   // Every scene is read first: bad input fails before any run.
   std::vector<Scene> scenes;
   for (const std::string& file : flags.scenes) scenes.push_back(read_scene(file));
@@ -284,7 +291,8 @@ int run_bench(const BenchFlags& flags) {
     experiment.run_count = std::size_t(flags.runs);
     const std::string log = log_path(flags.out, experiment.name, scenes.size() > 1);
     const auto started = std::chrono::steady_clock::now();
-    for (const std::string& planner : planners) {
+    for (const NamedPlanner& named : planners) {
+      const std::string& planner = named.name;
       // Its settings, as OMPL's own logs give a planner's parameters: the scene's for f-PRM, the
       // first run's report for an OMPL planner (OMPL derives its defaults from the scene).
       experiment.planners.push_back(BenchmarkPlanner{planner,
@@ -296,8 +304,8 @@ int run_bench(const BenchFlags& flags) {
         std::optional<BenchmarkRun> measured;
         RunNotes notes;
         try {
-          measured = bench_run(scene.path, planner, seed, flags, files, refused_directory(log),
-                               notes, cancellation.flag());
+          measured = bench_run(scene.path, named, seed, flags, files, refused_directory(log), notes,
+                               cancellation.flag());
         } catch (const std::exception& error) {
           // Whatever went wrong with this run (its output unreadable, say) costs only this run.
           std::cerr << "fprm bench: " << experiment.name << " " << planner << " seed " << seed
