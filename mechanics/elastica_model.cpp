@@ -104,17 +104,17 @@ ElasticaSolution ElasticaSolver::shoot_from(const Grasp& grasp, Eigen::Vector3d 
   const double length = plate_.length;
   const Eigen::Vector3d target(grasp.x1 / length, grasp.x3 / length, grasp.theta);
   const int steps = options_.steps;
-  ElasticaSolution out;
-  out.grasp = grasp;
+  bool converged = false;
+  int iterations = 0;
   ShootingEnd end = shoot(p, steps);
   Eigen::Vector3d residual = end.end - target;
   for (;;) {
     if (residual.lpNorm<Eigen::Infinity>() <= options_.tolerance) {
-      out.converged = true;
+      converged = true;
       break;
     }
-    if (out.iterations >= options_.max_iterations) break;
-    ++out.iterations;
+    if (iterations >= options_.max_iterations) break;
+    ++iterations;
     const Eigen::PartialPivLU<Eigen::Matrix3d> lu(end.jacobian);
     Eigen::Vector3d step = -lu.solve(residual);
     if (!step.allFinite()) break;
@@ -135,12 +135,23 @@ ElasticaSolution ElasticaSolver::shoot_from(const Grasp& grasp, Eigen::Vector3d 
     if (!improved) break;
   }
 
+  ElasticaSolution out = traced(p, converged);
+  out.grasp = grasp;  // the end met it within the tolerance, or the attempt failed
+  out.iterations = iterations;
+  return out;
+}
+
+ElasticaSolution ElasticaSolver::traced(const Eigen::Vector3d& p, bool converged) const {
+  const double length = plate_.length;
+  const int steps = options_.steps;
+  ElasticaSolution out;
   ShootingTrace trace;
   shoot(p, steps, &trace);
   const double b = plate_.bending_stiffness();
   out.nodes = length * trace.states.topRows<2>();
   out.angle = trace.states.row(2).transpose();
   out.curvature = trace.states.row(3).transpose() / length;
+  out.grasp = Grasp{out.nodes(0, steps), out.nodes(1, steps), out.angle[steps]};
   out.force = Eigen::Vector2d(p[1], p[2]) * b / (length * length);
   out.end_moment = b * out.curvature[steps];
   out.energy = trace.energy * b / length;
@@ -151,15 +162,26 @@ ElasticaSolution ElasticaSolver::shoot_from(const Grasp& grasp, Eigen::Vector3d 
   for (Eigen::Index k = 0; k < coarse.cols(); ++k) coarse.col(k) = out.nodes.col(k * stride);
   coarse.col(coarse.cols() - 1) = out.nodes.col(steps);
   out.self_crossing = polyline_crosses_itself(coarse);
-  out.stable = out.converged && trace.conjugate_points == 0 && trace.end_conditioning > 1e-10;
+  out.converged = converged;
+  out.stable = converged && trace.conjugate_points == 0 && trace.end_conditioning > 1e-10;
   return out;
+}
+
+Eigen::Vector3d ElasticaSolver::dimensionless(double start_curvature,
+                                              const Eigen::Vector2d& force) const {
+  const double length = plate_.length, b = plate_.bending_stiffness();
+  const Eigen::Vector2d n = force * length * length / b;
+  return {start_curvature * length, n.x(), n.y()};
 }
 
 ElasticaSolution ElasticaSolver::solve(const Grasp& grasp, double start_curvature,
                                        const Eigen::Vector2d& force) const {
-  const double length = plate_.length, b = plate_.bending_stiffness();
-  const Eigen::Vector2d n = force * length * length / b;
-  return shoot_from(grasp, {start_curvature * length, n.x(), n.y()});
+  return shoot_from(grasp, dimensionless(start_curvature, force));
+}
+
+ElasticaSolution ElasticaSolver::integrate(double start_curvature,
+                                           const Eigen::Vector2d& force) const {
+  return traced(dimensionless(start_curvature, force), true);
 }
 
 ElasticaSolution ElasticaSolver::solve(const Grasp& grasp, const Eigen::Matrix2Xd& curve) const {

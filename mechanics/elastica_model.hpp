@@ -60,6 +60,11 @@ class ElasticaSolver {
   /// The equilibrium reached by shooting from the start curvature (1/m) and internal force (N).
   ElasticaSolution solve(const Grasp& grasp, double start_curvature,
                          const Eigen::Vector2d& force) const;
+  /// The equilibrium whose start curvature (1/m) and internal force (N) are these, without
+  /// shooting: one integration of the initial-value problem, whose end is the grasp
+  /// (x1(L), x3(L), theta(L), theta unwrapped). converged is true by construction, iterations 0;
+  /// stability, self-crossing, curvature and the end wrench are decided as by solve().
+  ElasticaSolution integrate(double start_curvature, const Eigen::Vector2d& force) const;
   /// The equilibrium reached from a start shape: `curve` (2 x K, K >= 8) is any polyline from the
   /// origin towards the grasp (e.g. a Bézier midline, sampled); its tangent angle is fitted by a
   /// sine series from which the start curvature and force follow (the moment balance in the
@@ -87,6 +92,11 @@ class ElasticaSolver {
 
  private:
   ElasticaSolution shoot_from(const Grasp& grasp, Eigen::Vector3d p) const;
+  /// The solution recorded along one integration from the dimensionless unknowns p, its grasp
+  /// the end reached; stable only if `converged`.
+  ElasticaSolution traced(const Eigen::Vector3d& p, bool converged) const;
+  /// (kappa(0) L, n L^2 / B) of a start curvature (1/m) and force (N).
+  Eigen::Vector3d dimensionless(double start_curvature, const Eigen::Vector2d& force) const;
 
   Plate plate_;
   ElasticaOptions options_;

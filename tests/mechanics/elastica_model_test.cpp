@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "fprm/validation/reference_model.hpp"
 #include "tests/support/test_plates.hpp"
@@ -169,6 +170,85 @@ TEST(Elastica, StartsFromACurveReachTheSameBranch) {
   const ElasticaSolution again = solver.solve(grasp, rough);
   ASSERT_TRUE(again.converged);
   EXPECT_LT(largest_node_gap(again.nodes, e.nodes), 1e-9 * plate.length);
+}
+
+TEST(Elastica, IntegratedWrenchesAreTheEquilibriaOfTheirGrasps) {
+  const Plate plate = test::spring_steel_belt();
+  const ElasticaSolver solver(plate);
+  const double length = plate.length, scale = plate.bending_stiffness() / (length * length);
+  std::mt19937_64 engine(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int stable = 0, unstable = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    // Curvatures up to 8/L and forces up to 60 B/L^2 (past the second buckling load of the
+    // clamped rod, ~8.2 pi^2): tilted shapes, buckles, S-shapes and saddles alike.
+    const double kappa0 = 8.0 * unit(engine) / length;
+    const Eigen::Vector2d force = 60.0 * scale * Eigen::Vector2d(unit(engine), unit(engine));
+    const ElasticaSolution e = solver.integrate(kappa0, force);
+    ASSERT_TRUE(e.converged);
+    EXPECT_EQ(e.iterations, 0);
+    EXPECT_NEAR(e.grasp.x1, e.nodes(0, e.nodes.cols() - 1), 0.0);
+    EXPECT_NEAR(e.grasp.theta, e.angle[e.angle.size() - 1], 0.0);
+    // Shooting at the grasp from a start 1e-3 away finds the same equilibrium and verdict.
+    const ElasticaSolution again = solver.solve(e.grasp, kappa0 + 1e-3 / length,
+                                                force + 1e-3 * scale * Eigen::Vector2d(1.0, -1.0));
+    ASSERT_TRUE(again.converged) << "trial " << trial;
+    EXPECT_LT(largest_node_gap(again.nodes, e.nodes), 1e-8 * length) << "trial " << trial;
+    EXPECT_LT((again.force - e.force).norm(), 1e-7 * scale) << "trial " << trial;
+    EXPECT_NEAR(again.energy, e.energy, 1e-9 * e.energy) << "trial " << trial;
+    EXPECT_NEAR(again.max_curvature, e.max_curvature, 1e-7 / length) << "trial " << trial;
+    EXPECT_EQ(again.stable, e.stable) << "trial " << trial;
+    EXPECT_EQ(again.conjugate_points, e.conjugate_points) << "trial " << trial;
+    EXPECT_EQ(again.self_crossing, e.self_crossing) << "trial " << trial;
+    EXPECT_NEAR(again.end_moment, e.end_moment, 1e-7 * scale * length) << "trial " << trial;
+    (e.stable ? stable : unstable) += 1;
+  }
+  // Both verdicts occur, so the comparison of verdicts above is not vacuous.
+  EXPECT_GE(stable, 5);
+  EXPECT_GE(unstable, 5);
+}
+
+TEST(Elastica, IntegratedArcsEndAtTheClosedFormGrasp) {
+  const Plate plate = test::spring_steel_belt();
+  const ElasticaSolver solver(plate);
+  const double length = plate.length, b = plate.bending_stiffness();
+  for (const double turn : {-2.0, 0.5, 1.0, pi, 4.5}) {
+    const double k = turn / length;
+    const ElasticaSolution e = solver.integrate(k, Eigen::Vector2d::Zero());
+    EXPECT_NEAR(e.grasp.x1, std::sin(turn) / k, 1e-10 * length) << "turn " << turn;
+    EXPECT_NEAR(e.grasp.x3, (1.0 - std::cos(turn)) / k, 1e-10 * length) << "turn " << turn;
+    EXPECT_NEAR(e.grasp.theta, turn, 1e-12) << "turn " << turn;
+    EXPECT_NEAR(e.energy, 0.5 * b * k * k * length, 1e-10 * b / length) << "turn " << turn;
+    EXPECT_NEAR(e.max_curvature, std::abs(k), 1e-12 / length) << "turn " << turn;
+    EXPECT_NEAR(e.end_moment, b * k, 1e-10 * b / length) << "turn " << turn;
+    EXPECT_TRUE(e.stable) << "turn " << turn;
+    EXPECT_FALSE(e.self_crossing) << "turn " << turn;
+  }
+  // Past one full turn the arc runs over its own start.
+  EXPECT_TRUE(solver.integrate(7.0 / length, Eigen::Vector2d::Zero()).self_crossing);
+}
+
+TEST(Elastica, IntegratedBucklingModesKeepTheirStability) {
+  // The belt (L = 0.5 m) rather than a 1 m plate, so that a force mistaken by a factor of L
+  // lands elsewhere.
+  const Plate plate = test::spring_steel_belt();
+  const ElasticaSolver solver(plate);
+  const std::vector<ElasticaSolution> all = solver.equilibria(Grasp{0.3, 0.0, 0.0});
+  ASSERT_GE(all.size(), 3u);
+  // The first-mode buckle from its wrench: stable, and at its grasp.
+  const ElasticaSolution first = solver.integrate(all[0].curvature[0], all[0].force);
+  EXPECT_TRUE(first.stable);
+  EXPECT_EQ(first.conjugate_points, 0);
+  EXPECT_NEAR(first.grasp.x1, 0.3, 1e-9);
+  EXPECT_NEAR(first.grasp.x3, 0.0, 1e-9);
+  // The S-shaped second mode: one conjugate point, unstable.
+  const ElasticaSolution second = solver.integrate(all[2].curvature[0], all[2].force);
+  EXPECT_EQ(second.conjugate_points, 1);
+  EXPECT_FALSE(second.stable);
+  // The first-mode wrench with twice its force: a shape past its first conjugate point.
+  const ElasticaSolution pushed = solver.integrate(all[0].curvature[0], 2.0 * all[0].force);
+  EXPECT_GE(pushed.conjugate_points, 1);
+  EXPECT_FALSE(pushed.stable);
 }
 
 TEST(Elastica, SelfCrossingIsDetected) {
