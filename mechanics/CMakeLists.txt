@@ -8,6 +8,7 @@ fprm_add_module(mechanics
     elastic_energy.cpp
     elastica_shooting.cpp
     elastica_shooting.hpp
+    wrench_sampler.cpp
     elastic_limits.cpp
     elastic_limits_along_blend.cpp
     equilibrium.cpp
@@ -28,6 +29,7 @@ fprm_add_module(mechanics
   HEADERS
     arc_length_resampling.hpp
     elastica_model.hpp
+    wrench_sampler.hpp
     elastic_energy.hpp
     elastic_limits.hpp
     elastic_limits_along_blend.hpp

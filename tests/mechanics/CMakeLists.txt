@@ -13,4 +13,5 @@ fprm_add_test_suite(fprm_mechanics_tests
     plate_test.cpp
     quadrature_test.cpp
     reference_model_test.cpp
+    wrench_sampler_test.cpp
   LIBS fprm::mechanics fprm::validation)
