@@ -1,5 +1,7 @@
 #include "fprm/io/planner_settings.hpp"
 
+#include <utility>
+
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/json_reader.hpp"
 
@@ -31,6 +33,22 @@ GraspBounds read_grasp_bounds(const JsonObjectReader& reader) {
   return {Grasp{low[0], low[1], low[2]}, Grasp{high[0], high[1], high[2]}};
 }
 
+// The member `key`, one of the names of `choices` (the value paired with it), or `fallback` when
+// absent.
+template <typename Enum, std::size_t N>
+Enum choice(const JsonObjectReader& reader, const std::string& key,
+            const std::pair<const char*, Enum> (&choices)[N], Enum fallback) {
+  if (!reader.has(key)) return fallback;
+  const nlohmann::json& value = reader.member(key);
+  std::string names;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (value == choices[i].first) return choices[i].second;
+    if (i > 0) names.append(i + 1 == N ? " or " : ", ");
+    names.append("\"").append(choices[i].first).append("\"");
+  }
+  reader.fail(key, "must be " + names + ", not " + json_excerpt(value));
+}
+
 }  // namespace
 
 PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std::string& source,
@@ -39,7 +57,7 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
   reader.reject_unknown_keys({"seed", "max_time", "resolution", "poses_per_grasp",
                               "enhancement_nodes", "neighbors", "grasps_per_step",
                               "max_reflections", "max_walk_steps", "max_nodes", "grasp_bounds",
-                              "rigid", "slide_origins", "strategy"});
+                              "rigid", "slide_origins", "strategy", "sampler"});
   PlannerSettings settings;
   PlannerOptions& options = settings.options;
   if (const auto seed = reader.optional_unsigned("seed")) options.seed = *seed;
@@ -67,18 +85,15 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
     if (!reader.member("rigid").is_boolean()) reader.fail("rigid", "must be true or false");
     options.rigid = reader.member("rigid").get<bool>();
   }
-  if (reader.has("strategy")) {
-    const nlohmann::json& strategy = reader.member("strategy");
-    if (strategy == "fprm")
-      options.strategy = PlannerStrategy::fprm;
-    else if (strategy == "paper")
-      options.strategy = PlannerStrategy::paper;
-    else if (strategy == "trees")
-      options.strategy = PlannerStrategy::trees;
-    else
-      reader.fail("strategy",
-                  "must be \"fprm\", \"paper\" or \"trees\", not " + json_excerpt(strategy));
-  }
+  options.strategy =
+      choice(reader, "strategy",
+             {std::pair{"fprm", PlannerStrategy::fprm}, std::pair{"paper", PlannerStrategy::paper},
+              std::pair{"trees", PlannerStrategy::trees}},
+             options.strategy);
+  options.sampler =
+      choice(reader, "sampler",
+             {std::pair{"grasp", GraspSampling::grasp}, std::pair{"wrench", GraspSampling::wrench}},
+             options.sampler);
   options.workspace = workspace;
   settings.options = resolved(options, plate);
   return settings;

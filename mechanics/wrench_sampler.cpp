@@ -4,6 +4,8 @@
 #include <numbers>
 #include <random>
 
+#include "fprm/mechanics/default_start.hpp"
+
 namespace fprm {
 
 namespace {
@@ -67,9 +69,10 @@ WrenchRejection WrenchSampler::judge(const ElasticaSolution& e,
 }
 
 WrenchSamples WrenchSampler::sample(std::uint64_t seed, std::uint64_t first, std::size_t count,
-                                    const std::optional<GraspBox>& box) const {
+                                    const std::optional<GraspBox>& box,
+                                    std::size_t max_kept) const {
   WrenchSamples out;
-  for (std::uint64_t index = first; index < first + count; ++index) {
+  for (std::uint64_t index = first; index < first + count && out.kept.size() < max_kept; ++index) {
     const StartWrench w = draw(seed, index);
     ElasticaSolution e = solver_.integrate(w.curvature, w.force);
     ++out.drawn;
@@ -82,6 +85,10 @@ WrenchSamples WrenchSampler::sample(std::uint64_t seed, std::uint64_t first, std
     out.indices.push_back(index);
   }
   return out;
+}
+
+ControlPoints bezier_start(const Plate& plate, const ElasticaSolution& e) {
+  return fit_arc_length_samples(plate, e.grasp, e.nodes);
 }
 
 }  // namespace fprm

@@ -8,9 +8,11 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
+#include "fprm/geometry/bezier_curve.hpp"
 #include "fprm/mechanics/elastica_model.hpp"
 #include "fprm/mechanics/grasp.hpp"
 
@@ -72,12 +74,18 @@ class WrenchSampler {
   /// Why the equilibrium `e` would not be kept (none: it would), the box optional.
   WrenchRejection judge(const ElasticaSolution& e, const std::optional<GraspBox>& box) const;
   /// Samples first .. first + count - 1 of `seed`, integrated and judged; with `box`, only
-  /// grasps inside it are kept.
+  /// grasps inside it are kept. Stops once `max_kept` are kept.
   WrenchSamples sample(std::uint64_t seed, std::uint64_t first, std::size_t count,
-                       const std::optional<GraspBox>& box = std::nullopt) const;
+                       const std::optional<GraspBox>& box = std::nullopt,
+                       std::size_t max_kept = std::numeric_limits<std::size_t>::max()) const;
 
  private:
   const ElasticaSolver& solver_;
 };
+
+/// The Bézier model's start from the elastica's equilibrium `e` for `plate`: the least-squares
+/// Bézier curve of plate.control_points points through e's nodes at parameters proportional to
+/// arc length, its four grasped points held (EquilibriumSolver fits its default start so).
+ControlPoints bezier_start(const Plate& plate, const ElasticaSolution& e);
 
 }  // namespace fprm

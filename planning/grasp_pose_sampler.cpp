@@ -6,6 +6,34 @@
 
 namespace fprm {
 
+GraspPoseSampler::GraspPoseSampler(const ShapeSolver& solver,
+                                   const ConfigurationValidator& validator,
+                                   const PlannerOptions& options)
+    : solver_(solver), validator_(validator), options_(options) {
+  if (options.sampler != GraspSampling::wrench) return;
+  elastica_ = std::make_unique<const ElasticaSolver>(options.plate);
+  wrench_ = std::make_unique<const WrenchSampler>(*elastica_);
+}
+
+GraspPoseSampler::~GraspPoseSampler() = default;
+
+ShapeResult GraspPoseSampler::solve_sample(std::uint64_t index, std::mt19937_64& engine,
+                                           Grasp& grasp) const {
+  const GraspBounds& b = options_.grasp_bounds;
+  if (!wrench_) {
+    grasp = Grasp{uniform(engine, b.min.x1, b.max.x1), uniform(engine, b.min.x3, b.max.x3),
+                  uniform(engine, b.min.theta, b.max.theta)};
+    return solver_.solve(grasp);
+  }
+  const std::uint64_t draws = planner_tuning::kWrenchDrawsPerGrasp;
+  const WrenchSamples drawn =
+      wrench_->sample(options_.seed, index * draws, draws, GraspBox{b.min, b.max}, 1);
+  if (drawn.kept.empty()) return {};
+  const ElasticaSolution& e = drawn.kept.front();
+  grasp = e.grasp;
+  return solver_.solve(grasp, bezier_start(options_.plate, e));
+}
+
 GraspPoseSampler::Samples GraspPoseSampler::sample(std::uint64_t first, std::size_t count,
                                                    const Configuration& start) const {
   std::vector<std::vector<Configuration>> found(count);
@@ -17,10 +45,7 @@ GraspPoseSampler::Samples GraspPoseSampler::sample(std::uint64_t first, std::siz
       sample.grasp = start.grasp;
       sample.shape = start.shape;
     } else {
-      const GraspBounds& b = options_.grasp_bounds;
-      sample.grasp = Grasp{uniform(engine, b.min.x1, b.max.x1), uniform(engine, b.min.x3, b.max.x3),
-                           uniform(engine, b.min.theta, b.max.theta)};
-      ShapeResult solved = solver_.solve(sample.grasp);
+      ShapeResult solved = solve_sample(first + i, engine, sample.grasp);
       if (!solved.admissible) return;
       sample.shape = std::move(solved.shape);
     }

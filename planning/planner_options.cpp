@@ -31,9 +31,20 @@ std::string_view to_string(PlannerStrategy strategy) {
   return "unknown";
 }
 
+std::string_view to_string(GraspSampling sampling) {
+  switch (sampling) {
+    case GraspSampling::grasp:
+      return "grasp";
+    case GraspSampling::wrench:
+      return "wrench";
+  }
+  return "unknown";
+}
+
 PlannerOptions resolved(const PlannerOptions& options, const Plate& plate) {
   using namespace planner_tuning;
   PlannerOptions out = options;
+  out.plate = plate;
   if (out.resolution <= 0.0) out.resolution = kResolutionFraction * plate.length;
   if (out.shape_match_tolerance <= 0.0)
     out.shape_match_tolerance = kShapeMatchFraction * plate.length;

@@ -108,6 +108,11 @@ inline constexpr std::size_t kEdgeTurnSlidePoints = 3;
 /// Unreachable samples are rejected by the solver's admissibility check.
 inline constexpr double kGraspX1Min = -0.5, kGraspX1Max = 1.0, kGraspX3Abs = 1.0;
 inline constexpr double kGraspThetaAbs = 3.141592653589793;
+/// Wrench sampling (GraspSampling::wrench): wrenches drawn per grasp sample until one is kept.
+/// Measured on the belt in the default grasp bounds (fprm_wrench_sampler_bench): 8.9 % of draws
+/// are kept, so 64 draws find none with probability 0.911^64 = 0.3 %, at ~82 µs of CPU a draw
+/// (5 ms at most, about one cold Bézier solve of a uniform grasp: 4.1 ms on average).
+inline constexpr std::size_t kWrenchDrawsPerGrasp = 64;
 }  // namespace planner_tuning
 
 /// Box of grasp parameters (x1, x3 in metres, theta in radians) sampled by the planner.
@@ -151,6 +156,19 @@ enum class PlannerStrategy {
 /// "fprm", "paper" or "trees".
 std::string_view to_string(PlannerStrategy strategy);
 
+/// How step 1 draws the grasps of its samples (docs/planner.md, "Wrench sampling").
+enum class GraspSampling {
+  /// Uniform grasps in grasp_bounds, each solved cold (the paper's section 3.1).
+  grasp,
+  /// Equilibria of the exact elastica drawn in the coordinates of the start wrench
+  /// (mechanics/wrench_sampler.hpp), kept if stable and admissible with the grasp in
+  /// grasp_bounds; each grasp's equilibrium is then solved warm from the elastica's shape.
+  wrench,
+};
+
+/// "grasp" or "wrench".
+std::string_view to_string(GraspSampling sampling);
+
 /// Options of FlexiblePrm. Zero-valued lengths mean "derive from the plate" (documented per
 /// field); counts default to the paper's experiments (section 4).
 struct PlannerOptions {
@@ -174,6 +192,10 @@ struct PlannerOptions {
   GraspBounds grasp_bounds;
   /// The translation of the plate frame is sampled in this box. Required (non-empty).
   Eigen::AlignedBox3d workspace;
+  GraspSampling sampler = GraspSampling::grasp;
+  /// The plate planned for: set by resolved() (whatever it held before); the wrench sampler
+  /// integrates its elastica.
+  Plate plate;
   /// Rigid baseline ("can the plate get there without bending?"): every node keeps the start's
   /// grasp and shape, random walks move the pose only, and the goal is the goal's pose with the
   /// start's shape.

@@ -63,5 +63,22 @@ TEST(PlannerSettings, StrategyIsFprmOrPaper) {
   }
 }
 
+TEST(PlannerSettings, SamplerIsGraspOrWrench) {
+  const Plate belt = test::spring_steel_belt();
+  const auto sampler = [&](const nlohmann::json& planner) {
+    return parse_planner_settings(planner, "s.json", belt, kWorkspace).options.sampler;
+  };
+  EXPECT_EQ(sampler(nlohmann::json::object()), GraspSampling::grasp);
+  EXPECT_EQ(sampler({{"sampler", "grasp"}}), GraspSampling::grasp);
+  EXPECT_EQ(sampler({{"sampler", "wrench"}}), GraspSampling::wrench);
+  try {
+    sampler({{"sampler", "Wrench"}});
+    ADD_FAILURE() << "accepted \"Wrench\"";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.sampler"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"grasp\" or \"wrench\""), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace fprm
