@@ -156,7 +156,8 @@ enum class PlannerStrategy {
 /// "fprm", "paper" or "trees".
 std::string_view to_string(PlannerStrategy strategy);
 
-/// How step 1 draws the grasps of its samples (docs/planner.md, "Wrench sampling").
+/// How the sampling step (the paper's step 1, docs/planner.md's step 2) draws its grasps
+/// (docs/planner.md, "Wrench sampling").
 enum class GraspSampling {
   /// Uniform grasps in grasp_bounds, each solved cold (the paper's section 3.1).
   grasp,
@@ -192,7 +193,7 @@ struct PlannerOptions {
   GraspBounds grasp_bounds;
   /// The translation of the plate frame is sampled in this box. Required (non-empty).
   Eigen::AlignedBox3d workspace;
-  GraspSampling sampler = GraspSampling::grasp;
+  GraspSampling sampler = GraspSampling::grasp;  ///< scene key planner.sampler
   /// The plate planned for: set by resolved() (whatever it held before); the wrench sampler
   /// integrates its elastica.
   Plate plate;
