@@ -54,6 +54,8 @@ nlohmann::json stats_json(const PlannerStats& stats, PlannerStatus status, doubl
           {"edge_turns", stats.edge_turns},
           {"move_nodes", stats.move_nodes},
           {"equilibria_in_moves", stats.move_equilibria},
+          {"tree_rounds", stats.tree_rounds},
+          {"tree_work", stats.tree_work},
           {"phase_seconds",
            {{"sampling", stats.sampling_seconds},
             {"connection", stats.connection_seconds},

@@ -155,7 +155,8 @@ std::map<std::string, std::string> fprm_settings(const PlannerOptions& o) {
           {"enhancement_nodes", std::to_string(o.enhancement_nodes)},
           {"max_walk_steps", std::to_string(o.max_walk_steps)},
           {"max_reflections", std::to_string(o.max_reflections)},
-          {"slide_origins", std::to_string(o.slide_origins)}};
+          {"slide_origins", std::to_string(o.slide_origins)},
+          {"tree_share", text(o.tree_share)}};
 }
 
 /// One `fprm plan` run and, if it wrote a path, `fprm validate` of it, as OMPL run properties;

@@ -57,7 +57,7 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
   reader.reject_unknown_keys({"seed", "max_time", "resolution", "poses_per_grasp",
                               "enhancement_nodes", "neighbors", "grasps_per_step",
                               "max_reflections", "max_walk_steps", "max_nodes", "grasp_bounds",
-                              "rigid", "slide_origins", "strategy", "sampler"});
+                              "rigid", "slide_origins", "strategy", "sampler", "tree_share"});
   PlannerSettings settings;
   PlannerOptions& options = settings.options;
   if (const auto seed = reader.optional_unsigned("seed")) options.seed = *seed;
@@ -79,6 +79,11 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
   options.max_walk_steps = count(reader, "max_walk_steps", options.max_walk_steps, 1);
   options.slide_origins = count(reader, "slide_origins", options.slide_origins, 0);
   settings.max_nodes = count(reader, "max_nodes", 0, 0);
+  if (const auto share = reader.optional_number("tree_share")) {
+    if (!(*share >= 0.0 && *share < 1.0))
+      reader.fail("tree_share", "must be a fraction of the work, at least 0 and less than 1");
+    options.tree_share = *share;
+  }
   if (reader.has("grasp_bounds"))
     options.grasp_bounds = read_grasp_bounds(reader.object("grasp_bounds"));
   if (reader.has("rigid")) {

@@ -115,8 +115,10 @@ void FlexiblePrm::clear() {
   trees_.reset_counts();
   slid_.clear();
   turned_.clear();
+  tree_nodes_.clear();
   solves_at_clear_ = solver_.solves();
   checks_at_clear_ = validator_.checks();
+  tree_work_ = 0;
 }
 
 bool FlexiblePrm::solved() const {
@@ -166,6 +168,10 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
   if (solved()) return;
   turn_query_edges(condition);
   if (solved()) return;
+  if (!paper() && options_.tree_share > 0.0) {
+    grow_query_trees(condition);
+    if (solved()) return;
+  }
   std::vector<std::size_t> fresh;
   {
     PhaseTimer timer(counters_.sampling_seconds);
@@ -186,49 +192,67 @@ void FlexiblePrm::basic_step(const TerminationCondition& condition) {
 }
 
 void FlexiblePrm::grow_query_trees(const TerminationCondition& condition) {
-  // Each round draws a target; one tree (the goal's and the start's in turn) takes a step
-  // toward it, and the other then steps toward that new node until it is blocked or within a
-  // step of it, where one local plan may join them. Sequential: every step depends on the
-  // trees so far. The rounds count as walks in the stream positions (no walk runs here).
-  const ConfigurationMetric& metric = roadmap_.metric();
-  for (std::size_t round = 0; round < options_.enhancement_nodes; ++round) {
+  const auto more = [&](std::size_t round) {
+    if (trees()) return round < options_.enhancement_nodes;
+    return double(tree_work_) < options_.tree_share * double(work());
+  };
+  for (std::size_t round = 0; more(round); ++round) {
     if (solved() || condition.reached(roadmap_.node_count(), counters_.basic_steps)) return;
-    const std::uint64_t index = next_walk_++;
-    std::mt19937_64 engine = random_stream(options_.seed, kTreeTargetStream, index);
-    const Configuration target = trees_.target(engine);
-    const bool goal_first = index % 2 == 0;
-    const std::size_t grown = goal_first ? query_->goal : query_->start;
-    const std::size_t other = goal_first ? query_->start : query_->goal;
-    const std::size_t from = nearest_in_component(target, grown);
-    std::optional<Configuration> reached =
-        trees_.step(roadmap_.node(from).configuration, target, metric);
-    if (!reached) continue;
-    std::vector<Configuration> chain{std::move(*reached)};
-    const std::size_t tip = add_chain(from, chain);
-    ++counters_.move_nodes;
-    std::size_t toward = nearest_in_component(roadmap_.node(tip).configuration, other);
-    while (!condition.out_of_time()) {
-      const Configuration& here = roadmap_.node(toward).configuration;
-      if (metric.distance(here, roadmap_.node(tip).configuration) <= trees_.range()) {
-        if (edges_.plan(roadmap_, toward, tip).success()) roadmap_.add_edge(toward, tip);
-        break;
-      }
-      std::optional<Configuration> next =
-          trees_.step(here, roadmap_.node(tip).configuration, metric);
-      if (!next) break;
-      std::vector<Configuration> link{std::move(*next)};
-      toward = add_chain(toward, link);
-      ++counters_.move_nodes;
-    }
+    // The rounds run alone, so the change of the counts is theirs; a round counts at least one
+    // unit, so the share always ends the phase.
+    const std::uint64_t before = work();
+    tree_round(condition);
+    tree_work_ += std::max<std::uint64_t>(1, work() - before);
     report_progress();
   }
 }
 
-std::size_t FlexiblePrm::nearest_in_component(const Configuration& c, std::size_t root) const {
+void FlexiblePrm::tree_round(const TerminationCondition& condition) {
+  // A round draws a target; one tree (the goal's and the start's in turn) takes a step toward
+  // it, and the other then steps toward that new node until it is blocked or within a step of
+  // it, where one local plan may join them. Sequential: every step depends on the trees so far.
+  // The rounds count as walks in the stream positions.
+  ++counters_.tree_rounds;
+  const ConfigurationMetric& metric = roadmap_.metric();
+  const std::uint64_t index = next_walk_++;
+  std::mt19937_64 engine = random_stream(options_.seed, kTreeTargetStream, index);
+  const Configuration target = trees_.target(engine);
+  const bool goal_first = index % 2 == 0;
+  const std::size_t grown = goal_first ? query_->goal : query_->start;
+  const std::size_t other = goal_first ? query_->start : query_->goal;
+  const std::size_t from = nearest_tree_node(target, grown);
+  std::optional<Configuration> reached =
+      trees_.step(roadmap_.node(from).configuration, target, metric);
+  if (!reached) return;
+  std::vector<Configuration> chain{std::move(*reached)};
+  const std::size_t tip = add_chain(from, chain);
+  tree_nodes_.insert(tip);
+  ++counters_.move_nodes;
+  std::size_t toward = nearest_tree_node(roadmap_.node(tip).configuration, other);
+  while (!condition.out_of_time()) {
+    const Configuration& here = roadmap_.node(toward).configuration;
+    if (metric.distance(here, roadmap_.node(tip).configuration) <= trees_.range()) {
+      if (edges_.plan(roadmap_, toward, tip).success()) roadmap_.add_edge(toward, tip);
+      return;
+    }
+    std::optional<Configuration> next = trees_.step(here, roadmap_.node(tip).configuration, metric);
+    if (!next) return;
+    std::vector<Configuration> link{std::move(*next)};
+    toward = add_chain(toward, link);
+    tree_nodes_.insert(toward);
+    ++counters_.move_nodes;
+  }
+}
+
+std::uint64_t FlexiblePrm::work() const {
+  return (validator_.checks() - checks_at_clear_) + (solver_.solves() - solves_at_clear_);
+}
+
+std::size_t FlexiblePrm::nearest_tree_node(const Configuration& c, std::size_t root) const {
   for (std::size_t wanted = planner_tuning::kConnectionSearchFactor;; wanted *= 4) {
     const std::vector<std::size_t> near = roadmap_.nearest(c, wanted);
     for (const std::size_t u : near)
-      if (roadmap_.same_component(u, root)) return u;
+      if ((u == root || tree_nodes_.contains(u)) && roadmap_.same_component(u, root)) return u;
     if (near.size() < wanted) return root;
   }
 }
@@ -460,6 +484,7 @@ PlannerStats FlexiblePrm::stats() const {
   out.walk_equilibria = walker_.solves();
   out.walk_legs = walker_.legs();
   out.move_equilibria = moves_.solves() + trees_.solves();
+  out.tree_work = tree_work_;
   out.equilibria = solver_.solves() - solves_at_clear_;
   out.collision_checks = validator_.checks() - checks_at_clear_;
   return out;

@@ -50,8 +50,12 @@ struct PlannerStats {
   std::uint64_t slides = 0;               ///< follow-the-leader slides (PlateMoveChains)
   std::uint64_t one_handed_walks = 0;     ///< walks of one grasped edge (PlateMoveChains)
   std::uint64_t edge_turns = 0;           ///< turns in place of a query node's edge
-  std::uint64_t move_nodes = 0;       ///< steps of both, and of the trees strategy, added as chains
+  std::uint64_t move_nodes = 0;       ///< steps of both, and of the query trees, added as chains
   std::uint64_t move_equilibria = 0;  ///< of `equilibria`, solved along them
+  std::uint64_t tree_rounds = 0;      ///< rounds of the query trees (a target each)
+  /// Of collision_checks + equilibria, those of the query trees' rounds (at least 1 a round):
+  /// what PlannerOptions::tree_share bounds.
+  std::uint64_t tree_work = 0;
   double sampling_seconds = 0.0, connection_seconds = 0.0, enhancement_seconds = 0.0,
          path_seconds = 0.0;
 };
@@ -145,10 +149,16 @@ class FlexiblePrm {
   void basic_step(const TerminationCondition& condition);
   std::vector<std::size_t> sample_nodes();
   void enhance(const TerminationCondition& condition);
-  /// The trees strategy's basic step: enhancement_nodes rounds of QueryTrees.
+  /// Rounds of QueryTrees: enhancement_nodes of them in the trees strategy; in the fprm
+  /// strategy, as many as keep the trees' work within options_.tree_share of all work.
   void grow_query_trees(const TerminationCondition& condition);
-  /// The node of `root`'s component nearest to `c` (root itself if the search finds none).
-  std::size_t nearest_in_component(const Configuration& c, std::size_t root) const;
+  void tree_round(const TerminationCondition& condition);
+  /// Collision checks plus equilibria since clear(): the unit of tree_share.
+  std::uint64_t work() const;
+  /// The node of `root`'s tree nearest to `c`: root or a node a tree step added, in root's
+  /// component (root itself if the search finds none). The trees grow from their own nodes only,
+  /// so the other parts' nodes in the same components (slides, walks) do not steer them.
+  std::size_t nearest_tree_node(const Configuration& c, std::size_t root) const;
   void slide_query_components(const TerminationCondition& condition);
   void turn_query_edges(const TerminationCondition& condition);
   /// Adds `chain` (consumed) as nodes joined by edges from `origin`; returns the last node.
@@ -184,8 +194,11 @@ class FlexiblePrm {
   std::unordered_set<std::size_t> slid_;
   /// Query nodes whose edges turn_query_edges() has turned.
   std::unordered_set<std::size_t> turned_;
+  /// Nodes added by the query trees' steps.
+  std::unordered_set<std::size_t> tree_nodes_;
   PlannerStats counters_;  ///< fields the parts and the roadmap do not count
   std::uint64_t solves_at_clear_ = 0, checks_at_clear_ = 0;
+  std::uint64_t tree_work_ = 0;  ///< of work(), done by the query trees
 };
 
 }  // namespace fprm

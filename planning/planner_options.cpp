@@ -54,6 +54,8 @@ PlannerOptions resolved(const PlannerOptions& options, const Plate& plate) {
   if (out.grasps_per_step == 0 || out.poses_per_grasp == 0 || out.neighbors == 0)
     throw std::invalid_argument(
         "PlannerOptions: grasps_per_step, poses_per_grasp and neighbors must be > 0");
+  if (!(out.tree_share >= 0.0 && out.tree_share < 1.0))
+    throw std::invalid_argument("PlannerOptions: tree_share must be in [0, 1)");
   return out;
 }
 

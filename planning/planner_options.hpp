@@ -186,6 +186,13 @@ struct PlannerOptions {
   /// from the goal's component, half from the start's); 0 turns slides and edge turns off (the
   /// paper's f-PRM).
   std::size_t slide_origins = 4;
+  /// The fprm strategy's share of the work for the query trees (QueryTrees, as the trees
+  /// strategy grows them), in [0, 1). Work is counted as collision checks plus equilibria, the
+  /// planner's two costly calls. Each basic step, after the slides and edge turns, the trees take
+  /// rounds until their work since clear() is this fraction of all of it: a portfolio in which
+  /// neither part can starve the other, decided by counts, not clocks, so the roadmap does not
+  /// depend on timing or threads. 0: no trees (fprm's f-PRM as it was before they joined it).
+  double tree_share = 0.5;
   double resolution = 0.0;             ///< m; 0: L/100
   double shape_match_tolerance = 0.0;  ///< m; 0: 1e-3 L
   /// Sampled grasps; an empty box (min == max everywhere) means default_grasp_bounds(plate).

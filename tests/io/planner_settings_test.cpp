@@ -22,6 +22,25 @@ TEST(PlannerSettings, DefaultsAndCountsAreRead) {
   EXPECT_EQ(paper.options.enhancement_nodes, 50u);
 }
 
+TEST(PlannerSettings, TreeShareIsAFractionBelowOne) {
+  const Plate belt = test::spring_steel_belt();
+  EXPECT_EQ(parse_planner_settings(nlohmann::json::object(), "s.json", belt, kWorkspace)
+                .options.tree_share,
+            0.5);
+  EXPECT_EQ(
+      parse_planner_settings({{"tree_share", 0}}, "s.json", belt, kWorkspace).options.tree_share,
+      0.0);
+  for (const nlohmann::json& bad : {nlohmann::json(-0.1), nlohmann::json(1.0),
+                                    nlohmann::json("half"), nlohmann::json(nullptr)}) {
+    try {
+      parse_planner_settings({{"tree_share", bad}}, "s.json", belt, kWorkspace);
+      ADD_FAILURE() << bad.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("tree_share"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(PlannerSettings, BadCountsAndUnknownKeysNameTheField) {
   for (const nlohmann::json& bad :
        {nlohmann::json{{"slide_origins", -1}}, nlohmann::json{{"slide_origins", 1.5}},

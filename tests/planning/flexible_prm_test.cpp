@@ -46,6 +46,38 @@ class FlexiblePrmTest : public ::testing::Test {
     return solved;
   }
 
+  // The slot world with its hole closed: the goal cannot be reached.
+  BoxWorld closed_world() const {
+    BoxWorld closed = world;
+    closed.obstacles.emplace_back(Eigen::Vector3d(-0.02, -1, -1), Eigen::Vector3d(0.02, 1, 1));
+    return closed;
+  }
+
+  // Determinism: node for node the same roadmap after `steps` basic steps in `scene`, whatever
+  // the thread count (whether or not it is solved by then).
+  void expect_same_roadmap_for_one_and_two_threads(const PlannerOptions& options,
+                                                   const BoxWorld& scene, std::size_t steps) const {
+    const BoxWorldValidator scene_validator(plate, scene);
+    std::vector<Configuration> nodes[2];
+    std::size_t edges[2] = {0, 0};
+    for (int threads : {1, 2}) {
+      const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      FlexiblePrm planner(plate, solver, scene_validator, options);
+      planner.set_query(test::slot_start(), test::slot_goal());
+      planner.solve(TerminationCondition().with_max_steps(steps));
+      for (std::size_t i = 0; i < planner.roadmap().node_count(); ++i)
+        nodes[threads - 1].push_back(planner.roadmap().node(i).configuration);
+      edges[threads - 1] = planner.roadmap().edge_count();
+    }
+    EXPECT_EQ(edges[0], edges[1]);
+    ASSERT_EQ(nodes[0].size(), nodes[1].size());
+    ASSERT_GT(nodes[0].size(), 2u);
+    for (std::size_t i = 0; i < nodes[0].size(); ++i) {
+      ASSERT_TRUE(test::near(nodes[0][i].pose.translation, nodes[1][i].pose.translation, 0.0)) << i;
+      ASSERT_TRUE(test::near(nodes[0][i].shape, nodes[1][i].shape, 0.0)) << i;
+    }
+  }
+
   // Every property fprm-path promises: ends, density, validity, equilibrium on one branch.
   void expect_valid_path(const FlexiblePrm& planner) const {
     const std::vector<Configuration>& path = planner.path();
@@ -111,23 +143,9 @@ TEST_F(FlexiblePrmTest, TreesStrategyGrowsOnlyTheQueryTreesAndSolvesSlotWorld) {
 }
 
 TEST_F(FlexiblePrmTest, TreesStrategyGrowsTheSameRoadmapForOneAndTwoThreads) {
-  std::vector<Configuration> nodes[2];
-  for (int threads : {1, 2}) {
-    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    PlannerOptions options = test_options(4, world);
-    options.strategy = PlannerStrategy::trees;
-    FlexiblePrm planner(plate, solver, validator, options);
-    planner.set_query(test::slot_start(), test::slot_goal());
-    planner.solve(TerminationCondition().with_max_steps(3));
-    for (std::size_t i = 0; i < planner.roadmap().node_count(); ++i)
-      nodes[threads - 1].push_back(planner.roadmap().node(i).configuration);
-  }
-  ASSERT_EQ(nodes[0].size(), nodes[1].size());
-  ASSERT_GT(nodes[0].size(), 2u);
-  for (std::size_t i = 0; i < nodes[0].size(); ++i) {
-    ASSERT_TRUE(test::near(nodes[0][i].pose.translation, nodes[1][i].pose.translation, 0.0)) << i;
-    ASSERT_TRUE(test::near(nodes[0][i].shape, nodes[1][i].shape, 0.0)) << i;
-  }
+  PlannerOptions options = test_options(4, world);
+  options.strategy = PlannerStrategy::trees;
+  expect_same_roadmap_for_one_and_two_threads(options, world, 3);
 }
 
 std::vector<Configuration> plan_with_threads(const Plate& plate, const ShapeSolver& solver,
@@ -154,34 +172,57 @@ TEST_F(FlexiblePrmTest, SameSeedSamePathForOneAndTwoThreads) {
 }
 
 TEST_F(FlexiblePrmTest, PaperStrategyGrowsTheSameRoadmapForOneAndTwoThreads) {
-  // Determinism of the paper's configuration: node for node the same roadmap after a few basic
-  // steps, whatever the thread count (whether or not it is solved by then).
-  std::vector<Configuration> nodes[2];
-  std::size_t edges[2] = {0, 0};
-  for (int threads : {1, 2}) {
-    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    PlannerOptions options = test_options(2, world);
-    options.strategy = PlannerStrategy::paper;
-    FlexiblePrm planner(plate, solver, validator, options);
+  PlannerOptions options = test_options(2, world);
+  options.strategy = PlannerStrategy::paper;
+  expect_same_roadmap_for_one_and_two_threads(options, world, 6);
+}
+
+TEST_F(FlexiblePrmTest, QueryTreesOfTheDefaultGrowTheSameRoadmapForOneAndTwoThreads) {
+  // Without the hole the goal cannot be reached, so every basic step runs every part, the
+  // query trees' share included (a few random walks keep it short).
+  PlannerOptions options = test_options(2, closed_world());
+  options.enhancement_nodes = 10;
+  expect_same_roadmap_for_one_and_two_threads(options, closed_world(), 2);
+}
+
+TEST_F(FlexiblePrmTest, DefaultStrategyKeepsTheQueryTreesWithinTheirShare) {
+  // The trees take rounds while their work is below tree_share of all work: at the end of
+  // each of their phases (the last round before another part reports) they have reached it,
+  // and tree_share 0 runs none.
+  const BoxWorld closed = closed_world();
+  const BoxWorldValidator closed_validator(plate, closed);
+  for (const double share : {0.0, 0.25, 0.5}) {
+    PlannerOptions options = test_options(3, closed);
+    options.enhancement_nodes = 10;
+    options.tree_share = share;
+    FlexiblePrm planner(plate, solver, closed_validator, options);
     planner.set_query(test::slot_start(), test::slot_goal());
-    planner.solve(TerminationCondition().with_max_steps(6));
-    for (std::size_t i = 0; i < planner.roadmap().node_count(); ++i)
-      nodes[threads - 1].push_back(planner.roadmap().node(i).configuration);
-    edges[threads - 1] = planner.roadmap().edge_count();
-  }
-  EXPECT_EQ(edges[0], edges[1]);
-  ASSERT_EQ(nodes[0].size(), nodes[1].size());
-  ASSERT_GT(nodes[0].size(), 2u);
-  for (std::size_t i = 0; i < nodes[0].size(); ++i) {
-    ASSERT_TRUE(test::near(nodes[0][i].pose.translation, nodes[1][i].pose.translation, 0.0)) << i;
-    ASSERT_TRUE(test::near(nodes[0][i].shape, nodes[1][i].shape, 0.0)) << i;
+    std::vector<PlannerStats> reports;
+    planner.solve(TerminationCondition().with_max_steps(3),
+                  [&](const PlannerStats& stats) { reports.push_back(stats); });
+    const PlannerStats stats = planner.stats();
+    if (share == 0.0) {
+      EXPECT_EQ(stats.tree_rounds, 0u);
+      EXPECT_EQ(stats.tree_work, 0u);
+      continue;
+    }
+    EXPECT_GT(stats.tree_rounds, 0u) << "share " << share;
+    std::size_t phases = 0;
+    for (std::size_t k = 1; k + 1 < reports.size(); ++k) {
+      const bool round_ended = reports[k].tree_rounds > reports[k - 1].tree_rounds;
+      if (!round_ended || reports[k + 1].tree_rounds != reports[k].tree_rounds) continue;
+      ++phases;
+      const double work = double(reports[k].collision_checks + reports[k].equilibria);
+      EXPECT_GE(double(reports[k].tree_work), share * work)
+          << "share " << share << ", report " << k;
+    }
+    EXPECT_GE(phases, 2u) << "share " << share;
+    EXPECT_LT(double(stats.tree_work), double(stats.collision_checks + stats.equilibria));
   }
 }
 
 TEST_F(FlexiblePrmTest, UnreachableGoalExhaustsTheBudget) {
-  // Close the hole: the +x side cannot be reached.
-  BoxWorld closed = world;
-  closed.obstacles.emplace_back(Eigen::Vector3d(-0.02, -1, -1), Eigen::Vector3d(0.02, 1, 1));
+  const BoxWorld closed = closed_world();
   const BoxWorldValidator closed_validator(plate, closed);
   FlexiblePrm planner(plate, solver, closed_validator, test_options(1, closed));
   EXPECT_EQ(planner.solve(TerminationCondition()), PlannerStatus::no_query);
