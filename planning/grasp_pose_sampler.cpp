@@ -6,12 +6,12 @@
 
 namespace fprm {
 
-GraspPoseSampler::GraspPoseSampler(const ShapeSolver& solver,
+GraspPoseSampler::GraspPoseSampler(const Plate& plate, const ShapeSolver& solver,
                                    const ConfigurationValidator& validator,
                                    const PlannerOptions& options)
-    : solver_(solver), validator_(validator), options_(options) {
+    : plate_(plate), solver_(solver), validator_(validator), options_(options) {
   if (options.sampler != GraspSampling::wrench) return;
-  elastica_ = std::make_unique<const ElasticaSolver>(options.plate);
+  elastica_ = std::make_unique<const ElasticaSolver>(plate);
   wrench_ = std::make_unique<const WrenchSampler>(*elastica_);
 }
 
@@ -31,7 +31,7 @@ ShapeResult GraspPoseSampler::solve_sample(std::uint64_t index, std::mt19937_64&
   if (drawn.kept.empty()) return {};
   const ElasticaSolution& e = drawn.kept.front();
   grasp = e.grasp;
-  return solver_.solve(grasp, bezier_start(options_.plate, e));
+  return solver_.solve(grasp, bezier_start(plate_, e));
 }
 
 GraspPoseSampler::Samples GraspPoseSampler::sample(std::uint64_t first, std::size_t count,

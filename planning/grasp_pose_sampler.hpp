@@ -24,10 +24,10 @@ namespace fprm {
 /// stream i, so a sample does not depend on threads or on the samples before it. Thread-safe.
 class GraspPoseSampler {
  public:
-  /// The solver, validator and options must outlive the sampler; with wrench sampling,
-  /// options.plate must be valid (resolved() sets it; InputError otherwise).
-  GraspPoseSampler(const ShapeSolver& solver, const ConfigurationValidator& validator,
-                   const PlannerOptions& options);
+  /// The solver, validator and options must outlive the sampler; `plate` is the one `solver`
+  /// solves (its elastica is what wrench sampling draws from; InputError if it is not valid).
+  GraspPoseSampler(const Plate& plate, const ShapeSolver& solver,
+                   const ConfigurationValidator& validator, const PlannerOptions& options);
   ~GraspPoseSampler();
 
   struct Samples {
@@ -44,6 +44,7 @@ class GraspPoseSampler {
   // equilibrium (not admissible when no wrench draw is kept).
   ShapeResult solve_sample(std::uint64_t index, std::mt19937_64& engine, Grasp& grasp) const;
 
+  Plate plate_;
   const ShapeSolver& solver_;
   const ConfigurationValidator& validator_;
   const PlannerOptions& options_;

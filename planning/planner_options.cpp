@@ -44,7 +44,6 @@ std::string_view to_string(GraspSampling sampling) {
 PlannerOptions resolved(const PlannerOptions& options, const Plate& plate) {
   using namespace planner_tuning;
   PlannerOptions out = options;
-  out.plate = plate;
   if (out.resolution <= 0.0) out.resolution = kResolutionFraction * plate.length;
   if (out.shape_match_tolerance <= 0.0)
     out.shape_match_tolerance = kShapeMatchFraction * plate.length;

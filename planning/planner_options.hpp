@@ -201,9 +201,6 @@ struct PlannerOptions {
   /// The translation of the plate frame is sampled in this box. Required (non-empty).
   Eigen::AlignedBox3d workspace;
   GraspSampling sampler = GraspSampling::grasp;  ///< scene key planner.sampler
-  /// The plate planned for: set by resolved() (whatever it held before); the wrench sampler
-  /// integrates its elastica.
-  Plate plate;
   /// Rigid baseline ("can the plate get there without bending?"): every node keeps the start's
   /// grasp and shape, random walks move the pose only, and the goal is the goal's pose with the
   /// start's shape.

@@ -27,7 +27,7 @@ TEST_F(GraspPoseSamplerTest, SampleIDependsOnItsStreamIndexOnly) {
   // give exactly what 0..2 and then 3..5 give.
   for (const GraspSampling sampling : {GraspSampling::grasp, GraspSampling::wrench}) {
     options.sampler = sampling;
-    const GraspPoseSampler sampler(solver, validator, options);
+    const GraspPoseSampler sampler(plate, solver, validator, options);
     const GraspPoseSampler::Samples whole = sampler.sample(0, 6, start());
     GraspPoseSampler::Samples first = sampler.sample(0, 3, start());
     const GraspPoseSampler::Samples second = sampler.sample(3, 3, start());
@@ -44,7 +44,7 @@ TEST_F(GraspPoseSamplerTest, SampleIDependsOnItsStreamIndexOnly) {
 
 TEST_F(GraspPoseSamplerTest, WrenchSamplingTakesTheFirstKeptWrenchOfEachBlock) {
   options.sampler = GraspSampling::wrench;
-  const GraspPoseSampler sampler(solver, validator, options);
+  const GraspPoseSampler sampler(plate, solver, validator, options);
   const GraspPoseSampler::Samples samples = sampler.sample(0, 8, start());
   ASSERT_FALSE(samples.configurations.empty());
   const ElasticaSolver elastica(plate);
@@ -79,7 +79,7 @@ TEST(GraspPoseSamplerWrench, BezierEquilibriaFollowTheElasticaSamples) {
   PlannerOptions options = resolved(test::test_options(3, world), belt);
   options.poses_per_grasp = 1;
   options.sampler = GraspSampling::wrench;
-  const GraspPoseSampler sampler(solver, validator, options);
+  const GraspPoseSampler sampler(belt, solver, validator, options);
   const std::size_t count = 16;
   const GraspPoseSampler::Samples samples = sampler.sample(0, count, Configuration{});
   // Uniform grasps in these bounds give an admissible equilibrium half of the time (docs/
@@ -107,7 +107,7 @@ TEST(GraspPoseSamplerWrench, BezierEquilibriaFollowTheElasticaSamples) {
 }
 
 TEST_F(GraspPoseSamplerTest, ReturnsValidEquilibriaInTheWorkspace) {
-  const GraspPoseSampler sampler(solver, validator, options);
+  const GraspPoseSampler sampler(plate, solver, validator, options);
   const GraspPoseSampler::Samples samples = sampler.sample(0, 8, start());
   ASSERT_FALSE(samples.configurations.empty());
   EXPECT_LE(samples.admissible, 8u);
@@ -123,7 +123,7 @@ TEST_F(GraspPoseSamplerTest, ReturnsValidEquilibriaInTheWorkspace) {
 
 TEST_F(GraspPoseSamplerTest, RigidBaselineKeepsTheStartsGraspAndShape) {
   options.rigid = true;
-  const GraspPoseSampler sampler(solver, validator, options);
+  const GraspPoseSampler sampler(plate, solver, validator, options);
   const Configuration s = start();
   const GraspPoseSampler::Samples samples = sampler.sample(0, 4, s);
   EXPECT_EQ(samples.admissible, 4u);

@@ -16,7 +16,7 @@ class RoadmapConnectorTest : public test::PlannerPartsTest {
 
   // Sampled nodes, ungrouped: nothing connected yet.
   std::vector<std::size_t> add_samples(std::size_t grasps) {
-    const GraspPoseSampler sampler(solver, validator, options);
+    const GraspPoseSampler sampler(plate, solver, validator, options);
     std::vector<std::size_t> added;
     for (Configuration& c : sampler.sample(0, grasps, start()).configurations)
       added.push_back(roadmap.add_node(std::move(c)));
