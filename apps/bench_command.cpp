@@ -156,6 +156,7 @@ std::map<std::string, std::string> fprm_settings(const PlannerOptions& o) {
           {"max_walk_steps", std::to_string(o.max_walk_steps)},
           {"max_reflections", std::to_string(o.max_reflections)},
           {"slide_origins", std::to_string(o.slide_origins)},
+          {"sampler", std::string(to_string(o.sampler))},
           {"tree_share", text(o.tree_share)}};
 }
 

@@ -64,6 +64,8 @@ print(json.dumps({'runs': rows, 'experiments': experiments, 'settings': settings
   const std::string fprm_settings = db_json["settings"]["fprm"];
   EXPECT_NE(fprm_settings.find("resolution = "), std::string::npos) << fprm_settings;
   EXPECT_NE(fprm_settings.find("poses_per_grasp = 200"), std::string::npos) << fprm_settings;
+  EXPECT_NE(fprm_settings.find("sampler = grasp"), std::string::npos) << fprm_settings;
+  EXPECT_NE(fprm_settings.find("tree_share = 0.5"), std::string::npos) << fprm_settings;
   const std::string rrt_settings = db_json["settings"]["ompl:RRTConnect"];
   EXPECT_NE(rrt_settings.find("range = "), std::string::npos) << rrt_settings;
   int fprm_solved = 0;
