@@ -63,8 +63,9 @@ struct PlannerStats {
 /// The planner's core: it keeps the roadmap, the query, the random streams' positions and the
 /// counters, and each basic step (section 3.1) runs its parts in order, adding what they return
 /// to the roadmap. fprm's slides of the query's components and, once per query, turns of the
-/// start's and goal's edges (PlateMoveChains); step 1, grasps_per_step grasps with N valid poses
-/// each (GraspPoseSampler); step 2, connection of the new nodes to nodes of other components
+/// start's and goal's edges (PlateMoveChains), then the query trees (QueryTrees) up to their
+/// share of the work (PlannerOptions::tree_share); step 1, grasps_per_step grasps with N valid
+/// poses each (GraspPoseSampler); step 2, connection of the new nodes to nodes of other components
 /// (RoadmapConnector, whose local plans EdgeValidator runs and counts); step 3, M random walks
 /// with reflections (RandomWalk) from nodes picked with probability failures/(attempts+1), every
 /// planner_tuning::kQueryWalkPeriod-th one instead a one-handed walk (PlateMoveChains) from the

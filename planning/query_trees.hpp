@@ -1,7 +1,7 @@
 #pragma once
 /// The query's two components grown as trees toward random targets and toward each other by
 /// short motions, RRT-Connect (Kuffner and LaValle 2000) on the equilibrium manifold: the
-/// planner's `trees` strategy (docs/planner.md, "Strategy trees").
+/// planner's `trees` strategy and a part of the default's basic step (docs/planner.md, "Trees").
 
 #include <atomic>
 #include <cstdint>
