@@ -163,8 +163,8 @@ int run_plan(const PlanFlags& flags) {
   write_path_file(flags.out, result.path_file());
   if (!flags.quiet)
     std::cerr << "fprm plan: wrote " << result.path.size() << " waypoints to " << flags.out
-              << "; certified clearance " << result.certified_clearance
-              << " m over the whole motion\n";
+              << "; certified clearance " << std::defaultfloat << std::setprecision(4)
+              << result.certified_clearance << " m over the whole motion\n";
   return exit_code::ok;
 }
 

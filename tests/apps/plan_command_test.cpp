@@ -6,8 +6,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 
 #include "tests/apps/cli_runner.hpp"
 
@@ -33,6 +35,20 @@ TEST(PlanCommand, FindsAValidPathThatTheValidatorAccepts) {
   const auto report = nlohmann::json::parse(validate.out);
   EXPECT_TRUE(report["valid"].get<bool>());
   EXPECT_LE(report["largest_step"].get<double>(), report["resolution"].get<double>());
+}
+
+TEST(PlanCommand, TheSummaryGivesTheCertifiedClearanceToFourDigits) {
+  // Clearances of a few millimetres must not print as 0.00 m.
+  const std::string scene = test::open_scene();
+  const std::string out = (fs::temp_directory_path() / "fprm_plan_summary_path.json").string();
+  fs::remove(out);
+  const auto plan = test::run_fprm("plan " + scene + " --out " + out);
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  const auto path = nlohmann::json::parse(test::slurp(out));
+  std::ostringstream expected;
+  expected << "certified clearance " << std::setprecision(4)
+           << path["stats"]["certified_clearance"].get<double>() << " m";
+  EXPECT_NE(plan.err.find(expected.str()), std::string::npos) << expected.str() << "\n" << plan.err;
 }
 
 TEST(PlanCommand, TheSamePathForOneAndTwoThreads) {
