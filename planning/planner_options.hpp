@@ -191,7 +191,8 @@ struct PlannerOptions {
   /// planner's two costly calls. Each basic step, after the slides and edge turns, the trees take
   /// rounds until their work since clear() is this fraction of all of it: a portfolio in which
   /// neither part can starve the other, decided by counts, not clocks, so the roadmap does not
-  /// depend on timing or threads. 0: no trees (fprm's f-PRM as it was before they joined it).
+  /// depend on timing or threads. 0: no trees (the slides, edge turns, sampling, connection and
+  /// walks alone).
   double tree_share = 0.5;
   double resolution = 0.0;             ///< m; 0: L/100
   double shape_match_tolerance = 0.0;  ///< m; 0: 1e-3 L
