@@ -14,6 +14,14 @@ struct Grasp {
   double theta = 0.0;
 };
 
+/// A box of grasps (x1, x3 in metres, theta in radians), ends included: what the planner samples
+/// and the wrench sampler keeps.
+struct GraspBounds {
+  Grasp min;
+  Grasp max;
+  bool contains(const Grasp& grasp) const;
+};
+
 /// Overwrites P0, P1, P(n-1), Pn of `points` (2 x (n+1)) with the values the grasp fixes:
 /// P0 = (0,0), P1 = (L/n, 0), P(n-1) = (x1 - (L/n) cos theta, x3 - (L/n) sin theta), Pn = (x1, x3).
 void apply_grasp(const Plate& plate, const Grasp& grasp, ControlPoints& points);

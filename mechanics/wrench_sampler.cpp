@@ -19,14 +19,7 @@ std::mt19937_64 sample_engine(std::uint64_t seed, std::uint64_t index) {
   return std::mt19937_64(sequence);
 }
 
-bool within(double value, double lo, double hi) { return value >= lo && value <= hi; }
-
 }  // namespace
-
-bool GraspBox::contains(const Grasp& grasp) const {
-  return within(grasp.x1, min.x1, max.x1) && within(grasp.x3, min.x3, max.x3) &&
-         within(grasp.theta, min.theta, max.theta);
-}
 
 WrenchSampler::WrenchSampler(const ElasticaSolver& solver) : solver_(solver) {}
 
@@ -58,7 +51,7 @@ StartWrench WrenchSampler::draw(std::uint64_t seed, std::uint64_t index) const {
 }
 
 WrenchRejection WrenchSampler::judge(const ElasticaSolution& e,
-                                     const std::optional<GraspBox>& box) const {
+                                     const std::optional<GraspBounds>& box) const {
   // The elastica is inextensible: its only strain is the bending strain kappa h / 2, within
   // epsilon_max exactly when the curvature is within the limit 2 epsilon_max / h.
   if (e.max_curvature > curvature_bound()) return WrenchRejection::curvature;
@@ -69,7 +62,7 @@ WrenchRejection WrenchSampler::judge(const ElasticaSolution& e,
 }
 
 WrenchSamples WrenchSampler::sample(std::uint64_t seed, std::uint64_t first, std::size_t count,
-                                    const std::optional<GraspBox>& box,
+                                    const std::optional<GraspBounds>& box,
                                     std::size_t max_kept) const {
   WrenchSamples out;
   for (std::uint64_t index = first; index < first + count && out.kept.size() < max_kept; ++index) {

@@ -18,13 +18,6 @@
 
 namespace fprm {
 
-/// A box of grasps (x1, x3 in metres, theta in radians), ends included.
-struct GraspBox {
-  Grasp min;
-  Grasp max;
-  bool contains(const Grasp& grasp) const;
-};
-
 /// A start wrench: the curvature at the clamp, 1/m, and the constant internal force, N.
 struct StartWrench {
   double curvature = 0.0;
@@ -72,11 +65,11 @@ class WrenchSampler {
   /// The start wrench of sample `index` of `seed`.
   StartWrench draw(std::uint64_t seed, std::uint64_t index) const;
   /// Why the equilibrium `e` would not be kept (none: it would), the box optional.
-  WrenchRejection judge(const ElasticaSolution& e, const std::optional<GraspBox>& box) const;
+  WrenchRejection judge(const ElasticaSolution& e, const std::optional<GraspBounds>& box) const;
   /// Samples first .. first + count - 1 of `seed`, integrated and judged; with `box`, only
   /// grasps inside it are kept. Stops once `max_kept` are kept.
   WrenchSamples sample(std::uint64_t seed, std::uint64_t first, std::size_t count,
-                       const std::optional<GraspBox>& box = std::nullopt,
+                       const std::optional<GraspBounds>& box = std::nullopt,
                        std::size_t max_kept = std::numeric_limits<std::size_t>::max()) const;
 
  private:

@@ -9,7 +9,7 @@ namespace fprm {
 GraspPoseSampler::GraspPoseSampler(const Plate& plate, const ShapeSolver& solver,
                                    const ConfigurationValidator& validator,
                                    const PlannerOptions& options)
-    : plate_(plate), solver_(solver), validator_(validator), options_(options) {
+    : solver_(solver), validator_(validator), options_(options) {
   if (options.sampler != GraspSampling::wrench) return;
   elastica_ = std::make_unique<const ElasticaSolver>(plate);
   wrench_ = std::make_unique<const WrenchSampler>(*elastica_);
@@ -26,12 +26,11 @@ ShapeResult GraspPoseSampler::solve_sample(std::uint64_t index, std::mt19937_64&
     return solver_.solve(grasp);
   }
   const std::uint64_t draws = planner_tuning::kWrenchDrawsPerGrasp;
-  const WrenchSamples drawn =
-      wrench_->sample(options_.seed, index * draws, draws, GraspBox{b.min, b.max}, 1);
+  const WrenchSamples drawn = wrench_->sample(options_.seed, index * draws, draws, b, 1);
   if (drawn.kept.empty()) return {};
   const ElasticaSolution& e = drawn.kept.front();
   grasp = e.grasp;
-  return solver_.solve(grasp, bezier_start(plate_, e));
+  return solver_.solve(grasp, bezier_start(elastica_->plate(), e));
 }
 
 GraspPoseSampler::Samples GraspPoseSampler::sample(std::uint64_t first, std::size_t count,

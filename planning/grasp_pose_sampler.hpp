@@ -44,7 +44,6 @@ class GraspPoseSampler {
   // equilibrium (not admissible when no wrench draw is kept).
   ShapeResult solve_sample(std::uint64_t index, std::mt19937_64& engine, Grasp& grasp) const;
 
-  Plate plate_;
   const ShapeSolver& solver_;
   const ConfigurationValidator& validator_;
   const PlannerOptions& options_;

@@ -115,12 +115,6 @@ inline constexpr double kGraspThetaAbs = 3.141592653589793;
 inline constexpr std::size_t kWrenchDrawsPerGrasp = 64;
 }  // namespace planner_tuning
 
-/// Box of grasp parameters (x1, x3 in metres, theta in radians) sampled by the planner.
-struct GraspBounds {
-  Grasp min;
-  Grasp max;
-};
-
 /// Default grasp bounds for a plate of length L (see planner_tuning).
 GraspBounds default_grasp_bounds(const Plate& plate);
 

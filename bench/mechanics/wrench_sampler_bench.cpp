@@ -101,12 +101,11 @@ void bench_plate(const std::string& path) {
                                  : path.find_last_of('/', slash - 1);
   const std::string name = folder == std::string::npos ? path : path.substr(folder + 1);
   const GraspBounds bounds = default_grasp_bounds(plate);
-  const GraspBox box{bounds.min, bounds.max};
 
   const ElasticaSolver elastica(plate);
   const WrenchSampler wrench(elastica);
   const Sampler by_wrench = [&](std::uint64_t first, std::size_t count) {
-    WrenchSamples s = wrench.sample(kSeed, first, count, box);
+    WrenchSamples s = wrench.sample(kSeed, first, count, bounds);
     Batch b{s.drawn, {}};
     for (const ElasticaSolution& e : s.kept) b.kept.push_back(e.grasp);
     return b;
@@ -124,7 +123,7 @@ void bench_plate(const std::string& path) {
     Batch b{count, {}};
     for (std::uint64_t i = first; i < first + count; ++i) {
       const Grasp g = uniform_grasp(bounds, i);
-      if (wrench.judge(elastica.solve(g), box) == WrenchRejection::none) b.kept.push_back(g);
+      if (wrench.judge(elastica.solve(g), bounds) == WrenchRejection::none) b.kept.push_back(g);
     }
     return b;
   };

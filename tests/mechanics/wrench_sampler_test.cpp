@@ -168,7 +168,7 @@ TEST(WrenchSampler, RejectsWhatItMust) {
   ASSERT_LE(s_shape.max_curvature, limit);
   EXPECT_EQ(sampler.judge(s_shape, std::nullopt), WrenchRejection::unstable);
   // The box: a quarter arc ends at theta = pi/2, outside a box of |theta| <= 1.
-  const GraspBox box{Grasp{-length, -length, -1.0}, Grasp{length, length, 1.0}};
+  const GraspBounds box{Grasp{-length, -length, -1.0}, Grasp{length, length, 1.0}};
   const ElasticaSolution quarter = solver.integrate(0.5 * pi / length, zero);
   EXPECT_EQ(sampler.judge(quarter, box), WrenchRejection::outside_box);
   EXPECT_EQ(sampler.judge(quarter, std::nullopt), WrenchRejection::none);

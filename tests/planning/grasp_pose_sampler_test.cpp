@@ -49,7 +49,7 @@ TEST_F(GraspPoseSamplerTest, WrenchSamplingTakesTheFirstKeptWrenchOfEachBlock) {
   ASSERT_FALSE(samples.configurations.empty());
   const ElasticaSolver elastica(plate);
   const WrenchSampler wrench(elastica);
-  const GraspBox box{options.grasp_bounds.min, options.grasp_bounds.max};
+  const GraspBounds& box = options.grasp_bounds;
   std::vector<Grasp> expected;
   for (std::uint64_t i = 0; i < 8; ++i) {
     const std::uint64_t k = planner_tuning::kWrenchDrawsPerGrasp;
@@ -87,7 +87,7 @@ TEST(GraspPoseSamplerWrench, BezierEquilibriaFollowTheElasticaSamples) {
   EXPECT_GE(samples.admissible, count * 3 / 4);
   const ElasticaSolver elastica(belt);
   const WrenchSampler wrench(elastica);
-  const GraspBox box{options.grasp_bounds.min, options.grasp_bounds.max};
+  const GraspBounds& box = options.grasp_bounds;
   std::size_t compared = 0;
   for (std::uint64_t i = 0; i < count; ++i) {
     const std::uint64_t k = planner_tuning::kWrenchDrawsPerGrasp;
