@@ -11,6 +11,7 @@ fprm_add_module(geometry
     mesh_reader.cpp
     midline_self_contact.cpp
     obstacle_assembly.cpp
+    oriented_box.cpp
     pose_range.cpp
     plate_surface.cpp
     rigid_transform.cpp
@@ -33,6 +34,7 @@ fprm_add_module(geometry
     mesh_reader.hpp
     midline_self_contact.hpp
     obstacle_assembly.hpp
+    oriented_box.hpp
     pose_range.hpp
     plate_surface.hpp
     rigid_transform.hpp

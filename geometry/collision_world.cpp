@@ -47,7 +47,7 @@ double plane_gap(const Eigen::Vector3d& n, const Eigen::Vector3d& p, const Eigen
 struct PairItem {
   int obstacle, plate;
   double lower;  // squared distance lower bound of the pair's boxes
-  double size;   // sum of the boxes' squared diagonals: the tie-break, smaller first
+  double size;   // sum of the oriented boxes' squared half diagonals: the tie-break, smaller first
 };
 
 // The plate under one pose, evaluated lazily: a query touches only the plate nodes and
@@ -57,15 +57,18 @@ struct PairItem {
 // stamps; one per thread, reused (no allocation once grown).
 class PosedPlate {
  public:
-  void reset(const TriangleMesh& mesh, const std::vector<TreeNode>& tree, const Pose& pose) {
+  void reset(const TriangleMesh& mesh, const std::vector<TreeNode>& tree,
+             const std::vector<OrientedBox>& oriented, const Pose& pose) {
     mesh_ = &mesh;
     tree_ = &tree;
+    oriented_ = &oriented;
     rotation_ = rotation_matrix(pose.rotation);
     abs_rotation_ = rotation_.cwiseAbs();
     translation_ = pose.translation;
     if (++generation_ == 0) {  // wrapped: forget every stamp
       std::fill(vertex_stamp_.begin(), vertex_stamp_.end(), 0u);
       std::fill(node_stamp_.begin(), node_stamp_.end(), 0u);
+      std::fill(oriented_stamp_.begin(), oriented_stamp_.end(), 0u);
       generation_ = 1;
     }
     if (vertices_.size() < static_cast<std::size_t>(mesh.vertices.rows())) {
@@ -75,6 +78,8 @@ class PosedPlate {
     if (node_boxes_.size() < tree.size()) {
       node_boxes_.resize(tree.size());
       node_stamp_.resize(tree.size(), 0u);
+      oriented_boxes_.resize(tree.size());
+      oriented_stamp_.resize(tree.size(), 0u);
     }
   }
 
@@ -105,6 +110,18 @@ class PosedPlate {
     return node_boxes_[n];
   }
 
+  // Node n's oriented box in the world.
+  const OrientedBox& oriented_box(int n) {
+    if (oriented_stamp_[n] != generation_) {
+      const OrientedBox& local = (*oriented_)[n];
+      oriented_boxes_[n].axes = rotation_ * local.axes;
+      oriented_boxes_[n].centre = rotation_ * local.centre + translation_;
+      oriented_boxes_[n].half = local.half;
+      oriented_stamp_[n] = generation_;
+    }
+    return oriented_boxes_[n];
+  }
+
   // The world triangle of face f and its box.
   void face(int f, const Eigen::Vector3d*& a, const Eigen::Vector3d*& b, const Eigen::Vector3d*& c,
             Eigen::AlignedBox3d& box) {
@@ -124,6 +141,9 @@ class PosedPlate {
   std::vector<unsigned> vertex_stamp_;
   std::vector<Eigen::AlignedBox3d> node_boxes_;
   std::vector<unsigned> node_stamp_;
+  const std::vector<OrientedBox>* oriented_ = nullptr;
+  std::vector<OrientedBox> oriented_boxes_;
+  std::vector<unsigned> oriented_stamp_;
 };
 
 // Queries on a pose or plate outside the documented ranges answer as for a collision
@@ -154,12 +174,14 @@ PlateCollisionModel::PlateCollisionModel(TriangleMesh plate_local)
       face_boxes[f].extend(mesh_.vertices.row(mesh_.faces(f, k)).transpose());
   refit_boxes(tree_, face_boxes, node_boxes);
   for (std::size_t n = 0; n < tree_.size(); ++n) tree_[n].box = node_boxes[n];
+  oriented_ = plate_node_boxes(tree_, mesh_);
 }
 
 struct CollisionWorld::Impl {
   std::vector<TreeNode> nodes;
   std::vector<Triangle> triangles;  // tree order
   std::vector<Eigen::AlignedBox3d> boxes;
+  std::vector<OrientedBox> oriented;     // per node
   std::vector<Eigen::Vector3d> normals;  // unit face normals, tree order
   std::vector<int> components;           // tree order
   std::vector<int> closed;               // ids of closed components
@@ -176,7 +198,7 @@ struct CollisionWorld::Impl {
 
   static PosedPlate& pose_plate(const PlateCollisionModel& plate, const Pose& pose) {
     thread_local PosedPlate posed;
-    posed.reset(plate.mesh(), plate.tree_, pose);
+    posed.reset(plate.mesh(), plate.tree_, plate.oriented_, pose);
     return posed;
   }
 
@@ -278,15 +300,24 @@ struct CollisionWorld::Impl {
   // Least squared triangle distance below `cap2` (cap2 itself when none is); returns as soon as
   // one below `cap2` is found when `first_below` is set. Best-first: pairs are expanded in order
   // of their boxes' distance, ties (overlapping boxes) smallest pair first, so the first leaves
-  // reached are the nearest and the bound prunes the rest early.
+  // reached are the nearest and the bound prunes the rest early. A pair's bound is the larger
+  // of its axis-aligned and its oriented boxes' gaps: near a dense mesh turned off the axes
+  // (a voxel shell, a CAD part in an arbitrary frame) axis-aligned boxes are as thick as they
+  // are wide and overlap everything within a few millimetres of the plate, oriented ones lie
+  // flat on the faces and the plate (bench/geometry, CavityMargin).
   double min_squared_distance(const PlateCollisionModel& plate, PosedPlate& posed, double cap2,
                               bool first_below) const {
     double best = cap2;
     auto make = [&](int o, int p) {
-      const Eigen::AlignedBox3d& a = nodes[o].box;
-      const Eigen::AlignedBox3d& b = posed.node_box(p);
-      return PairItem{o, p, box_squared_distance(a, b),
-                      a.sizes().squaredNorm() + b.sizes().squaredNorm()};
+      // The axis-aligned boxes first (cheaper); the oriented ones only where those do not
+      // already rule the pair out.
+      double lower = box_squared_distance(nodes[o].box, posed.node_box(p));
+      if (lower < best) {
+        const double gap = oriented_box_gap(oriented[o], posed.oriented_box(p));
+        lower = std::max(lower, gap * gap);
+      }
+      return PairItem{o, p, lower,
+                      oriented[o].half.squaredNorm() + plate.oriented_[p].half.squaredNorm()};
     };
     auto later = [](const PairItem& x, const PairItem& y) {
       return x.lower != y.lower ? x.lower > y.lower : x.size > y.size;
@@ -301,7 +332,6 @@ struct CollisionWorld::Impl {
       if (item.lower >= best) break;  // every pair left is at least as far
       const TreeNode& on = nodes[item.obstacle];
       const TreeNode& pn = plate.tree_[item.plate];
-      const Eigen::AlignedBox3d& pbox = posed.node_box(item.plate);
       if (on.count > 0 && pn.count > 0) {
         for (int j = pn.first; j < pn.first + pn.count; ++j) {
           const Eigen::Vector3d *a0, *a1, *a2;
@@ -325,8 +355,9 @@ struct CollisionWorld::Impl {
         }
         continue;
       }
-      const bool split_obstacle = pn.count > 0 || (on.count == 0 && on.box.sizes().squaredNorm() >=
-                                                                        pbox.sizes().squaredNorm());
+      const bool split_obstacle =
+          pn.count > 0 || (on.count == 0 && oriented[item.obstacle].half.squaredNorm() >=
+                                                plate.oriented_[item.plate].half.squaredNorm());
       for (const PairItem& child :
            split_obstacle
                ? std::array{make(item.obstacle + 1, item.plate), make(on.first, item.plate)}
@@ -366,6 +397,7 @@ CollisionWorld::CollisionWorld(const ObstacleAssembly& assembly) : impl_(std::ma
   }
   for (std::size_t c = 0; c < component_closed.size(); ++c)
     if (component_closed[c]) impl_->closed.push_back(static_cast<int>(c));
+  impl_->oriented = principal_node_boxes(impl_->nodes, impl_->triangles);
 
   if (count == 0) return;
   impl_->device = rtcNewDevice(nullptr);

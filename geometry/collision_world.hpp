@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fprm/geometry/obstacle_assembly.hpp"
+#include "fprm/geometry/oriented_box.hpp"
 #include "fprm/geometry/rigid_transform.hpp"
 #include "fprm/geometry/triangle_mesh.hpp"
 #include "fprm/geometry/triangle_tree.hpp"
@@ -13,7 +14,8 @@
 namespace fprm {
 
 /// One plate shape (its mesh in the plate frame) prepared for queries under many poses: the
-/// box tree (in the plate frame) and its vertex normals are computed once here, and each query
+/// box tree (in the plate frame, axis-aligned and oriented boxes) and its vertex normals are
+/// computed once here, and each query
 /// only moves the boxes and vertices its traversal reaches. Build one per equilibrium
 /// shape and reuse it for every pose of that shape (the N poses per shape of the paper's
 /// sampling, the rigid phase of a local path). Cheap to build (O(triangles), no sorting); faces
@@ -29,6 +31,7 @@ class PlateCollisionModel {
   friend class CollisionWorld;
   TriangleMesh mesh_;
   std::vector<TreeNode> tree_;                                         // boxes in the plate frame
+  std::vector<OrientedBox> oriented_;                                  // per node, plate frame
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> normals_;  // unit, per vertex
 };
 
@@ -42,7 +45,8 @@ struct CollisionCounters {
 
 /// Answers whether a plate in a pose touches the obstacles and how far it stays from them.
 /// The exact queries use fprm's own box trees (a static tree over the obstacles and the plate's
-/// tree moved with the pose, traversed together) with exact triangle tests at the leaves; see
+/// tree moved with the pose, traversed together; the distance queries bound pairs by oriented
+/// boxes too) with exact triangle tests at the leaves; see
 /// bench/geometry for the comparison with the CGAL AABB tree and FCL that chose them.
 /// ray_clearance uses an Embree scene. "Exact" means exact geometry in double precision:
 /// rounding can flip a verdict only for contacts within a few ulps of the coordinates.

@@ -4,6 +4,7 @@ fprm_add_test_suite(fprm_geometry_tests
     collision_world_test.cpp
     midline_self_contact_test.cpp
     obstacle_assembly_test.cpp
+    oriented_box_test.cpp
     off_reader_test.cpp
     plate_surface_test.cpp
     ply_reader_test.cpp

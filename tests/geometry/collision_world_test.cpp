@@ -65,6 +65,15 @@ struct BruteForce {
   }
 };
 
+// Adds `part`'s triangles to `all`.
+void append(TriangleMesh& all, const TriangleMesh& part) {
+  const Eigen::Index v0 = all.vertices.rows(), f0 = all.faces.rows();
+  all.vertices.conservativeResize(v0 + part.vertices.rows(), 3);
+  all.vertices.bottomRows(part.vertices.rows()) = part.vertices;
+  all.faces.conservativeResize(f0 + part.faces.rows(), 3);
+  all.faces.bottomRows(part.faces.rows()) = part.faces.array() + static_cast<int>(v0);
+}
+
 // A small cluttered scene: a closed box, two tubes at angles, an open floor plane.
 struct Scene {
   std::vector<ObstacleMesh> parts;
@@ -87,11 +96,7 @@ Scene cluttered_scene() {
   for (const ObstacleMesh& part : scene.parts) {
     const TriangleMesh placed = transformed(part.mesh, part.pose);
     if (part.name != "floor") scene.brute.solids.push_back(placed);
-    const Eigen::Index v0 = all.vertices.rows(), f0 = all.faces.rows();
-    all.vertices.conservativeResize(v0 + placed.vertices.rows(), 3);
-    all.vertices.bottomRows(placed.vertices.rows()) = placed.vertices;
-    all.faces.conservativeResize(f0 + placed.faces.rows(), 3);
-    all.faces.bottomRows(placed.faces.rows()) = placed.faces.array() + static_cast<int>(v0);
+    append(all, placed);
   }
   return scene;
 }
@@ -179,6 +184,69 @@ TEST(CollisionWorld, AgreesWithBruteForceOnThePipesAssembly) {
   }
   EXPECT_GT(collisions, pose_count / 5);
   EXPECT_LT(collisions, pose_count * 4 / 5);
+}
+
+// A square wall of side `size` at height z, tessellated into cells x cells squares.
+TriangleMesh grid_wall(double size, int cells, double z) {
+  TriangleMesh mesh;
+  mesh.vertices.resize((cells + 1) * (cells + 1), 3);
+  for (int i = 0; i <= cells; ++i)
+    for (int j = 0; j <= cells; ++j)
+      mesh.vertices.row(i * (cells + 1) + j) << size * (double(i) / cells - 0.5),
+          size * (double(j) / cells - 0.5), z;
+  mesh.faces.resize(2 * cells * cells, 3);
+  for (int i = 0, f = 0; i < cells; ++i)
+    for (int j = 0; j < cells; ++j) {
+      const int a = i * (cells + 1) + j, b = a + cells + 1;
+      mesh.faces.row(f++) << a, b, b + 1;
+      mesh.faces.row(f++) << a, b + 1, a + 1;
+    }
+  return mesh;
+}
+
+TEST(CollisionWorld, AgreesWithBruteForceBetweenDenseTurnedWalls) {
+  // A plate a few millimetres from two finely tessellated parallel walls, all turned off the
+  // axes: every plate triangle is near many wall triangles, the case where the trees' bounds
+  // (axis-aligned and oriented boxes) decide which pairs are tested exactly.
+  const Pose turn{V(0.0, 0.0, 0.0), V(0.5, -0.8, 0.3)};
+  const std::vector<ObstacleMesh> walls = {{"below", grid_wall(0.3, 30, -0.01), turn},
+                                           {"above", grid_wall(0.3, 30, 0.01), turn}};
+  const CollisionWorld world(ObstacleAssembly::from_meshes(walls));
+  BruteForce brute;
+  for (const ObstacleMesh& wall : walls) {
+    append(brute.all, transformed(wall.mesh, wall.pose));
+  }
+  ControlPoints bent(2, 8);
+  for (int i = 0; i < 8; ++i) bent.col(i) << 0.02 * i, 0.004 * std::sin(0.5 * i);
+  const TriangleMesh local = triangulate_plate(BezierCurve(bent), 0.05);
+  const PlateCollisionModel model(local);
+  const Eigen::Matrix3d rotation = rotation_matrix(turn.rotation);
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> shift(-0.05, 0.05), lift(-0.008, 0.004), tilt(-0.06, 0.06),
+      spin(-3.0, 3.0);
+  int collisions = 0;
+  const int pose_count = test::case_count(24, 6);
+  for (int trial = 0; trial < pose_count; ++trial) {
+    // The plate's pose between the walls, then the walls' turn applied to it too.
+    const V position(shift(rng) - 0.07, shift(rng), lift(rng));
+    const V angles(tilt(rng), tilt(rng), spin(rng));
+    const Eigen::Matrix3d between =
+        rotation_matrix(V(0.0, 0.0, angles.z())) * rotation_matrix(V(angles.x(), angles.y(), 0.0));
+    const Pose pose{rotation * position, rotation_vector(rotation * between)};
+    const TriangleMesh placed = transformed(local, pose);
+    const bool expected = brute.in_collision(placed);
+    const double expected_clearance = std::sqrt(brute.squared_clearance(placed));
+    ASSERT_EQ(world.in_collision(model, pose), expected) << trial;
+    ASSERT_NEAR(world.clearance(model, pose), expected_clearance, 1e-9) << trial;
+    for (double cap : {0.001, 0.003, 0.01})
+      ASSERT_NEAR(world.clearance_up_to(model, pose, cap), std::min(cap, expected_clearance), 1e-9)
+          << trial << " " << cap;
+    for (double d : {0.5 * expected_clearance, expected_clearance + 1e-6})
+      ASSERT_EQ(world.closer_than(model, pose, d), expected || expected_clearance < d)
+          << trial << " " << d;
+    collisions += expected;
+  }
+  EXPECT_LT(collisions, pose_count / 2);  // most poses are free, so the distances were tested
 }
 
 TEST(CollisionWorld, PlateAboveAPlaneIsAtItsHeight) {
