@@ -166,8 +166,9 @@ std::vector<OrientedBox> plate_node_boxes(const std::vector<TreeNode>& tree,
     }
     const double norm = std::sqrt(ax * ax + az * az);
     if (norm > 0.0) {
-      ax /= norm;
-      az /= norm;
+      const double inverse = 1.0 / norm;
+      ax *= inverse;
+      az *= inverse;
     } else {
       ax = 1.0;
       az = 0.0;

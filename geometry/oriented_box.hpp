@@ -13,10 +13,12 @@
 namespace fprm {
 
 /// The points c + A (s1, s2, s3) with |s_k| <= half_k: A orthonormal (its columns the axes).
+/// Left uninitialised by default: the builders fill every field, and clearing the plate's,
+/// which are built per shape, would add about 5 % to the cost of a plate's collision model.
 struct OrientedBox {
-  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d axes;
+  Eigen::Vector3d centre;
+  Eigen::Vector3d half;
 };
 
 /// A lower bound of the distance between any point of `a` and any point of `b`: the largest gap
