@@ -106,8 +106,7 @@ std::vector<OrientedBox> plate_node_boxes(const std::vector<TreeNode>& tree,
   // an inner node's the children's axes averaged by their face counts (close to its own chord
   // along a bent strip). Extents: a leaf's corners, an inner node's children's box corners
   // (slightly looser than its vertices, but O(1) a node). Scalar code throughout: small Eigen
-  // vectors assembled from scalars stall on store forwarding, which made this cost more than
-  // the rest of the plate's model.
+  // vectors assembled from scalars stall on store forwarding, at about twice the cost here.
   std::vector<OrientedBox> boxes(tree.size());
   struct Turn {
     double ax = 1.0, az = 0.0;  // the box's axis in (x, z)
