@@ -7,45 +7,6 @@
 
 namespace fprm {
 
-namespace {
-
-// The contiguous range [begin, end) of tree positions under each node: a leaf's own, an inner
-// node's from its children (which come after it, so a backward pass sees them first).
-std::vector<std::pair<int, int>> node_ranges(const std::vector<TreeNode>& tree) {
-  std::vector<std::pair<int, int>> ranges(tree.size());
-  for (int n = static_cast<int>(tree.size()) - 1; n >= 0; --n) {
-    const TreeNode& node = tree[n];
-    ranges[n] = node.count > 0 ? std::pair{node.first, node.first + node.count}
-                               : std::pair{ranges[n + 1].first, ranges[node.first].second};
-  }
-  return ranges;
-}
-
-// Fits each node's box to its vertices along the axes `axes_of(node)` chose.
-template <class Corner, class Axes>
-std::vector<OrientedBox> fitted_boxes(const std::vector<TreeNode>& tree, Corner corner,
-                                      Axes axes_of) {
-  const std::vector<std::pair<int, int>> ranges = node_ranges(tree);
-  std::vector<OrientedBox> boxes(tree.size());
-  for (std::size_t n = 0; n < tree.size(); ++n) {
-    OrientedBox& box = boxes[n];
-    box.axes = axes_of(static_cast<int>(n), ranges[n]);
-    Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-    Eigen::Vector3d high = -low;
-    for (int k = ranges[n].first; k < ranges[n].second; ++k)
-      for (int c = 0; c < 3; ++c) {
-        const Eigen::Vector3d along = box.axes.transpose() * corner(k, c);
-        low = low.cwiseMin(along);
-        high = high.cwiseMax(along);
-      }
-    box.centre = box.axes * (0.5 * (low + high));
-    box.half = 0.5 * (high - low);
-  }
-  return boxes;
-}
-
-}  // namespace
-
 double oriented_box_gap(const OrientedBox& a, const OrientedBox& b) {
   const Eigen::Matrix3d c = a.axes.transpose() * b.axes;
   const Eigen::Matrix3d abs_c = c.cwiseAbs();
@@ -60,10 +21,11 @@ std::vector<OrientedBox> principal_node_boxes(
     const std::vector<TreeNode>& tree,
     const std::vector<std::array<Eigen::Vector3d, 3>>& triangles) {
   // Sums of the vertices and their outer products per node, bottom-up, give every node's
-  // covariance in O(nodes).
+  // covariance in O(nodes); its extents along the covariance's eigenvectors take its vertices.
+  const std::vector<std::pair<int, int>> ranges = node_ranges(tree);
   std::vector<Eigen::Vector3d> sum(tree.size());
   std::vector<Eigen::Matrix3d> outer(tree.size());
-  std::vector<double> count(tree.size());
+  std::vector<OrientedBox> boxes(tree.size());
   for (int n = static_cast<int>(tree.size()) - 1; n >= 0; --n) {
     const TreeNode& node = tree[n];
     if (node.count > 0) {
@@ -74,29 +36,35 @@ std::vector<OrientedBox> principal_node_boxes(
           sum[n] += p;
           outer[n] += p * p.transpose();
         }
-      count[n] = 3.0 * node.count;
     } else {
       sum[n] = sum[n + 1] + sum[node.first];
       outer[n] = outer[n + 1] + outer[node.first];
-      count[n] = count[n + 1] + count[node.first];
     }
+    const double points = 3.0 * (ranges[n].second - ranges[n].first);
+    const Eigen::Vector3d mean = sum[n] / points;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(outer[n] / points - mean * mean.transpose());
+    Eigen::Matrix3d axes = solver.eigenvectors();
+    // computeDirect's vectors are orthonormal up to rounding; re-orthonormalise so that the
+    // projections bound the points exactly as an orthonormal frame would.
+    axes.col(0).normalize();
+    axes.col(1) = (axes.col(1) - axes.col(1).dot(axes.col(0)) * axes.col(0)).normalized();
+    axes.col(2) = axes.col(0).cross(axes.col(1));
+    if (!axes.allFinite()) axes.setIdentity();
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d high = -low;
+    for (int k = ranges[n].first; k < ranges[n].second; ++k)
+      for (const Eigen::Vector3d& p : triangles[k]) {
+        const Eigen::Vector3d along = axes.transpose() * p;
+        low = low.cwiseMin(along);
+        high = high.cwiseMax(along);
+      }
+    OrientedBox& box = boxes[n];
+    box.axes = axes;
+    box.centre = axes * (0.5 * (low + high));
+    box.half = 0.5 * (high - low);
   }
-  return fitted_boxes(
-      tree, [&](int k, int c) -> const Eigen::Vector3d& { return triangles[k][c]; },
-      [&](int n, std::pair<int, int>) {
-        const Eigen::Vector3d mean = sum[n] / count[n];
-        const Eigen::Matrix3d covariance = outer[n] / count[n] - mean * mean.transpose();
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-        solver.computeDirect(covariance);
-        Eigen::Matrix3d axes = solver.eigenvectors();
-        // computeDirect's vectors are orthonormal up to rounding; re-orthonormalise so that
-        // the projections bound the points exactly as an orthonormal frame would.
-        axes.col(0).normalize();
-        axes.col(1) = (axes.col(1) - axes.col(1).dot(axes.col(0)) * axes.col(0)).normalized();
-        axes.col(2) = axes.col(0).cross(axes.col(1));
-        if (!axes.allFinite()) axes.setIdentity();
-        return axes;
-      });
+  return boxes;
 }
 
 std::vector<OrientedBox> plate_node_boxes(const std::vector<TreeNode>& tree,

@@ -77,6 +77,17 @@ std::vector<TreeNode> build_range_tree(int count, int leaf_size) {
   return nodes;
 }
 
+std::vector<std::pair<int, int>> node_ranges(const std::vector<TreeNode>& tree) {
+  // Children come after their parent, so a backward pass sees them first.
+  std::vector<std::pair<int, int>> ranges(tree.size());
+  for (int n = static_cast<int>(tree.size()) - 1; n >= 0; --n) {
+    const TreeNode& node = tree[n];
+    ranges[n] = node.count > 0 ? std::pair{node.first, node.first + node.count}
+                               : std::pair{ranges[n + 1].first, ranges[node.first].second};
+  }
+  return ranges;
+}
+
 void refit_boxes(const std::vector<TreeNode>& topology,
                  const std::vector<Eigen::AlignedBox3d>& leaf_boxes,
                  std::vector<Eigen::AlignedBox3d>& node_boxes) {

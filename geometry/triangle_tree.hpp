@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <utility>
 #include <vector>
 
 namespace fprm {
@@ -20,8 +21,8 @@ struct TreeNode {
 
 /// Builds a tree over boxes by median splits of the box centres along the axis of largest
 /// spread, with at most `leaf_size` triangles per leaf; a range of a few triangles whose box
-/// is much larger than theirs (far apart) is split down to single triangles. On return `order[k]` is the input index
-/// of the k-th triangle in tree order (leaves refer to positions k). O(N log N).
+/// is much larger than theirs (far apart) is split down to single triangles. On return `order[k]`
+/// is the input index of the k-th triangle in tree order (leaves refer to positions k). O(N log N).
 std::vector<TreeNode> build_median_tree(const std::vector<Eigen::AlignedBox3d>& boxes,
                                         int leaf_size, std::vector<int>& order);
 
@@ -36,6 +37,10 @@ std::vector<TreeNode> build_range_tree(int count, int leaf_size);
 void refit_boxes(const std::vector<TreeNode>& topology,
                  const std::vector<Eigen::AlignedBox3d>& leaf_boxes,
                  std::vector<Eigen::AlignedBox3d>& node_boxes);
+
+/// The range [begin, end) of tree positions under each node (a subtree's triangles are
+/// contiguous in tree order). O(nodes).
+std::vector<std::pair<int, int>> node_ranges(const std::vector<TreeNode>& tree);
 
 /// Squared distance between two boxes (0 when they overlap).
 inline double box_squared_distance(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {

@@ -102,10 +102,7 @@ TEST(PrincipalNodeBoxes, HoldTheirTrianglesAndLieFlatOnATurnedPlane) {
   for (int k : order) in_order.push_back(triangles[k]);
   const std::vector<OrientedBox> oriented = principal_node_boxes(tree, in_order);
   ASSERT_EQ(oriented.size(), tree.size());
-  std::vector<std::pair<int, int>> range(tree.size());
-  for (int n = static_cast<int>(tree.size()) - 1; n >= 0; --n)
-    range[n] = tree[n].count > 0 ? std::pair{tree[n].first, tree[n].first + tree[n].count}
-                                 : std::pair{range[n + 1].first, range[tree[n].first].second};
+  const std::vector<std::pair<int, int>> range = node_ranges(tree);
   for (std::size_t n = 0; n < tree.size(); ++n) {
     EXPECT_LT(oriented[n].half.minCoeff(), 1e-12) << n;
     EXPECT_GT(tree[n].box.sizes().minCoeff(), 1e-3) << n;
@@ -116,21 +113,13 @@ TEST(PrincipalNodeBoxes, HoldTheirTrianglesAndLieFlatOnATurnedPlane) {
 
 TEST(PlateNodeBoxes, HoldTheirVerticesAndAreFlatOnAQuad) {
   const TriangleMesh plate = triangulate_plate(test::s_curve(0.3), 0.05);
-  std::vector<TreeNode> tree = build_range_tree(static_cast<int>(plate.faces.rows()), 2);
-  std::vector<Eigen::AlignedBox3d> face_boxes(plate.faces.rows()), node_boxes;
-  for (Eigen::Index f = 0; f < plate.faces.rows(); ++f)
-    for (int k = 0; k < 3; ++k)
-      face_boxes[f].extend(plate.vertices.row(plate.faces(f, k)).transpose());
-  refit_boxes(tree, face_boxes, node_boxes);
-  for (std::size_t n = 0; n < tree.size(); ++n) tree[n].box = node_boxes[n];
+  const std::vector<TreeNode> tree = build_range_tree(static_cast<int>(plate.faces.rows()), 2);
   const std::vector<OrientedBox> oriented = plate_node_boxes(tree, plate);
   ASSERT_EQ(oriented.size(), tree.size());
-  std::vector<std::pair<int, int>> range(tree.size());
+  const std::vector<std::pair<int, int>> range = node_ranges(tree);
   int quads = 0;
-  for (int n = static_cast<int>(tree.size()) - 1; n >= 0; --n) {
+  for (std::size_t n = 0; n < tree.size(); ++n) {
     const TreeNode& node = tree[n];
-    range[n] = node.count > 0 ? std::pair{node.first, node.first + node.count}
-                              : std::pair{range[n + 1].first, range[node.first].second};
     EXPECT_NEAR(oriented[n].axes.col(1).dot(V::UnitY()), 1.0, 1e-15) << n;
     EXPECT_NEAR((oriented[n].axes.transpose() * oriented[n].axes - Eigen::Matrix3d::Identity())
                     .cwiseAbs()
