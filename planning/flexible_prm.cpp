@@ -224,10 +224,7 @@ void FlexiblePrm::tree_round(const TerminationCondition& condition) {
   std::optional<Configuration> reached =
       trees_.step(roadmap_.node(from).configuration, target, metric);
   if (!reached) return;
-  std::vector<Configuration> chain{std::move(*reached)};
-  const std::size_t tip = add_chain(from, chain);
-  tree_nodes_.insert(tip);
-  ++counters_.move_nodes;
+  const std::size_t tip = add_tree_node(from, std::move(*reached));
   std::size_t toward = nearest_tree_node(roadmap_.node(tip).configuration, other);
   while (!condition.out_of_time()) {
     const Configuration& here = roadmap_.node(toward).configuration;
@@ -237,11 +234,16 @@ void FlexiblePrm::tree_round(const TerminationCondition& condition) {
     }
     std::optional<Configuration> next = trees_.step(here, roadmap_.node(tip).configuration, metric);
     if (!next) return;
-    std::vector<Configuration> link{std::move(*next)};
-    toward = add_chain(toward, link);
-    tree_nodes_.insert(toward);
-    ++counters_.move_nodes;
+    toward = add_tree_node(toward, std::move(*next));
   }
+}
+
+std::size_t FlexiblePrm::add_tree_node(std::size_t origin, Configuration reached) {
+  std::vector<Configuration> chain{std::move(reached)};
+  const std::size_t node = add_chain(origin, chain);
+  tree_nodes_.insert(node);
+  ++counters_.move_nodes;
+  return node;
 }
 
 std::uint64_t FlexiblePrm::work() const {

@@ -154,6 +154,8 @@ class FlexiblePrm {
   /// strategy, as many as keep the trees' work within options_.tree_share of all work.
   void grow_query_trees(const TerminationCondition& condition);
   void tree_round(const TerminationCondition& condition);
+  /// A tree step's configuration `reached` from `origin`, added as a tree node; returns it.
+  std::size_t add_tree_node(std::size_t origin, Configuration reached);
   /// Collision checks plus equilibria since clear(): the unit of tree_share.
   std::uint64_t work() const;
   /// The node of `root`'s tree nearest to `c`: root or a node a tree step added, in root's

@@ -19,14 +19,13 @@ GraspPoseSampler::~GraspPoseSampler() = default;
 
 ShapeResult GraspPoseSampler::solve_sample(std::uint64_t index, std::mt19937_64& engine,
                                            Grasp& grasp) const {
-  const GraspBounds& b = options_.grasp_bounds;
   if (!wrench_) {
-    grasp = Grasp{uniform(engine, b.min.x1, b.max.x1), uniform(engine, b.min.x3, b.max.x3),
-                  uniform(engine, b.min.theta, b.max.theta)};
+    grasp = uniform_grasp(engine, options_.grasp_bounds);
     return solver_.solve(grasp);
   }
   const std::uint64_t draws = planner_tuning::kWrenchDrawsPerGrasp;
-  const WrenchSamples drawn = wrench_->sample(options_.seed, index * draws, draws, b, 1);
+  const WrenchSamples drawn =
+      wrench_->sample(options_.seed, index * draws, draws, options_.grasp_bounds, 1);
   if (drawn.kept.empty()) return {};
   const ElasticaSolution& e = drawn.kept.front();
   grasp = e.grasp;

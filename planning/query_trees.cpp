@@ -12,11 +12,9 @@ QueryTrees::QueryTrees(const MoveContext& context)
       range_(planner_tuning::kTreeStepResolutions * context.options.resolution) {}
 
 Configuration QueryTrees::target(std::mt19937_64& engine) const {
-  const GraspBounds& b = context_.options.grasp_bounds;
   const Eigen::AlignedBox3d& w = context_.options.workspace;
   Configuration target;
-  target.grasp = Grasp{uniform(engine, b.min.x1, b.max.x1), uniform(engine, b.min.x3, b.max.x3),
-                       uniform(engine, b.min.theta, b.max.theta)};
+  target.grasp = uniform_grasp(engine, context_.options.grasp_bounds);
   for (int d = 0; d < 3; ++d) target.pose.translation[d] = uniform(engine, w.min()[d], w.max()[d]);
   target.pose.rotation = uniform_rotation_vector(engine);
   return target;

@@ -23,6 +23,13 @@ double uniform(std::mt19937_64& engine, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(engine);
 }
 
+Grasp uniform_grasp(std::mt19937_64& engine, const GraspBounds& bounds) {
+  // Braced initialisation evaluates its elements in order, so the draws are x1, x3, theta.
+  return Grasp{uniform(engine, bounds.min.x1, bounds.max.x1),
+               uniform(engine, bounds.min.x3, bounds.max.x3),
+               uniform(engine, bounds.min.theta, bounds.max.theta)};
+}
+
 Eigen::Vector3d uniform_rotation_vector(std::mt19937_64& engine) {
   const double u1 = uniform(engine, 0.0, 1.0);
   const double u2 = uniform(engine, 0.0, 2.0 * std::numbers::pi);

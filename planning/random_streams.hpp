@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <random>
 
+#include "fprm/mechanics/grasp.hpp"
+
 namespace fprm {
 
 /// SplitMix64 finalizer (Steele, Lea, Flood 2014): a bijective 64-bit mixer.
@@ -26,6 +28,9 @@ std::mt19937_64 random_stream(std::uint64_t seed, std::uint64_t purpose, std::ui
 
 /// Uniform real in [lo, hi].
 double uniform(std::mt19937_64& engine, double lo, double hi);
+
+/// A grasp uniform in `bounds`, drawn x1, x3, theta in that order.
+Grasp uniform_grasp(std::mt19937_64& engine, const GraspBounds& bounds);
 
 /// A rotation vector uniformly distributed over SO(3) (Shoemake's uniform unit quaternion).
 Eigen::Vector3d uniform_rotation_vector(std::mt19937_64& engine);
