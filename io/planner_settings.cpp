@@ -1,7 +1,5 @@
 #include "fprm/io/planner_settings.hpp"
 
-#include <utility>
-
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/json_reader.hpp"
 
@@ -33,18 +31,18 @@ GraspBounds read_grasp_bounds(const JsonObjectReader& reader) {
   return {Grasp{low[0], low[1], low[2]}, Grasp{high[0], high[1], high[2]}};
 }
 
-// The member `key`, one of the names of `choices` (the value paired with it), or `fallback` when
-// absent.
+// The member `key`, one of `choices` by its to_string name, or `fallback` when absent.
 template <typename Enum, std::size_t N>
-Enum choice(const JsonObjectReader& reader, const std::string& key,
-            const std::pair<const char*, Enum> (&choices)[N], Enum fallback) {
+Enum choice(const JsonObjectReader& reader, const std::string& key, const Enum (&choices)[N],
+            Enum fallback) {
   if (!reader.has(key)) return fallback;
   const nlohmann::json& value = reader.member(key);
   std::string names;
   for (std::size_t i = 0; i < N; ++i) {
-    if (value == choices[i].first) return choices[i].second;
+    const std::string name(to_string(choices[i]));
+    if (value == name) return choices[i];
     if (i > 0) names.append(i + 1 == N ? " or " : ", ");
-    names.append("\"").append(choices[i].first).append("\"");
+    names.append("\"").append(name).append("\"");
   }
   reader.fail(key, "must be " + names + ", not " + json_excerpt(value));
 }
@@ -90,15 +88,11 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
     if (!reader.member("rigid").is_boolean()) reader.fail("rigid", "must be true or false");
     options.rigid = reader.member("rigid").get<bool>();
   }
-  options.strategy =
-      choice(reader, "strategy",
-             {std::pair{"fprm", PlannerStrategy::fprm}, std::pair{"paper", PlannerStrategy::paper},
-              std::pair{"trees", PlannerStrategy::trees}},
-             options.strategy);
+  options.strategy = choice(reader, "strategy",
+                            {PlannerStrategy::fprm, PlannerStrategy::paper, PlannerStrategy::trees},
+                            options.strategy);
   options.sampler =
-      choice(reader, "sampler",
-             {std::pair{"grasp", GraspSampling::grasp}, std::pair{"wrench", GraspSampling::wrench}},
-             options.sampler);
+      choice(reader, "sampler", {GraspSampling::grasp, GraspSampling::wrench}, options.sampler);
   options.workspace = workspace;
   settings.options = resolved(options, plate);
   return settings;
