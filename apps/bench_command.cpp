@@ -157,7 +157,8 @@ std::map<std::string, std::string> fprm_settings(const PlannerOptions& o) {
           {"max_reflections", std::to_string(o.max_reflections)},
           {"slide_origins", std::to_string(o.slide_origins)},
           {"sampler", std::string(to_string(o.sampler))},
-          {"tree_share", text(o.tree_share)}};
+          {"tree_share", text(o.tree_share)},
+          {"tree_steps", std::string(to_string(o.tree_steps))}};
 }
 
 /// One `fprm plan` run and, if it wrote a path, `fprm validate` of it, as OMPL run properties;

@@ -52,10 +52,10 @@ Enum choice(const JsonObjectReader& reader, const std::string& key, const Enum (
 PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std::string& source,
                                        const Plate& plate, const Eigen::AlignedBox3d& workspace) {
   const JsonObjectReader reader(planner, source, "planner");
-  reader.reject_unknown_keys({"seed", "max_time", "resolution", "poses_per_grasp",
-                              "enhancement_nodes", "neighbors", "grasps_per_step",
-                              "max_reflections", "max_walk_steps", "max_nodes", "grasp_bounds",
-                              "rigid", "slide_origins", "strategy", "sampler", "tree_share"});
+  reader.reject_unknown_keys(
+      {"seed", "max_time", "resolution", "poses_per_grasp", "enhancement_nodes", "neighbors",
+       "grasps_per_step", "max_reflections", "max_walk_steps", "max_nodes", "grasp_bounds", "rigid",
+       "slide_origins", "strategy", "sampler", "tree_share", "tree_steps"});
   PlannerSettings settings;
   PlannerOptions& options = settings.options;
   if (const auto seed = reader.optional_unsigned("seed")) options.seed = *seed;
@@ -93,6 +93,8 @@ PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std:
                             options.strategy);
   options.sampler =
       choice(reader, "sampler", {GraspSampling::grasp, GraspSampling::wrench}, options.sampler);
+  options.tree_steps =
+      choice(reader, "tree_steps", {TreeSteps::wrench, TreeSteps::straight}, options.tree_steps);
   options.workspace = workspace;
   settings.options = resolved(options, plate);
   return settings;

@@ -20,7 +20,7 @@ struct PlannerSettings {
 /// `enhancement_nodes` (M), `neighbors` (K), `grasps_per_step`, `max_reflections`,
 /// `max_walk_steps`, `max_nodes`, `grasp_bounds` ({"min": [x1, x3, theta], "max": [...]}), `rigid`,
 /// `slide_origins`, `strategy` ("fprm", "paper" or "trees"), `sampler` ("grasp" or "wrench"),
-/// `tree_share` (in [0, 1)). Throws
+/// `tree_share` (in [0, 1)), `tree_steps` ("wrench" or "straight"). Throws
 /// InputError naming the key ("planner.neighbors") for unknown keys, wrong types and out-of-range
 /// values.
 PlannerSettings parse_planner_settings(const nlohmann::json& planner, const std::string& source,

@@ -28,6 +28,7 @@ fprm_add_module(planning
     roadmap_connector.cpp
     shape_solver.cpp
     termination_condition.cpp
+    wrench_step.cpp
   HEADERS
     box_world_validator.hpp
     collision_validator.hpp
@@ -58,5 +59,6 @@ fprm_add_module(planning
     roadmap_connector.hpp
     shape_solver.hpp
     termination_condition.hpp
+    wrench_step.hpp
   PUBLIC_DEPS fprm::mechanics Eigen3::Eigen
   PRIVATE_DEPS TBB::tbb Boost::boost)

@@ -209,8 +209,9 @@ void FlexiblePrm::grow_query_trees(const TerminationCondition& condition) {
 
 void FlexiblePrm::tree_round(const TerminationCondition& condition) {
   // A round draws a target; one tree (the goal's and the start's in turn) takes a step toward
-  // it, and the other then steps toward that new node until it is blocked or within a step of
-  // it, where one local plan may join them. Sequential: every step depends on the trees so far.
+  // it (QueryTrees::explore), and the other then steps straight toward that new node while its
+  // steps reach their aims (RRT-Connect's "advanced"), until it is within a step of it, where
+  // one local plan may join them. Sequential: every step depends on the trees so far.
   // The rounds count as walks in the stream positions.
   ++counters_.tree_rounds;
   const ConfigurationMetric& metric = roadmap_.metric();
@@ -222,7 +223,7 @@ void FlexiblePrm::tree_round(const TerminationCondition& condition) {
   const std::size_t other = goal_first ? query_->start : query_->goal;
   const std::size_t from = nearest_tree_node(target, grown);
   std::optional<Configuration> reached =
-      trees_.step(roadmap_.node(from).configuration, target, metric);
+      trees_.explore(roadmap_.node(from).configuration, target, engine, metric);
   if (!reached) return;
   const std::size_t tip = add_tree_node(from, std::move(*reached));
   std::size_t toward = nearest_tree_node(roadmap_.node(tip).configuration, other);
@@ -232,9 +233,12 @@ void FlexiblePrm::tree_round(const TerminationCondition& condition) {
       if (edges_.plan(roadmap_, toward, tip).success()) roadmap_.add_edge(toward, tip);
       return;
     }
-    std::optional<Configuration> next = trees_.step(here, roadmap_.node(tip).configuration, metric);
+    bool whole = false;
+    std::optional<Configuration> next =
+        trees_.step(here, roadmap_.node(tip).configuration, metric, &whole);
     if (!next) return;
     toward = add_tree_node(toward, std::move(*next));
+    if (!whole) return;
   }
 }
 

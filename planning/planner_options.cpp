@@ -41,6 +41,16 @@ std::string_view to_string(GraspSampling sampling) {
   return "unknown";
 }
 
+std::string_view to_string(TreeSteps steps) {
+  switch (steps) {
+    case TreeSteps::wrench:
+      return "wrench";
+    case TreeSteps::straight:
+      return "straight";
+  }
+  return "unknown";
+}
+
 PlannerOptions resolved(const PlannerOptions& options, const Plate& plate) {
   using namespace planner_tuning;
   PlannerOptions out = options;

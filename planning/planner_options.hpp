@@ -164,6 +164,19 @@ enum class GraspSampling {
 /// "grasp" or "wrench".
 std::string_view to_string(GraspSampling sampling);
 
+/// How a query tree takes the step of a round toward its random target (QueryTrees::explore,
+/// docs/planner.md, "Wrench steps").
+enum class TreeSteps {
+  /// The grasp changes by a random change of the end wrench (WrenchStep), the pose by a random
+  /// fraction of a step toward the target's.
+  wrench,
+  /// Straight toward the target in grasp and pose, a step long (RRT-Connect's extension).
+  straight,
+};
+
+/// "wrench" or "straight".
+std::string_view to_string(TreeSteps steps);
+
 /// Options of FlexiblePrm. Zero-valued lengths mean "derive from the plate" (documented per
 /// field); counts default to the paper's experiments (section 4).
 struct PlannerOptions {
@@ -188,8 +201,9 @@ struct PlannerOptions {
   /// depend on timing or threads. 0: no trees (the slides, edge turns, sampling, connection and
   /// walks alone).
   double tree_share = 0.5;
-  double resolution = 0.0;             ///< m; 0: L/100
-  double shape_match_tolerance = 0.0;  ///< m; 0: 1e-3 L
+  TreeSteps tree_steps = TreeSteps::wrench;  ///< scene key planner.tree_steps
+  double resolution = 0.0;                   ///< m; 0: L/100
+  double shape_match_tolerance = 0.0;        ///< m; 0: 1e-3 L
   /// Sampled grasps; an empty box (min == max everywhere) means default_grasp_bounds(plate).
   /// set_query() widens the box to contain the start's and goal's grasps.
   GraspBounds grasp_bounds;

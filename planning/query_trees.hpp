@@ -10,6 +10,7 @@
 
 #include "fprm/planning/configuration_metric.hpp"
 #include "fprm/planning/move_chain.hpp"
+#include "fprm/planning/wrench_step.hpp"
 
 namespace fprm {
 
@@ -26,8 +27,21 @@ class QueryTrees {
   /// `metric`, followed with LocalPlanner::extend() (the shape continued from `from`): the
   /// configuration it reached, if it moved and the local planner replays it from `from`. The
   /// rigid baseline steps in pose only.
+  /// With `whole`, sets it to whether the step reached its aim (RRT-Connect's "advanced"; a
+  /// blocked step that kept a prefix did not).
   std::optional<Configuration> step(const Configuration& from, const Configuration& target,
-                                    const ConfigurationMetric& metric) const;
+                                    const ConfigurationMetric& metric, bool* whole = nullptr) const;
+
+  /// A round's step from `from` toward `target`, as PlannerOptions::tree_steps says. Wrench
+  /// steps: the grasp goes to WrenchStep::aim() of the wrench fitted to `from` with a uniform
+  /// draw (halved while the grasp alone would move more than range() in `metric`), the pose a
+  /// uniform random fraction of range() toward the target's, and the motion is followed as by
+  /// step(). Straight steps, the rigid baseline, a shape the elastica cannot be fitted to and a
+  /// draw still too long after its halvings: step(). Draws from `engine` in wrench steps only: the
+  /// three coordinates of the draw, then the pose's fraction.
+  std::optional<Configuration> explore(const Configuration& from, const Configuration& target,
+                                       std::mt19937_64& engine,
+                                       const ConfigurationMetric& metric) const;
 
   /// The longest step (m of the metric): planner_tuning::kTreeStepResolutions resolutions.
   double range() const { return range_; }
@@ -36,8 +50,13 @@ class QueryTrees {
   void reset_counts() { solves_ = 0; }
 
  private:
+  // The motion from `from` to (grasp, pose), followed with LocalPlanner::extend().
+  std::optional<Configuration> extension(const Configuration& from, const Grasp& grasp,
+                                         const Pose& pose, bool* whole = nullptr) const;
+
   MoveContext context_;
   double range_;
+  WrenchStep wrench_;
   mutable std::atomic<std::uint64_t> solves_{0};
 };
 

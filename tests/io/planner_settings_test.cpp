@@ -82,6 +82,24 @@ TEST(PlannerSettings, StrategyIsFprmOrPaper) {
   }
 }
 
+TEST(PlannerSettings, TreeStepsAreWrenchOrStraight) {
+  const Plate belt = test::spring_steel_belt();
+  const auto steps = [&](const nlohmann::json& planner) {
+    return parse_planner_settings(planner, "s.json", belt, kWorkspace).options.tree_steps;
+  };
+  EXPECT_EQ(steps(nlohmann::json::object()), TreeSteps::wrench);
+  EXPECT_EQ(steps({{"tree_steps", "wrench"}}), TreeSteps::wrench);
+  EXPECT_EQ(steps({{"tree_steps", "straight"}}), TreeSteps::straight);
+  try {
+    steps({{"tree_steps", "curved"}});
+    ADD_FAILURE() << "accepted \"curved\"";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner.tree_steps"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("\"wrench\" or \"straight\""), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(PlannerSettings, SamplerIsGraspOrWrench) {
   const Plate belt = test::spring_steel_belt();
   const auto sampler = [&](const nlohmann::json& planner) {

@@ -12,9 +12,11 @@ fprm_add_test_suite(fprm_planning_tests
     nearest_neighbors_test.cpp
     path_smoother_test.cpp
     path_validator_test.cpp
+    query_trees_test.cpp
     plate_move_chains_test.cpp
     plate_moves_test.cpp
     random_walk_test.cpp
     roadmap_connector_test.cpp
     roadmap_test.cpp
+    wrench_step_test.cpp
   LIBS fprm::planning TBB::tbb)
