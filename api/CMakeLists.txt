@@ -5,6 +5,7 @@ fprm_add_module(api
   SOURCES
     check_configuration.cpp
     plan_scene.cpp
+    plate_mesh.cpp
     render_scene.cpp
     scene_setup.cpp
     solve_plate.cpp
@@ -14,6 +15,7 @@ fprm_add_module(api
   HEADERS
     check_configuration.hpp
     plan_scene.hpp
+    plate_mesh.hpp
     render_scene.hpp
     scene_setup.hpp
     solve_plate.hpp

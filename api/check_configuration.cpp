@@ -1,9 +1,8 @@
 #include "fprm/api/check_configuration.hpp"
 
-#include "fprm/api/solve_plate.hpp"
+#include "fprm/api/plate_mesh.hpp"
 #include "fprm/geometry/collision_world.hpp"
 #include "fprm/geometry/input_error.hpp"
-#include "fprm/geometry/plate_surface.hpp"
 #include "fprm/planning/collision_validator.hpp"
 
 namespace fprm {
@@ -21,14 +20,14 @@ ConfigurationCheck check_configuration(const Scene& scene, const Grasp& grasp, c
   ConfigurationCheck result;
   result.grasp = grasp;
   result.pose = pose;
-  SolvedShape solved = solve_shape(scene.plate, grasp, branch ? &*branch->control_points : nullptr);
-  result.shape = std::move(solved.equilibrium);
-  result.elastic = std::move(solved.elastic);
+  const SolvedShape solved =
+      solve_shape(scene.plate, grasp, branch ? &*branch->control_points : nullptr);
+  result.shape = solved.equilibrium;
+  result.elastic = solved.elastic;
   result.in_workspace = scene.workspace.contains(pose.translation);
 
   const CollisionWorld world(ObstacleAssembly::load(scene.obstacles));
-  const PlateCollisionModel plate(
-      triangulate_plate(BezierCurve(result.shape.control_points), scene.plate.width));
+  const PlateCollisionModel plate(plate_mesh(scene.plate, solved));
   result.in_collision = world.in_collision(plate, pose);
   result.midsurface_clearance = world.clearance(plate, pose);
   result.ray_clearance_upper_bound = world.ray_clearance(plate, pose);

@@ -19,7 +19,9 @@ enum class WarmStart { none, start, goal };
 struct ConfigurationCheck {
   Grasp grasp;
   Pose pose;
-  Equilibrium shape;  ///< the equilibrium solved for the grasp
+  /// The equilibrium solved for the grasp in the plate's model (for the elastica, its summary as
+  /// SolvedShape::equilibrium gives it: control points its Bézier fit).
+  Equilibrium shape;
   ElasticCheck elastic;
   bool in_workspace = false;
   bool in_collision = false;

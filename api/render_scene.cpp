@@ -4,6 +4,7 @@
 
 #include "fprm/api/value_checks.hpp"
 #include "fprm/geometry/plate_surface.hpp"
+#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/render_camera.hpp"
 #include "fprm/io/render_frames.hpp"
 #include "fprm/io/scene_renderer.hpp"
@@ -41,6 +42,8 @@ void check_render_request(const RenderRequest& request) {
 
 Rendering render_scene(const Scene& scene, const PathFile* path, const RenderRequest& request) {
   check_render_request(request);
+  require_bezier_model(scene.plate, scene.path, "plate.model", "fprm render");
+  if (path) require_bezier_model(path->plate, "", "plate.model", "fprm render");
   double width = scene.plate.width;
   std::vector<Snapshot> snapshots;
   if (path) {

@@ -8,6 +8,7 @@
 #include "fprm/geometry/input_limits.hpp"
 #include "fprm/geometry/input_text.hpp"
 #include "fprm/geometry/plate_surface.hpp"
+#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/planning/configuration_motion.hpp"
 
@@ -73,6 +74,8 @@ void check_sweep_request(const SweepRequest& request) {
 SweepPlan plan_sweep(const Scene& scene, const PathFile& path, const SweepRequest& request,
                      const std::string& path_source) {
   check_sweep_request(request);
+  require_bezier_model(scene.plate, scene.path, "plate.model", "fprm sweep");
+  require_bezier_model(path.plate, path_source, "plate.model", "fprm sweep");
   SweepPlan plan;
   plan.resolution = parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace)
                         .options.resolution;
@@ -110,6 +113,7 @@ PathSweep sweep_path(const Scene& scene, const PathFile& path, const SweepReques
 }
 
 std::vector<TriangleMesh> plate_frames(const PathFile& path, int count) {
+  require_bezier_model(path.plate, "", "plate.model", "plate_frames");
   PlateMeshOptions options;
   options.solid = true;
   options.thickness = path.plate.thickness;

@@ -2,6 +2,7 @@
 
 #include "fprm/api/scene_setup.hpp"
 #include "fprm/geometry/input_error.hpp"
+#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/mechanics/equilibrium.hpp"
 
@@ -14,7 +15,8 @@ void require_same_plate(const Plate& scene, const Plate& path, const std::string
                     scene.thickness == path.thickness &&
                     scene.material.youngs_modulus == path.material.youngs_modulus &&
                     scene.material.poisson_ratio == path.material.poisson_ratio &&
-                    scene.material.yield_strain == path.material.yield_strain;
+                    scene.material.yield_strain == path.material.yield_strain &&
+                    scene.model == path.model;
   if (!same) throw InputError(file, "plate", "", "is not the scene's plate");
 }
 
@@ -22,6 +24,7 @@ void require_same_plate(const Plate& scene, const Plate& path, const std::string
 
 PathValidation validate_scene_path(const Scene& scene, const PathFile& path,
                                    const std::string& path_source) {
+  require_bezier_model(scene.plate, scene.path, "plate.model", "path validation");
   require_same_plate(scene.plate, path.plate, path_source);
   const PlannerSettings settings =
       parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace);

@@ -30,6 +30,7 @@
 #include "apps/refused_path.hpp"
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/atomic_file.hpp"
+#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/io/scene_file.hpp"
 
@@ -269,7 +270,10 @@ int run_bench(const BenchFlags& flags) {
   const std::vector<NamedPlanner> planners = planner_list(flags.planners);
   // Every scene is read first: bad input fails before any run.
   std::vector<Scene> scenes;
-  for (const std::string& file : flags.scenes) scenes.push_back(read_scene(file));
+  for (const std::string& file : flags.scenes) {
+    scenes.push_back(read_scene(file));
+    require_bezier_model(scenes.back().plate, file, "plate.model", "fprm bench");
+  }
   const fs::path scratch = fs::temp_directory_path() / ("fprm_bench_" + std::to_string(::getpid()));
   fs::create_directories(scratch);
   const RunFiles files{(scratch / "path.json").string(), (scratch / "out.txt").string(),

@@ -8,7 +8,7 @@
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
 #include "apps/flag_values.hpp"
-#include "fprm/api/solve_plate.hpp"
+#include "fprm/api/plate_mesh.hpp"
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/geometry/obstacle_assembly.hpp"
 #include "fprm/geometry/plate_surface.hpp"
@@ -37,16 +37,15 @@ int write_plate_mesh(const MeshFlags& flags) {
   require_safe_output(flags.out, "--out", {flags.plate_file});
   const Grasp grasp = grasp_flag(flags.grasp);
   const Pose pose = pose_flags(flags.translation, flags.rotation);
-  const auto [shape, check] = solve_shape(spec.plate, grasp);
-  if (!check.admissible)
-    std::cerr << "fprm: warning: this shape is not admissible: " << check.reason << "\n";
+  const SolvedShape shape = solve_shape(spec.plate, grasp);
+  if (!shape.elastic.admissible)
+    std::cerr << "fprm: warning: this shape is not admissible: " << shape.elastic.reason << "\n";
 
   PlateMeshOptions options;
   options.chordal_tolerance = flags.chordal_tolerance;
   options.solid = flags.solid;
   options.thickness = spec.plate.thickness;
-  const TriangleMesh mesh = transformed(
-      triangulate_plate(BezierCurve(shape.control_points), spec.plate.width, options), pose);
+  const TriangleMesh mesh = transformed(plate_mesh(spec.plate, shape, options), pose);
   write_mesh(flags.out, mesh);
   std::cout << "wrote " << mesh.faces.rows() << " triangles (" << (flags.solid ? "solid" : "sheet")
             << ", chordal tolerance " << options.chordal_tolerance << " m) to " << flags.out

@@ -1,6 +1,7 @@
 // fprm solve: one equilibrium of the plate under a grasp (paper section 2.5), with its energy,
 // elastic-limit check (section 3.1) and stability.
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -31,6 +32,17 @@ struct SolveFlags {
   bool json = false;
 };
 
+// The keys of the elastic-limit check, the same for either model.
+nlohmann::json limits_json(const ElasticCheck& check) {
+  return {{"max_strain", check.max_strain},
+          {"strain_limit", check.strain_limit},
+          {"max_curvature", check.max_curvature},
+          {"curvature_limit", check.curvature_limit},
+          {"reachable", check.reachable},
+          {"admissible", check.admissible},
+          {"reason", check.reason}};
+}
+
 nlohmann::json to_json(const PlateSpec& spec, const Equilibrium& result, const ElasticCheck& check,
                        const std::string& method, const std::string& quadrature, int samples,
                        const std::string& warning) {
@@ -40,7 +52,7 @@ nlohmann::json to_json(const PlateSpec& spec, const Equilibrium& result, const E
     const Eigen::Vector2d point = curve.evaluate(static_cast<double>(j) / (samples - 1));
     midline.push_back({point.x(), 0.0, point.y()});
   }
-  return {
+  nlohmann::json out = {
       {"grasp", grasp_to_json(result.grasp)},
       {"control_points", control_points_to_json(result.control_points)},
       {"curve", midline},
@@ -48,13 +60,6 @@ nlohmann::json to_json(const PlateSpec& spec, const Equilibrium& result, const E
       {"bending_energy", result.energy.bending},
       {"stretching_energy", result.energy.stretching},
       {"stretching_share", stretching_share(result.energy)},
-      {"max_strain", check.max_strain},
-      {"strain_limit", check.strain_limit},
-      {"max_curvature", check.max_curvature},
-      {"curvature_limit", check.curvature_limit},
-      {"reachable", check.reachable},
-      {"admissible", check.admissible},
-      {"reason", check.reason},
       {"stable", result.stable},
       {"min_hessian_eigenvalue", result.min_hessian_eigenvalue},
       {"converged", result.converged},
@@ -67,6 +72,8 @@ nlohmann::json to_json(const PlateSpec& spec, const Equilibrium& result, const E
         {"quadrature", quadrature}}},
       {"locking_suspected", !warning.empty()},
       {"warnings", warning.empty() ? nlohmann::json::array() : nlohmann::json::array({warning})}};
+  out.update(limits_json(check));
+  return out;
 }
 
 void print_summary(std::ostream& out, const PlateSpec& spec, const Equilibrium& result,
@@ -95,6 +102,103 @@ void print_summary(std::ostream& out, const PlateSpec& spec, const Equilibrium& 
         << result.control_points(1, i) << "]\n";
 }
 
+// The elastica's midline at `samples` points of equal arc length: its equilibrium traced again
+// with a step count that puts a node at each of them.
+nlohmann::json elastica_curve(const Plate& plate, const ElasticaSolution& e, int samples) {
+  const int per_sample = (ElasticaOptions{}.steps + samples - 2) / (samples - 1);
+  ElasticaOptions options;
+  options.steps = std::max(16, per_sample * (samples - 1));
+  const int stride = options.steps / (samples - 1);
+  const ElasticaSolution fine = ElasticaSolver(plate, options).integrate(e.curvature[0], e.force);
+  nlohmann::json midline = nlohmann::json::array();
+  for (int j = 0; j < samples; ++j)
+    midline.push_back({fine.nodes(0, j * stride), 0.0, fine.nodes(1, j * stride)});
+  return midline;
+}
+
+nlohmann::json elastica_json(const PlateSpec& spec, const SolvedShape& shape, int samples) {
+  const ElasticaSolution& e = *shape.elastica;
+  const ElasticCheck check = stability_verdict(shape.equilibrium, shape.elastic);
+  nlohmann::json out = {
+      {"grasp", grasp_to_json(shape.equilibrium.grasp)},
+      {"control_points", control_points_to_json(shape.equilibrium.control_points)},
+      {"curve", elastica_curve(spec.plate, e, samples)},
+      {"energy", e.energy},
+      {"bending_energy", e.energy},
+      {"stretching_energy", 0.0},
+      {"stretching_share", 0.0},
+      {"stable", e.stable},
+      {"min_hessian_eigenvalue", nullptr},
+      {"conjugate_points", e.conjugate_points},
+      {"converged", e.converged},
+      {"iterations", e.iterations},
+      {"gradient_norm", nullptr},
+      {"start_curvature", e.curvature[0]},
+      {"force", {e.force.x(), e.force.y()}},
+      {"end_moment", e.end_moment},
+      {"model",
+       {{"name", "elastica"},
+        {"steps", e.nodes.cols() - 1},
+        {"control_points", spec.plate.control_points},
+        {"control_points_chosen_by", spec.control_points_given ? "input" : "fprm"}}},
+      {"locking_suspected", false},
+      {"warnings", nlohmann::json::array()}};
+  out.update(limits_json(check));
+  return out;
+}
+
+void print_elastica_summary(std::ostream& out, const PlateSpec& spec, const SolvedShape& shape) {
+  const ElasticaSolution& e = *shape.elastica;
+  const ElasticCheck check = stability_verdict(shape.equilibrium, shape.elastic);
+  out << std::setprecision(6);
+  out << "grasp        x1 = " << e.grasp.x1 << " m, x3 = " << e.grasp.x3
+      << " m, theta = " << e.grasp.theta << " rad\n";
+  out << "model        exact elastica (shooting, RK4 over " << e.nodes.cols() - 1
+      << " steps); control points below: its " << spec.plate.control_points
+      << "-point Bezier fit\n";
+  out << "energy       " << e.energy << " J (all bending: the elastica is inextensible)\n";
+  out << "strain       max " << check.max_strain << " (limit " << check.strain_limit << ")\n";
+  out << "curvature    max " << check.max_curvature << " 1/m (limit " << check.curvature_limit
+      << " 1/m)\n";
+  out << "solver       " << (e.converged ? "converged" : "NOT converged") << " in " << e.iterations
+      << " shooting iterations; " << (e.stable ? "stable" : "NOT stable") << " ("
+      << e.conjugate_points << " conjugate points)\n";
+  out << "end wrench   force [" << e.force.x() << ", " << e.force.y() << "] N, moment "
+      << e.end_moment << " N m\n";
+  out << "verdict      " << (check.admissible ? "admissible" : "NOT admissible: " + check.reason)
+      << "\n";
+  out << "control points [x1, x3] (m):\n";
+  const ControlPoints& points = shape.equilibrium.control_points;
+  for (Eigen::Index i = 0; i < points.cols(); ++i)
+    out << "  P" << i << " = [" << points(0, i) << ", " << points(1, i) << "]\n";
+}
+
+// The Bézier solver's flags mean nothing to the elastica: refused rather than ignored.
+void require_bezier_flags(const SolveFlags& flags) {
+  const auto refuse = [](const std::string& flag, const std::string& value) {
+    throw InputError("", flag, value,
+                     "applies to the bezier model only, and the plate's model is elastica");
+  };
+  if (flags.method != "newton") refuse("--method", flags.method);
+  if (flags.quadrature != "gauss") refuse("--quadrature", flags.quadrature);
+  if (flags.max_iterations != 0) refuse("--max-iterations", std::to_string(flags.max_iterations));
+}
+
+int run_elastica_solve(const SolveFlags& flags, const PlateSpec& spec, const Grasp& grasp) {
+  require_bezier_flags(flags);
+  const SolvedShape shape = solve_model_shape(spec.plate, grasp);
+  if (flags.json)
+    std::cout << elastica_json(spec, shape, flags.samples).dump(2) << "\n";
+  else
+    print_elastica_summary(std::cout, spec, shape);
+  const ElasticaSolution& e = *shape.elastica;
+  if (!e.converged || !e.stable) {
+    std::cerr << "fprm: " << stability_verdict(shape.equilibrium, shape.elastic).reason << "\n";
+    return exit_code::no_equilibrium;
+  }
+  return shape.elastic.admissible ? exit_code::ok : exit_code::not_admissible;
+}
+
 int run_solve(const SolveFlags& flags) {
   PlateSpec spec = read_plate_file(flags.plate_file);
   if (flags.control_points != 0) {
@@ -104,6 +208,7 @@ int run_solve(const SolveFlags& flags) {
   }
   require_count("--samples", flags.samples, 2, kMaxSamples);
   const Grasp grasp = grasp_flag(flags.grasp);
+  if (spec.plate.model == PlateModel::elastica) return run_elastica_solve(flags, spec, grasp);
 
   SolveOptions options;
   options.method = flags.method == "cg" ? Minimizer::conjugate_gradient : Minimizer::newton;

@@ -102,7 +102,6 @@ double self_distance(const BezierCurve& midline, const SelfDistanceOptions& opti
     throw std::invalid_argument("self_distance: the neighbourhood must be positive");
   if (!(options.tolerance > 0.0))
     throw std::invalid_argument("self_distance: the tolerance must be positive");
-  constexpr double kInfinity = std::numeric_limits<double>::infinity();
   // A narrow cone makes every chord at least half its arc: pairs that are not neighbours are
   // at least neighbourhood / 2 apart.
   if (options.neighbourhood / 2.0 >= options.cap && tangent_cone_narrow(midline.control_points()))
@@ -119,7 +118,17 @@ double self_distance(const BezierCurve& midline, const SelfDistanceOptions& opti
   const int segments = static_cast<int>(std::clamp(
       std::ceil(std::sqrt(second / (8.0 * options.tolerance))), 1.0, double(kMaxSegments)));
   const double tolerance = second / (8.0 * segments * segments);
-  const Eigen::Matrix2Xd points = midline.sample(segments + 1);
+  return polyline_self_distance(midline.sample(segments + 1), tolerance, options);
+}
+
+double polyline_self_distance(const Eigen::Matrix2Xd& points, double tolerance,
+                              const SelfDistanceOptions& options) {
+  if (!(options.neighbourhood > 0.0))
+    throw std::invalid_argument("self_distance: the neighbourhood must be positive");
+  if (!(tolerance >= 0.0)) throw std::invalid_argument("self_distance: negative tolerance");
+  if (points.cols() < 2) throw std::invalid_argument("self_distance: need at least 2 points");
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  const int segments = static_cast<int>(points.cols()) - 1;
   std::vector<double> arc(segments + 1, 0.0);
   for (int k = 0; k < segments; ++k)
     arc[k + 1] = arc[k] + (points.col(k + 1) - points.col(k)).norm();

@@ -32,6 +32,15 @@ struct SelfDistanceOptions {
 /// for non-positive neighbourhood or tolerance. Thread-safe.
 double self_distance(const BezierCurve& midline, const SelfDistanceOptions& options);
 
+/// The same lower bound for a midline given as the polyline `points` (2 x K, K >= 2) that stays
+/// within `tolerance` (m, >= 0) of it (e.g. the exact elastica's nodes): the least distance
+/// between its segments at least options.neighbourhood / 2 apart along it, minus twice the
+/// tolerance, refined up to options.cap; +infinity when no pair is that far apart. Throws
+/// std::invalid_argument for a non-positive neighbourhood, a negative tolerance or K < 2.
+/// Thread-safe.
+double polyline_self_distance(const Eigen::Matrix2Xd& points, double tolerance,
+                              const SelfDistanceOptions& options);
+
 /// The tangent cone test alone: true when the directions of the control vectors of the
 /// midline's hodograph (P_{i+1} - P_i, zero ones ignored) all lie within an angle below 120
 /// degrees, which proves that any two points of the curve are at least half their arc-length

@@ -44,8 +44,9 @@ int plate_length_segments(const BezierCurve& midline, double chordal_tolerance, 
   return std::max(1, static_cast<int>(segments));
 }
 
-TriangleMesh triangulate_plate(const BezierCurve& midline, double width,
-                               const PlateMeshOptions& options) {
+namespace {
+
+void require_meshable(double width, const PlateMeshOptions& options) {
   if (!(width > 0.0))
     throw InputError("", "width", std::to_string(width), "must be a positive length in metres");
   if (options.width_segments < 1)
@@ -54,8 +55,13 @@ TriangleMesh triangulate_plate(const BezierCurve& midline, double width,
   if (options.solid && !(options.thickness > 0.0))
     throw InputError("", "thickness", std::to_string(options.thickness),
                      "a solid plate needs a positive thickness in metres");
-  const int nu =
-      plate_length_segments(midline, options.chordal_tolerance, options.max_length_segments);
+}
+
+// The grid of quads over the midline rows `points` (2 x (nu + 1)), each sheet row offset along
+// its unit `normals` column for a solid.
+TriangleMesh triangulate_rows(const Eigen::Matrix2Xd& points, const Eigen::Matrix2Xd& normals,
+                              double width, const PlateMeshOptions& options) {
+  const int nu = static_cast<int>(points.cols()) - 1;
   const int nw = options.width_segments;
   const int row = nw + 1;
   const int sheet = (nu + 1) * row;
@@ -63,13 +69,10 @@ TriangleMesh triangulate_plate(const BezierCurve& midline, double width,
 
   TriangleMesh mesh;
   mesh.vertices.resize(static_cast<Eigen::Index>(sheet) * sheets, 3);
-  std::vector<Eigen::Vector2d> work(midline.control_points().cols());
   const double half = 0.5 * options.thickness;
   for (int i = 0; i <= nu; ++i) {
-    Eigen::Vector2d point, tangent;
-    evaluate_with_tangent(midline.control_points(), static_cast<double>(i) / nu, work, point,
-                          tangent);
-    const Eigen::Vector2d normal = Eigen::Vector2d(-tangent.y(), tangent.x()).normalized();
+    const Eigen::Vector2d point = points.col(i);
+    const Eigen::Vector2d normal = normals.col(i);
     for (int s = 0; s < sheets; ++s) {
       // Sheet 0 is the midline surface (open plate) or the +h/2 side; sheet 1 the -h/2 side.
       const Eigen::Vector2d at =
@@ -106,6 +109,35 @@ TriangleMesh triangulate_plate(const BezierCurve& midline, double width,
     }
   }
   return mesh;
+}
+
+}  // namespace
+
+TriangleMesh triangulate_plate(const BezierCurve& midline, double width,
+                               const PlateMeshOptions& options) {
+  require_meshable(width, options);
+  const int nu =
+      plate_length_segments(midline, options.chordal_tolerance, options.max_length_segments);
+  Eigen::Matrix2Xd points(2, nu + 1), normals(2, nu + 1);
+  std::vector<Eigen::Vector2d> work(midline.control_points().cols());
+  for (int i = 0; i <= nu; ++i) {
+    Eigen::Vector2d point, tangent;
+    evaluate_with_tangent(midline.control_points(), static_cast<double>(i) / nu, work, point,
+                          tangent);
+    points.col(i) = point;
+    normals.col(i) = Eigen::Vector2d(-tangent.y(), tangent.x()).normalized();
+  }
+  return triangulate_rows(points, normals, width, options);
+}
+
+TriangleMesh triangulate_polyline_plate(const Eigen::Matrix2Xd& points,
+                                        const Eigen::Matrix2Xd& normals, double width,
+                                        const PlateMeshOptions& options) {
+  require_meshable(width, options);
+  if (points.cols() < 2 || normals.cols() != points.cols())
+    throw InputError("", "midline", std::to_string(points.cols()) + " points",
+                     "a polyline midline needs at least 2 points and one normal per point");
+  return triangulate_rows(points, normals, width, options);
 }
 
 }  // namespace fprm

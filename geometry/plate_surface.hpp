@@ -1,6 +1,7 @@
 #pragma once
 /// The triangulated plate surface (paper section 2.2): the Bézier cylinder swept by the midline
-/// (x1, x3) = B(u) along x2 in [-W/2, W/2], in the plate frame.
+/// (x1, x3) = B(u) along x2 in [-W/2, W/2], in the plate frame; or the cylinder over a polyline
+/// midline (the exact elastica's, docs/mechanics.md).
 
 #include "fprm/geometry/bezier_curve.hpp"
 #include "fprm/geometry/triangle_mesh.hpp"
@@ -47,5 +48,16 @@ int plate_length_segments(const BezierCurve& midline, double chordal_tolerance,
 /// width <= 0, width_segments < 1, or a solid with thickness <= 0.
 TriangleMesh triangulate_plate(const BezierCurve& midline, double width,
                                const PlateMeshOptions& options = {});
+
+/// Triangulates the cylinder over the polyline midline `points` (2 x K, K >= 2, plate frame) as
+/// triangulate_plate does its grid, row i at points.col(i): each segment's quads are planar, so
+/// the mesh is exact for the polyline, and how far the polyline is from the true midline is the
+/// caller's to bound (options.chordal_tolerance and max_length_segments are not used). A solid's
+/// sheets are offset by +-h/2 along the unit `normals` (2 x K), sheet normals point to their
+/// side. Throws InputError as triangulate_plate does, and for K < 2 or a normal count other
+/// than K.
+TriangleMesh triangulate_polyline_plate(const Eigen::Matrix2Xd& points,
+                                        const Eigen::Matrix2Xd& normals, double width,
+                                        const PlateMeshOptions& options = {});
 
 }  // namespace fprm

@@ -1,6 +1,7 @@
 fprm_add_module(io
   SOURCES
     atomic_file.cpp
+    bezier_only.cpp
     equilibrium_json.cpp
     json_reader.cpp
     mesh_file.cpp
@@ -16,6 +17,7 @@ fprm_add_module(io
     scene_renderer.cpp
   HEADERS
     atomic_file.hpp
+    bezier_only.hpp
     equilibrium_json.hpp
     json_reader.hpp
     mesh_file.hpp

@@ -2,6 +2,7 @@
 
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/atomic_file.hpp"
+#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/equilibrium_json.hpp"
 #include "fprm/io/json_reader.hpp"
 #include "fprm/io/plate_file.hpp"
@@ -54,6 +55,8 @@ PathFile read_path_file(const std::string& file) {
   if (reader.integer("version") != kVersion) reader.fail("version", "must be 1");
   PathFile path;
   path.plate = parse_plate(reader.member("plate"), file, "plate").plate;
+  // Its waypoints hold Bézier control points only: nothing an elastica shape can be re-solved from.
+  require_bezier_model(path.plate, file, "plate.model", "fprm-path files");
   const nlohmann::json& waypoints = reader.member("waypoints");
   if (!waypoints.is_array() || waypoints.empty())
     reader.fail("waypoints", "must be a non-empty array of waypoints");

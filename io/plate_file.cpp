@@ -35,19 +35,28 @@ Material parse_material(const JsonObjectReader& reader) {
                   reader.number("yield_strain"), ""};
 }
 
+PlateModel parse_model(const JsonObjectReader& reader) {
+  const std::optional<std::string> name = reader.optional_string("model");
+  if (!name) return PlateModel::bezier;
+  for (const PlateModel model : {PlateModel::bezier, PlateModel::elastica})
+    if (*name == to_string(model)) return model;
+  reader.fail("model", "unknown model (known: bezier, elastica)");
+}
+
 }  // namespace
 
 PlateSpec parse_plate(const nlohmann::json& object, const std::string& source,
                       const std::string& path) {
   const JsonObjectReader reader(object, source, path);
   reader.reject_unknown_keys({"length", "width", "thickness", "control_points", "material",
-                              "youngs_modulus", "poisson_ratio", "yield_strain"});
+                              "youngs_modulus", "poisson_ratio", "yield_strain", "model"});
   PlateSpec spec;
   Plate& plate = spec.plate;
   plate.length = reader.number("length");
   plate.width = reader.number("width");
   plate.thickness = reader.number("thickness");
   plate.material = parse_material(reader);
+  plate.model = parse_model(reader);
   for (const char* key : {"length", "width", "thickness"})
     if (!(reader.number(key) <= limits::kMaxCoordinate)) reader.fail(key, "must be at most 1e6 m");
   if (reader.has("youngs_modulus") && !(reader.number("youngs_modulus") <= kMaxYoungsModulus))
@@ -87,6 +96,8 @@ nlohmann::json plate_to_json(const Plate& plate) {
                            {"youngs_modulus", plate.material.youngs_modulus},
                            {"poisson_ratio", plate.material.poisson_ratio},
                            {"yield_strain", plate.material.yield_strain}};
+  // Written only when it is not the default, so that Bézier files stay as they were.
+  if (plate.model != PlateModel::bezier) object["model"] = to_string(plate.model);
   return object;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The plate JSON object of docs/plate-format.md: `length`, `width`, `thickness`, optional
-/// `control_points`, and either `material` (a preset name) or `youngs_modulus`,
+/// `control_points` and `model`, and either `material` (a preset name) or `youngs_modulus`,
 /// `poisson_ratio`, `yield_strain`. SI units.
 
 #include <nlohmann/json.hpp>
@@ -32,7 +32,7 @@ PlateSpec parse_plate(const nlohmann::json& object, const std::string& source,
 PlateSpec read_plate_file(const std::string& path);
 
 /// The plate object as written into path files: the material as its three numbers, so that the
-/// file reads back without the preset table.
+/// file reads back without the preset table; `model` only when it is not "bezier".
 nlohmann::json plate_to_json(const Plate& plate);
 
 }  // namespace fprm

@@ -2,6 +2,7 @@ fprm_add_module(mechanics
   SOURCES
     arc_length_resampling.cpp
     elastica_model.cpp
+    elastica_midline.cpp
     conjugate_gradient_minimizer.cpp
     default_start.cpp
     default_start.hpp
@@ -29,6 +30,7 @@ fprm_add_module(mechanics
   HEADERS
     arc_length_resampling.hpp
     elastica_model.hpp
+    elastica_midline.hpp
     wrench_sampler.hpp
     elastic_energy.hpp
     elastic_limits.hpp

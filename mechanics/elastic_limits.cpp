@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "fprm/mechanics/elastica_midline.hpp"
+
 namespace fprm {
 
 namespace {
@@ -21,6 +23,32 @@ std::string format(const char* pattern, double a, double b) {
   char buffer[160];
   std::snprintf(buffer, sizeof buffer, pattern, a, b);
   return buffer;
+}
+
+// Fills the verdict of `check` from its measured values: self-contact, reachability, strain and
+// curvature against the limits, each failure in words.
+void judge(const Plate& plate, const Grasp& grasp, ElasticCheck& check) {
+  check.self_contact = !(check.self_distance >= plate.thickness);
+
+  std::vector<std::string> reasons;
+  if (check.self_contact)
+    reasons.push_back(
+        format("self-contact: two parts of the plate come %.3g m close, less than "
+               "its thickness %.3g m",
+               check.self_distance, plate.thickness));
+  if (!check.reachable)
+    reasons.push_back(
+        format("the grasped edges are %.4g m apart, more than the plate length %.4g m",
+               std::hypot(grasp.x1, grasp.x3), plate.length));
+  if (!(check.max_strain <= check.strain_limit))
+    reasons.push_back(
+        format("strain %.3g exceeds the yield strain %.3g", check.max_strain, check.strain_limit));
+  if (!(check.max_curvature <= check.curvature_limit))
+    reasons.push_back(format("curvature %.3g 1/m exceeds the limit %.3g 1/m", check.max_curvature,
+                             check.curvature_limit));
+  check.admissible = reasons.empty();
+  for (const std::string& reason : reasons)
+    check.reason += (check.reason.empty() ? "" : "; ") + reason;
 }
 
 }  // namespace
@@ -56,27 +84,7 @@ ElasticCheck check_elastic_limits(const Plate& plate, const Grasp& grasp,
   }
 
   check.self_distance = self_distance(BezierCurve(points), self_contact_options(plate));
-  check.self_contact = !(check.self_distance >= plate.thickness);
-
-  std::vector<std::string> reasons;
-  if (check.self_contact)
-    reasons.push_back(
-        format("self-contact: two parts of the plate come %.3g m close, less than "
-               "its thickness %.3g m",
-               check.self_distance, plate.thickness));
-  if (!check.reachable)
-    reasons.push_back(
-        format("the grasped edges are %.4g m apart, more than the plate length %.4g m",
-               std::hypot(grasp.x1, grasp.x3), length));
-  if (!(check.max_strain <= check.strain_limit))
-    reasons.push_back(
-        format("strain %.3g exceeds the yield strain %.3g", check.max_strain, check.strain_limit));
-  if (!(check.max_curvature <= check.curvature_limit))
-    reasons.push_back(format("curvature %.3g 1/m exceeds the limit %.3g 1/m", check.max_curvature,
-                             check.curvature_limit));
-  check.admissible = reasons.empty();
-  for (const std::string& reason : reasons)
-    check.reason += (check.reason.empty() ? "" : "; ") + reason;
+  judge(plate, grasp, check);
   return check;
 }
 
@@ -88,6 +96,22 @@ double locking_threshold(const Plate& plate) {
 bool locking_suspected(const Plate& plate, const Equilibrium& equilibrium) {
   return grasp_reachable(plate, equilibrium.grasp) &&
          stretching_share(equilibrium.energy) > locking_threshold(plate);
+}
+
+ElasticCheck check_elastica_limits(const Plate& plate, const ElasticaSolution& solution) {
+  ElasticCheck check;
+  check.strain_limit = plate.material.yield_strain;
+  check.curvature_limit = plate.curvature_limit();
+  check.reachable = grasp_reachable(plate, solution.grasp);
+  // Inextensible: no membrane strain. Between two nodes theta' changes by at most |n| / B times
+  // their distance, so the nodes' largest |theta'| plus half of that bounds the whole curve.
+  const double spacing = plate.length / (solution.nodes.cols() - 1);
+  check.max_curvature =
+      solution.max_curvature + 0.5 * spacing * solution.force.norm() / plate.bending_stiffness();
+  check.self_distance = polyline_self_distance(
+      solution.nodes, elastica_chord_error(plate, solution, 1), self_contact_options(plate));
+  judge(plate, solution.grasp, check);
+  return check;
 }
 
 }  // namespace fprm

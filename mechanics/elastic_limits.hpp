@@ -5,6 +5,7 @@
 
 #include "fprm/geometry/bezier_curve.hpp"
 #include "fprm/geometry/midline_self_contact.hpp"
+#include "fprm/mechanics/elastica_model.hpp"
 #include "fprm/mechanics/equilibrium.hpp"
 #include "fprm/mechanics/grasp.hpp"
 #include "fprm/mechanics/plate.hpp"
@@ -52,6 +53,12 @@ inline constexpr int kElasticLimitSamples = 257;
 /// de Casteljau on the hodographs. Thread-safe; no precomputation needed.
 ElasticCheck check_elastic_limits(const Plate& plate, const Grasp& grasp,
                                   const ControlPoints& points, int samples = kElasticLimitSamples);
+
+/// The same check of an equilibrium of the exact elastica: strain 0 (inextensible; the bending
+/// strain kappa h / 2 is the curvature limit's), the curvature bounded over the whole curve from
+/// the nodes' (largest |theta'| plus |n| / (2 B) times the node spacing), self-contact on the
+/// nodes' polyline within its elastica_chord_error. Thread-safe.
+ElasticCheck check_elastica_limits(const Plate& plate, const ElasticaSolution& solution);
 
 /// Stretching share above which locking_suspected() fires on thin plates. Measured on the
 /// spring-steel belt (L = 0.5 m, W = 0.06 m, h = 0.5 mm) at the grasps (0.4, 0.05, 0.5),

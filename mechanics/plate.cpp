@@ -22,6 +22,10 @@ void require(bool ok, const char* field, double value, const char* reason) {
 
 }  // namespace
 
+std::string to_string(PlateModel model) {
+  return model == PlateModel::elastica ? "elastica" : "bezier";
+}
+
 double Plate::bending_stiffness() const {
   const double nu = material.poisson_ratio;
   return material.youngs_modulus * thickness * thickness * thickness * width /

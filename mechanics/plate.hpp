@@ -1,10 +1,22 @@
 #pragma once
 /// The elastic plate: a rectangle L x W x h of a linear elastic material whose midline is a
-/// Bézier curve with `control_points` = n+1 control points (paper sections 2.2–2.4).
+/// Bézier curve with `control_points` = n+1 control points (paper sections 2.2–2.4), or the exact
+/// elastica when `model` says so.
+
+#include <string>
 
 #include "fprm/mechanics/material.hpp"
 
 namespace fprm {
+
+/// Which mechanical model gives the plate's equilibrium shapes (docs/mechanics.md): the Bézier
+/// midline minimising eqs. 1–5 (the paper's model, fprm's default), or the exact inextensible
+/// elastica (ElasticaSolver), whose shape reaches geometry as a dense polyline
+/// (docs/mechanics.md, "The elastica's shape in geometry").
+enum class PlateModel { bezier, elastica };
+
+/// "bezier" or "elastica", the plate object's `model` value.
+std::string to_string(PlateModel model);
 
 struct Plate {
   double length = 0.0;     ///< L, m: undeformed length along x1
@@ -12,6 +24,7 @@ struct Plate {
   double thickness = 0.0;  ///< h, m
   Material material;
   int control_points = 0;  ///< n+1, >= 5 (n >= 4 leaves at least one free control point)
+  PlateModel model = PlateModel::bezier;
 
   int degree() const { return control_points - 1; }
   /// Number of free scalar coordinates: x1 and x3 of P_2 .. P_{n-2}, i.e. 2(n-3).

@@ -6,6 +6,7 @@ fprm_add_test_suite(fprm_apps_tests
     check_command_test.cpp
     mesh_command_test.cpp
     plan_command_test.cpp
+    plate_model_test.cpp
     refused_path_test.cpp
     ${PROJECT_SOURCE_DIR}/apps/refused_path.cpp
     render_command_test.cpp

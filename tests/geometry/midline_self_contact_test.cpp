@@ -91,6 +91,19 @@ TEST(MidlineSelfContact, SelfCrossingLoopHasZeroDistance) {
   EXPECT_LE(self_distance(curve, options(0.05, 1e-5, 0.01)), 1e-4);
 }
 
+// A polyline is its own midline (tolerance 0): the bound is the least distance of its segments,
+// here a hairpin's two legs, the gap apart; a tolerance lowers it by twice itself.
+TEST(MidlineSelfContact, PolylineBoundIsTheGapBetweenItsLegs) {
+  const BezierCurve curve(hairpin(0.2, 0.02));
+  const Eigen::Matrix2Xd polyline = curve.sample(801);
+  const double exact = polyline_self_distance(polyline, 0.0, options(0.1, 1e-5, 1.0));
+  EXPECT_LE(exact, dense_self_distance(curve, 0.1) + 1e-9);
+  EXPECT_GE(exact, dense_self_distance(curve, 0.05) - 1e-4);
+  EXPECT_NEAR(polyline_self_distance(polyline, 1e-3, options(0.1, 1e-5, 1.0)), exact - 2e-3, 1e-12);
+  EXPECT_THROW(polyline_self_distance(polyline, -1e-3, options(0.1, 1e-5, 1.0)),
+               std::invalid_argument);
+}
+
 TEST(MidlineSelfContact, CapStopsTheSearchEarly) {
   const BezierCurve curve(hairpin(0.2, 0.08));
   EXPECT_GE(self_distance(curve, options(0.05, 1e-5, 0.01)), 0.01);

@@ -112,6 +112,38 @@ TEST(PlateSurface, SolidIsClosedOutwardAndHasTheRightVolume) {
   EXPECT_NEAR(enclosed_volume(bent) / (arc * width * options.thickness), 1.0, 1e-3);
 }
 
+// The polyline plate is the grid over the given rows: its vertices are the points, and a solid's
+// sheets lie h/2 along the given normals, closed and of the slab's volume.
+TEST(PlateSurface, PolylinePlateMeshesTheGivenRows) {
+  const int count = 41;
+  const double radius = 0.2, width = 0.08;
+  Eigen::Matrix2Xd points(2, count), normals(2, count);
+  for (int i = 0; i < count; ++i) {
+    const double angle = 0.5 * std::numbers::pi * i / (count - 1);
+    points.col(i) << radius * std::sin(angle), radius * (1.0 - std::cos(angle));
+    normals.col(i) << -std::sin(angle), std::cos(angle);
+  }
+  PlateMeshOptions options;
+  options.width_segments = 2;
+  const TriangleMesh sheet = triangulate_polyline_plate(points, normals, width, options);
+  ASSERT_EQ(sheet.vertices.rows(), 3 * count);
+  ASSERT_EQ(sheet.faces.rows(), 2 * 2 * (count - 1));
+  for (int i = 0; i < count; ++i)
+    EXPECT_TRUE(test::near(sheet.vertices.row(3 * i + 1),
+                           Eigen::RowVector3d(points(0, i), 0.0, points(1, i)), 1e-15));
+  options.solid = true;
+  options.thickness = 0.002;
+  const TriangleMesh solid = triangulate_polyline_plate(points, normals, width, options);
+  EXPECT_TRUE(is_closed(solid));
+  double arc = 0.0;
+  for (int i = 0; i + 1 < count; ++i) arc += (points.col(i + 1) - points.col(i)).norm();
+  EXPECT_NEAR(enclosed_volume(solid) / (arc * width * options.thickness), 1.0, 1e-3);
+  EXPECT_TRUE(test::near(solid.vertices.row(0), Eigen::RowVector3d(0, -width / 2, 0.001), 1e-15));
+  EXPECT_THROW(triangulate_polyline_plate(points.leftCols(1), normals.leftCols(1), width),
+               InputError);
+  EXPECT_THROW(triangulate_polyline_plate(points, normals.leftCols(3), width), InputError);
+}
+
 TEST(PlateSurface, RejectsBadOptions) {
   const BezierCurve curve = test::s_curve(0.6);
   PlateMeshOptions options;

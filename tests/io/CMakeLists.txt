@@ -4,6 +4,7 @@ fprm_add_test_suite(fprm_io_tests
     bundled_scenes_test.cpp
     json_reader_test.cpp
     planner_settings_test.cpp
+    plate_file_test.cpp
     png_file_test.cpp
     roadmap_file_test.cpp
     scene_file_test.cpp

@@ -76,6 +76,57 @@ TEST(ElasticLimits, StraightPlateHasNoStrainNoCurvature) {
   EXPECT_EQ(check.max_curvature, 0.0);
 }
 
+// The exact elastica's check: no strain, the arc's own curvature (no force, so the bound between
+// nodes adds nothing), rejected beyond the limit as the Bézier check is.
+TEST(ElasticaLimits, ArcHasItsCurvatureAndNoStrain) {
+  Plate short_plate = belt(16);
+  short_plate.length = 0.1;
+  const ElasticaSolver solver(short_plate);
+  for (const double factor : {0.5, 1.3}) {
+    const double k = factor * short_plate.curvature_limit();
+    const ElasticaSolution e = solver.solve(arc_grasp(short_plate.length, k));
+    ASSERT_TRUE(e.converged && e.stable);
+    const ElasticCheck check = check_elastica_limits(short_plate, e);
+    EXPECT_EQ(check.max_strain, 0.0);
+    EXPECT_NEAR(check.max_curvature, k, 1e-6 * k);
+    EXPECT_EQ(check.admissible, factor < 1.0) << check.reason;
+    if (factor > 1.0) {
+      EXPECT_NE(check.reason.find("curvature"), std::string::npos);
+    }
+  }
+}
+
+// Where the curvature varies, the bound covers the curve between the nodes: it is at least the
+// largest |theta'| of the equilibrium traced 16 times finer.
+TEST(ElasticaLimits, CurvatureBoundCoversTheCurveBetweenNodes) {
+  const Plate plate = belt(16);
+  const ElasticaSolution e = ElasticaSolver(plate).solve(Grasp{0.2, 0.05, 1.0});
+  ASSERT_TRUE(e.converged && e.stable);
+  ElasticaOptions fine;
+  fine.steps = 16 * ElasticaOptions{}.steps;
+  const double exact = ElasticaSolver(plate, fine).integrate(e.curvature[0], e.force).max_curvature;
+  const ElasticCheck check = check_elastica_limits(plate, e);
+  EXPECT_GE(check.max_curvature, exact);
+  EXPECT_LE(check.max_curvature, exact * (1.0 + 1e-2));
+  EXPECT_FALSE(check.self_contact);
+}
+
+// Below x1 ~ 0.14 L the clamped buckle's lobes pass through each other: self-contact.
+TEST(ElasticaLimits, SelfCrossingBuckleIsSelfContact) {
+  Plate plate = belt(16);
+  plate.thickness = 1e-4;  // a thin foil, so that the tight lobes stay within the curvature limit
+  bool found = false;
+  for (const ElasticaSolution& e : ElasticaSolver(plate).equilibria(Grasp{0.05, 0.0, 0.0})) {
+    if (!e.self_crossing) continue;
+    found = true;
+    const ElasticCheck check = check_elastica_limits(plate, e);
+    EXPECT_TRUE(check.self_contact);
+    EXPECT_FALSE(check.admissible);
+    EXPECT_NE(check.reason.find("self-contact"), std::string::npos) << check.reason;
+  }
+  EXPECT_TRUE(found);
+}
+
 TEST(Locking, IndicatorSeparatesLockedFromConvergedCounts) {
   for (const Grasp& grasp :
        {Grasp{0.4, 0.05, 0.5}, Grasp{0.45, 0.0, 0.0}, Grasp{0.15, 0.16, std::numbers::pi}}) {

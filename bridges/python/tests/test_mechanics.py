@@ -44,6 +44,17 @@ def test_make_plate_checks_like_a_file():
         fprm.make_plate({"length": 0.6, "width": 0.08, "thickness": -1, "material": "aluminum"})
 
 
+def test_solve_refuses_an_elastica_plate_rather_than_solving_it_as_bezier():
+    plate = fprm.make_plate({"length": 0.5, "width": 0.06, "thickness": 5e-4,
+                             "material": "spring_steel", "model": "elastica"})
+    assert plate.to_dict()["model"] == "elastica"
+    with pytest.raises(ValueError, match="model"):
+        fprm.solve(plate, (0.45, 0.0, 0.0))
+    with pytest.raises(ValueError, match="rod"):
+        fprm.make_plate({"length": 0.5, "width": 0.06, "thickness": 5e-4,
+                         "material": "spring_steel", "model": "rod"})
+
+
 @pytest.mark.parametrize("grasp, word", [((math.nan, 0, 0), "grasp"), ((1e9, 0, 0), "grasp"),
                                          ((1, 2), "three")])
 def test_bad_grasps_are_value_errors_naming_the_grasp(grasp, word):

@@ -1,0 +1,133 @@
+// The plate's "model" key as a user meets it: solve, mesh and check follow the exact elastica
+// when it says "elastica" (checked against the elliptic-integral buckle, which the locking
+// 8-point Bézier model misses by millimetres), and every command that cannot use it refuses it.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fprm/geometry/mesh_reader.hpp"
+#include "tests/apps/cli_runner.hpp"
+
+namespace fprm {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kLength = 0.5;
+// The clamped buckle of modulus k (sin(theta/2) = k sn(lambda s), lambda L = 4 K(k)): its far
+// edge at x1 = L (2 E(k) / K(k) - 1) and its top k L / K(k) above the x1 axis.
+constexpr double kModulus = 0.5;
+const double kBuckleX1 =
+    kLength * (2.0 * std::comp_ellint_2(kModulus) / std::comp_ellint_1(kModulus) - 1.0);
+const double kBuckleHeight = kModulus * kLength / std::comp_ellint_1(kModulus);
+
+// The belt with the paper's 8 control points, which lock: the Bézier buckle is mm off.
+json plate_object(const std::string& model) {
+  json plate = json::parse(R"({"length": 0.5, "width": 0.06, "thickness": 0.0005,
+                               "control_points": 8, "material": "spring_steel"})");
+  if (!model.empty()) plate["model"] = model;
+  return plate;
+}
+
+std::string plate_file(const std::string& model) {
+  return test::temp_file("plate_" + model + ".json", plate_object(model).dump());
+}
+
+// The open test scene with this plate.
+std::string scene_file(const std::string& model) {
+  json scene = json::parse(test::slurp(test::open_scene()));
+  scene["plate"] = plate_object(model);
+  scene["obstacles"][0]["mesh"] = std::string(FPRM_TEST_DATA_DIR) + "/open_scene/cube.off";
+  return test::temp_file("scene_" + model + ".json", scene.dump());
+}
+
+std::string text(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+std::string buckle_grasp() { return text(kBuckleX1) + " 0 0"; }
+
+TEST(PlateModel, SolveFollowsTheExactElastica) {
+  const auto run = test::run_fprm("solve --plate " + plate_file("elastica") + " --grasp " +
+                                  buckle_grasp() + " --samples 201 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json result = json::parse(run.out);
+  EXPECT_EQ(result["model"]["name"], "elastica");
+  EXPECT_EQ(result["stretching_energy"].get<double>(), 0.0);
+  EXPECT_TRUE(result["stable"].get<bool>());
+  EXPECT_EQ(result["conjugate_points"].get<int>(), 0);
+  EXPECT_EQ(result["curve"].size(), 201u);
+  EXPECT_NEAR(result["curve"][100][2].get<double>(), kBuckleHeight, 1e-6 * kLength);
+  EXPECT_NEAR(result["curve"][200][0].get<double>(), kBuckleX1, 1e-9);
+  EXPECT_EQ(result["control_points"].size(), 8u);
+  for (const char* flag : {"--method cg", "--quadrature simpson", "--max-iterations 5"}) {
+    const auto refused = test::run_fprm("solve --plate " + plate_file("elastica") + " --grasp " +
+                                        buckle_grasp() + " " + flag);
+    EXPECT_EQ(refused.exit_code, 2) << flag;
+    EXPECT_NE(refused.err.find("bezier model only"), std::string::npos) << refused.err;
+  }
+}
+
+// The mesh is within the chordal tolerance of the elastica: its highest vertex is the buckle's
+// top, less at most the tolerance.
+TEST(PlateModel, MeshIsTheElasticasSurface) {
+  const std::string out = test::temp_file("elastica_plate.off", "");
+  const auto run = test::run_fprm("mesh --plate " + plate_file("elastica") + " --grasp " +
+                                  buckle_grasp() + " --out " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const TriangleMesh mesh = read_mesh(out);
+  EXPECT_LE(mesh.vertices.col(2).maxCoeff(), kBuckleHeight + 1e-6 * kLength);
+  EXPECT_GE(mesh.vertices.col(2).maxCoeff(), kBuckleHeight - 1e-4);
+  EXPECT_NEAR(mesh.vertices.col(0).maxCoeff(), kBuckleX1, 1e-9);
+  EXPECT_LT(mesh.faces.rows(), 1000);
+}
+
+// Under the cube, 1 cm below its bottom face: the clearance is the elastica's.
+TEST(PlateModel, CheckMeasuresTheElasticasClearance) {
+  const std::string translation =
+      text(0.22 - kBuckleX1 / 2) + " 0.12 " + text(-0.01 - kBuckleHeight);
+  const auto run = test::run_fprm("check " + scene_file("elastica") + " --grasp " + buckle_grasp() +
+                                  " --translation " + translation + " --rotation 0 0 0 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json result = json::parse(run.out);
+  EXPECT_TRUE(result["valid"].get<bool>());
+  EXPECT_NEAR(result["midsurface_clearance"].get<double>(), 0.01, 1e-4);
+}
+
+TEST(PlateModel, UnknownModelIsBadInputNamingTheKey) {
+  const auto run =
+      test::run_fprm("solve --plate " + plate_file("rod") + " --grasp " + buckle_grasp());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("model"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("rod"), std::string::npos) << run.err;
+}
+
+// The planner and what reads its paths refuse the elastica, naming the scene and the key; none
+// silently plans, validates, sweeps or draws with the Bézier model instead.
+TEST(PlateModel, CommandsWithoutTheElasticaRefuseIt) {
+  const std::string scene = scene_file("elastica");
+  const std::string path = test::temp_file("plate_model_path.json", "");
+  const std::string picture = test::temp_file("plate_model.png", "");
+  const std::string swept = test::temp_file("plate_model_swept.off", "");
+  const auto planned =
+      test::run_fprm("plan " + scene_file("") + " --quiet --max-time 30 --out " + path);
+  ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  for (const std::string& command :
+       {"plan " + scene + " --out " + test::temp_file("unused.json", ""),
+        "validate " + scene + " " + path, "sweep " + scene + " " + path + " --out " + swept,
+        "render " + scene + " --out " + picture, "bench " + scene + " --runs 1"}) {
+    const auto run = test::run_fprm(command);
+    EXPECT_EQ(run.exit_code, 2) << command << "\n" << run.err;
+    EXPECT_NE(run.err.find(scene), std::string::npos) << command << "\n" << run.err;
+    EXPECT_NE(run.err.find("plate.model"), std::string::npos) << command << "\n" << run.err;
+  }
+}
+
+}  // namespace
+}  // namespace fprm
