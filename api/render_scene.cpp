@@ -2,13 +2,13 @@
 
 #include <stdexcept>
 
+#include "fprm/api/plate_mesh.hpp"
 #include "fprm/api/value_checks.hpp"
 #include "fprm/geometry/plate_surface.hpp"
 #include "fprm/io/bezier_only.hpp"
 #include "fprm/io/render_camera.hpp"
 #include "fprm/io/render_frames.hpp"
 #include "fprm/io/scene_renderer.hpp"
-#include "fprm/mechanics/equilibrium.hpp"
 
 namespace fprm {
 
@@ -17,19 +17,19 @@ namespace {
 // One picture per frame: more than a thousand is a typo, not an animation.
 constexpr int kMaxFrames = 1000;
 
+// A drawn plate: its plate-frame mesh and where it is.
 struct Snapshot {
   Pose pose;
-  ControlPoints shape;
+  TriangleMesh mesh;
 };
 
-Snapshot solved(const EquilibriumSolver& solver, const ConfigurationSpec& spec,
-                const std::string& name) {
-  const Equilibrium equilibrium = spec.control_points
-                                      ? solver.solve(spec.grasp, *spec.control_points)
-                                      : solver.solve(spec.grasp);
-  if (!equilibrium.converged)
+// The scene's start or goal solved in the plate's model.
+Snapshot solved(const Plate& plate, const ConfigurationSpec& spec, const std::string& name) {
+  const SolvedShape shape =
+      solve_model_shape(plate, spec.grasp, spec.control_points ? &*spec.control_points : nullptr);
+  if (!shape.equilibrium.converged)
     throw std::runtime_error("the equilibrium solver did not converge at the " + name);
-  return {spec.pose, equilibrium.control_points};
+  return {spec.pose, plate_mesh(plate, shape)};
 }
 
 }  // namespace
@@ -42,26 +42,25 @@ void check_render_request(const RenderRequest& request) {
 
 Rendering render_scene(const Scene& scene, const PathFile* path, const RenderRequest& request) {
   check_render_request(request);
-  require_bezier_model(scene.plate, scene.path, "plate.model", "fprm render");
-  if (path) require_bezier_model(path->plate, "", "plate.model", "fprm render");
-  double width = scene.plate.width;
   std::vector<Snapshot> snapshots;
   if (path) {
-    width = path->plate.width;
-    for (std::size_t index : frame_indices(path->waypoints.size(), request.frames))
-      snapshots.push_back({path->waypoints[index].pose, path->waypoints[index].shape});
+    require_bezier_model(scene.plate, scene.path, "plate.model", "fprm render --path");
+    require_bezier_model(path->plate, "", "plate.model", "fprm render --path");
+    for (std::size_t index : frame_indices(path->waypoints.size(), request.frames)) {
+      const Configuration& waypoint = path->waypoints[index];
+      snapshots.push_back(
+          {waypoint.pose, triangulate_plate(BezierCurve(waypoint.shape), path->plate.width)});
+    }
   } else {
-    const EquilibriumSolver solver(scene.plate);
-    snapshots = {solved(solver, scene.start, "start"), solved(solver, scene.goal, "goal")};
+    snapshots = {solved(scene.plate, scene.start, "start"),
+                 solved(scene.plate, scene.goal, "goal")};
   }
 
   std::vector<ColouredMesh> plates;
   Eigen::Index vertex_count = 0;
   for (std::size_t i = 0; i < snapshots.size(); ++i) {
     const double s = snapshots.size() == 1 ? 0.0 : double(i) / double(snapshots.size() - 1);
-    plates.push_back(
-        {transformed(triangulate_plate(BezierCurve(snapshots[i].shape), width), snapshots[i].pose),
-         path_colour(s)});
+    plates.push_back({transformed(snapshots[i].mesh, snapshots[i].pose), path_colour(s)});
     vertex_count += plates.back().mesh.vertices.rows();
   }
   // The camera frames every vertex of every drawn plate: the plate's motion, not the assembly.

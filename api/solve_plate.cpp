@@ -36,7 +36,11 @@ SolvedShape solve_elastica_shape(const Plate& plate, const Grasp& grasp,
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   SolvedShape shape;
   shape.equilibrium.grasp = grasp;
-  shape.equilibrium.control_points = bezier_start(plate, elastica);
+  // A trace that missed the grasp has no midline worth fitting: the Bézier model's start
+  // (the grasp's Hermite curve where no elastica start converges) stands in.
+  shape.equilibrium.control_points = elastica.converged
+                                         ? bezier_start(plate, elastica)
+                                         : EquilibriumSolver(plate).default_start(grasp);
   shape.equilibrium.energy.bending = elastica.energy;
   shape.equilibrium.converged = elastica.converged;
   shape.equilibrium.stable = elastica.stable;

@@ -36,7 +36,8 @@ PlateSolution solve_plate(const PlateSpec& spec, const Grasp& grasp,
 struct SolvedShape {
   /// The Bézier model's equilibrium. For the elastica: its energy (all bending), convergence,
   /// stability and shooting iterations, with `control_points` the least-squares Bézier fit of
-  /// its midline (bezier_start, the Bézier model's start from it), no Hessian
+  /// its midline (bezier_start, the Bézier model's start from it; EquilibriumSolver's
+  /// default_start when the shooting did not converge), no Hessian
   /// (min_hessian_eigenvalue and gradient_norm NaN).
   Equilibrium equilibrium;
   ElasticCheck elastic;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -74,6 +75,24 @@ TEST(PlateModel, SolveFollowsTheExactElastica) {
   }
 }
 
+// No inextensible plate reaches edges further apart than L: solve finds no equilibrium (its
+// control points are then the Bézier model's start, not a fit of a failed trace), mesh has
+// nothing to mesh.
+TEST(PlateModel, UnreachableGraspHasNoElasticaEquilibrium) {
+  const auto solved =
+      test::run_fprm("solve --plate " + plate_file("elastica") + " --grasp 0.6 0 0 --json");
+  EXPECT_EQ(solved.exit_code, 6) << solved.err;
+  const json result = json::parse(solved.out);
+  EXPECT_FALSE(result["admissible"].get<bool>());
+  for (const json& point : result["control_points"])
+    EXPECT_LE(std::abs(point[0].get<double>()), 0.6 + 1e-12) << point;
+  const auto meshed =
+      test::run_fprm("mesh --plate " + plate_file("elastica") + " --grasp 0.6 0 0 --out " +
+                     test::temp_file("unreachable.off", ""));
+  EXPECT_EQ(meshed.exit_code, 2);
+  EXPECT_NE(meshed.err.find("grasp"), std::string::npos) << meshed.err;
+}
+
 // The mesh is within the chordal tolerance of the elastica: its highest vertex is the buckle's
 // top, less at most the tolerance.
 TEST(PlateModel, MeshIsTheElasticasSurface) {
@@ -100,6 +119,15 @@ TEST(PlateModel, CheckMeasuresTheElasticasClearance) {
   EXPECT_NEAR(result["midsurface_clearance"].get<double>(), 0.01, 1e-4);
 }
 
+// Without a path, render draws the scene's start and goal solved in the plate's model.
+TEST(PlateModel, RenderDrawsTheElasticasStartAndGoal) {
+  const std::string picture = test::temp_file("plate_model_scene.png", "");
+  const auto run =
+      test::run_fprm("render " + scene_file("elastica") + " --size 64x48 --out " + picture);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_GT(std::filesystem::file_size(picture), 100u);
+}
+
 TEST(PlateModel, UnknownModelIsBadInputNamingTheKey) {
   const auto run =
       test::run_fprm("solve --plate " + plate_file("rod") + " --grasp " + buckle_grasp());
@@ -121,7 +149,8 @@ TEST(PlateModel, CommandsWithoutTheElasticaRefuseIt) {
   for (const std::string& command :
        {"plan " + scene + " --out " + test::temp_file("unused.json", ""),
         "validate " + scene + " " + path, "sweep " + scene + " " + path + " --out " + swept,
-        "render " + scene + " --out " + picture, "bench " + scene + " --runs 1"}) {
+        "render " + scene + " --path " + path + " --out " + picture,
+        "bench " + scene + " --runs 1"}) {
     const auto run = test::run_fprm(command);
     EXPECT_EQ(run.exit_code, 2) << command << "\n" << run.err;
     EXPECT_NE(run.err.find(scene), std::string::npos) << command << "\n" << run.err;
