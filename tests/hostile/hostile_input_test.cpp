@@ -351,6 +351,10 @@ std::vector<Case> catalogue() {
        "1e+20"},
       {"PlateControlPointsFew", "/plate/control_points", 4, "'plate.control_points'", "4"},
       {"PlateUnknownMaterial", "/plate/material", "unobtainium", "'plate.material'", "unobtainium"},
+      {"PlateUnknownModel", "/plate/model", "rod", "'plate.model'", "rod"},
+      {"PlateModelNotAString", "/plate/model", 7, "'plate.model'", "7"},
+      // The planner works with the Bézier model only: never plans an elastica plate as one.
+      {"PlateModelElastica", "/plate/model", "elastica", "'plate.model'", "elastica"},
       {"StartRotationHuge", "/start/rotation", {1e300, 0, 0}, "'start.rotation'", "1e+300"},
       {"StartRotationJustBeyondBound",
        "/start/rotation",
@@ -490,6 +494,10 @@ std::vector<Case> catalogue() {
   add("ValidatePathOfAnotherPlate", 2, [](W w) {
     const std::string path = w.path(set("/plate/width", 0.07));
     return Invocation{"validate " + w.scene() + " " + path, {path, "'plate'", "scene's plate"}};
+  });
+  add("ValidatePathOfTheElasticaModel", 2, [](W w) {
+    const std::string path = w.path(set("/plate/model", "elastica"));
+    return Invocation{"validate " + w.scene() + " " + path, {path, "'plate.model'", "elastica"}};
   });
   add("ValidatePathWrongFormat", 2, [](W w) {
     const std::string path = w.path(set("/format", "fprm-scene"));
