@@ -49,6 +49,15 @@ TEST_F(WrenchStepTest, NoChangeAimsAtTheGraspItself) {
   }
 }
 
+TEST_F(WrenchStepTest, TheFlatPlateAtFullExtensionIsFittedWithoutWrench) {
+  // The planner's flat starts: no moment and no force, so a draw bends the plate from rest.
+  const Grasp flat{plate.length, 0.0, 0.0};
+  const std::optional<StartWrench> start = step.fit(flat, shape_of(flat));
+  ASSERT_TRUE(start);
+  EXPECT_NEAR(start->curvature, 0.0, 1e-9 / plate.length);
+  EXPECT_NEAR(start->force.norm(), 0.0, 1e-9 * step.force_scale());
+}
+
 TEST_F(WrenchStepTest, AChangeOfMomentAloneBendsAnArcIntoAnotherArc) {
   // An arc carries no end force, so changing only the start curvature keeps it an arc, whose
   // turn grows by the change times L.
