@@ -3,6 +3,8 @@ fprm_add_module(mechanics
     arc_length_resampling.cpp
     elastica_model.cpp
     elastica_midline.cpp
+    elastica_shape.cpp
+    plate_shape.cpp
     conjugate_gradient_minimizer.cpp
     default_start.cpp
     default_start.hpp
@@ -31,6 +33,8 @@ fprm_add_module(mechanics
     arc_length_resampling.hpp
     elastica_model.hpp
     elastica_midline.hpp
+    elastica_shape.hpp
+    plate_shape.hpp
     wrench_sampler.hpp
     elastic_energy.hpp
     elastic_limits.hpp

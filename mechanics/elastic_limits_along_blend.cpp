@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace fprm {
@@ -33,6 +34,43 @@ double largest_quadratic_magnitude(double c0, double c1, double c2) {
     const double vertex = -c1 / (2.0 * c2);
     if (vertex > 0.0 && vertex < 1.0)
       largest = std::max(largest, std::abs(c0 + vertex * (c1 + c2 * vertex)));
+  }
+  return largest;
+}
+
+// Least c0 + c1 s + c2 s^2 over s in [0, 1].
+double least_quadratic_value(double c0, double c1, double c2) {
+  double least = std::min(c0, c0 + c1 + c2);
+  if (c2 > 0.0) {
+    const double vertex = -c1 / (2.0 * c2);
+    if (vertex > 0.0 && vertex < 1.0) least = std::min(least, c0 + vertex * (c1 + c2 * vertex));
+  }
+  return least;
+}
+
+// Largest |c(s) / t(s)| over s in [0, 1] for quadratics c (coefficients c0, c1, c2) and t > 0 on
+// [0, 1]: at an end or where (c / t)' = 0, whose numerator c' t - c t' is the quadratic
+// (c1 t0 - c0 t1) + 2 (c2 t0 - c0 t2) s + (c2 t1 - c1 t2) s^2 (the cubic terms cancel).
+double largest_ratio(const double c[3], const double t[3]) {
+  const auto ratio = [&](double s) {
+    return std::abs((c[0] + s * (c[1] + s * c[2])) / (t[0] + s * (t[1] + s * t[2])));
+  };
+  double largest = std::max(ratio(0.0), ratio(1.0));
+  const double a = c[2] * t[1] - c[1] * t[2], b = 2.0 * (c[2] * t[0] - c[0] * t[2]),
+               d = c[1] * t[0] - c[0] * t[1];
+  const auto consider = [&](double s) {
+    if (s > 0.0 && s < 1.0) largest = std::max(largest, ratio(s));
+  };
+  if (a == 0.0) {
+    if (b != 0.0) consider(-d / b);
+  } else {
+    const double discriminant = b * b - 4.0 * a * d;
+    if (discriminant >= 0.0) {
+      // The root of larger magnitude without cancellation, the other from the product of roots.
+      const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
+      consider(q / a);
+      if (q != 0.0) consider(d / q);
+    }
   }
   return largest;
 }
@@ -72,6 +110,35 @@ BlendElasticBound elastic_limits_along_blend(const Plate& plate, const ControlPo
   }
   bound.within =
       bound.max_strain <= bound.strain_limit && bound.max_curvature <= bound.curvature_limit;
+  return bound;
+}
+
+BlendElasticBound elastica_limits_along_blend(const Plate& plate, const Eigen::Matrix2Xd& a,
+                                              const Eigen::Matrix2Xd& b) {
+  if (a.cols() < 3 || a.cols() != b.cols())
+    throw std::invalid_argument("elastica_limits_along_blend: need two shapes of >= 3 points");
+  BlendElasticBound bound;
+  bound.strain_limit = plate.material.yield_strain;
+  bound.curvature_limit = plate.curvature_limit();
+  const Eigen::Index segments = a.cols() - 1;
+  const Eigen::Matrix2Xd from = a.rightCols(segments) - a.leftCols(segments);
+  const Eigen::Matrix2Xd change = b.rightCols(segments) - b.leftCols(segments) - from;
+  double turn = 0.0;
+  for (Eigen::Index j = 0; j + 1 < segments; ++j) {
+    const Eigen::Vector2d p0 = from.col(j), dp = change.col(j);
+    const Eigen::Vector2d q0 = from.col(j + 1), dq = change.col(j + 1);
+    const double crosses[3] = {cross(p0, q0), cross(p0, dq) + cross(dp, q0), cross(dp, dq)};
+    const double dots[3] = {p0.dot(q0), p0.dot(dq) + dp.dot(q0), dp.dot(dq)};
+    const double least_dot = least_quadratic_value(dots[0], dots[1], dots[2]);
+    // NaN coordinates make both comparisons false: the bound is then NaN and fails.
+    const double angle = least_dot > 0.0    ? std::atan(largest_ratio(crosses, dots))
+                         : least_dot <= 0.0 ? std::numbers::pi
+                                            : std::numeric_limits<double>::quiet_NaN();
+    turn = std::isnan(angle) || std::isnan(turn) ? std::numeric_limits<double>::quiet_NaN()
+                                                 : std::max(turn, angle);
+  }
+  bound.max_curvature = turn * static_cast<double>(segments) / plate.length;
+  bound.within = bound.max_curvature <= bound.curvature_limit;
   return bound;
 }
 

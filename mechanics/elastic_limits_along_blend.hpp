@@ -29,4 +29,14 @@ BlendElasticBound elastic_limits_along_blend(const Plate& plate, const ControlPo
                                              const ControlPoints& b,
                                              int samples = kElasticLimitSamples);
 
+/// The same bounds over every blend (1 - s) a + s b of two elastica shapes (elastica_shape.hpp:
+/// polylines of K >= 3 vertices at equal arc length l = L / (K - 1)), whose curvature is the
+/// turning angle phi at an inner vertex per length l (exact on an arc: its chords turn by
+/// kappa l). The two segments at a vertex are affine in s, so their cross and dot products are
+/// quadratics and tan phi their ratio, whose largest magnitude over s is found exactly (at an end
+/// or a root of a quadratic) while the dot product stays positive (else |phi| is bounded by pi).
+/// The elastica is inextensible: max_strain is 0. Thread-safe.
+BlendElasticBound elastica_limits_along_blend(const Plate& plate, const Eigen::Matrix2Xd& a,
+                                              const Eigen::Matrix2Xd& b);
+
 }  // namespace fprm

@@ -9,6 +9,7 @@ fprm_add_test_suite(fprm_mechanics_tests
     elastic_limits_test.cpp
     elastic_limits_along_blend_test.cpp
     elastica_midline_test.cpp
+    elastica_shape_test.cpp
     elastica_model_test.cpp
     equilibrium_test.cpp
     plate_test.cpp

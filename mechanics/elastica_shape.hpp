@@ -1,0 +1,39 @@
+#pragma once
+/// The exact elastica's shape as the planner, the path file and the certificates carry it
+/// (docs/mechanics.md, "The elastica's shape in geometry"): the polyline through its trace at
+/// equal arc length, with one vertex count per plate, so that two shapes blend vertex by vertex.
+
+#include <Eigen/Core>
+
+#include "fprm/mechanics/elastica_model.hpp"
+#include "fprm/mechanics/plate.hpp"
+
+namespace fprm {
+
+/// Segments of every elastica shape of `plate` whose polyline must stay within `tolerance` (m)
+/// of the curve: the smallest power of two, and at least 16, with chords l = L / segments short
+/// enough that an admissible shape (|theta'| <= the curvature limit everywhere,
+/// check_elastica_limits) keeps kappa_max l^2 / 8 + kElasticaNodeAccuracy L <= tolerance. Throws
+/// InputError naming "chordal_tolerance" when the tolerance is not above kElasticaNodeAccuracy L,
+/// or needs more than 2^16 segments.
+int elastica_shape_segments(const Plate& plate, double tolerance);
+
+/// The solver options whose traces hold every shape vertex of `segments` (a power of two) as a
+/// node: the default steps, or `segments` when that is more.
+ElasticaOptions elastica_shape_options(int segments);
+
+/// The shape of `solution`: every (steps / segments)-th node of its trace, 2 x (segments + 1).
+/// Throws std::invalid_argument unless `segments` divides the trace's steps.
+Eigen::Matrix2Xd elastica_shape(const ElasticaSolution& solution, int segments);
+
+/// Unit normals (-sin, cos of the tangent angle) at the vertices of the polyline `points` (2 x K,
+/// K >= 2): at an end the end segment's, inside the bisector of the two segments'. For the sheets
+/// of a solid mesh over a shape that is not a traced equilibrium (a blend of two).
+Eigen::Matrix2Xd polyline_vertex_normals(const Eigen::Matrix2Xd& points);
+
+/// J: the bending energy (B / 2) sum phi_j^2 / l of the polyline `points` (2 x K, K >= 2, at
+/// equal arc length l = L / (K - 1)) over the turning angles phi_j at its inner vertices: for an
+/// arc's chords B kappa^2 (L - l) / 2, within l / L of the arc's B kappa^2 L / 2.
+double polyline_bending_energy(const Plate& plate, const Eigen::Matrix2Xd& points);
+
+}  // namespace fprm
