@@ -9,9 +9,10 @@
 #include "fprm/api/scene_setup.hpp"
 #include "fprm/api/value_checks.hpp"
 #include "fprm/geometry/input_error.hpp"
+#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/roadmap_file.hpp"
-#include "fprm/planning/equilibrium_shape_solver.hpp"
 #include "fprm/planning/motion_certificate.hpp"
+#include "fprm/planning/plate_shape_solver.hpp"
 
 namespace fprm {
 
@@ -126,10 +127,15 @@ PlanResult plan_scene(const Scene& scene, const PlanRequest& request) {
 
   const SceneSetup setup(scene);
   const SolveOptions solve_options;  // the solver's documented defaults
-  const EquilibriumShapeSolver solver(scene.plate, solve_options);
-  FlexiblePrm planner(scene.plate, solver, setup.validator, settings.options);
+  const std::unique_ptr<const ShapeSolver> solver =
+      plate_shape_solver(scene.plate, solve_options, setup.validator.rules().mesh);
+  FlexiblePrm planner(scene.plate, *solver, setup.validator, settings.options);
   std::optional<SavedRoadmap> roadmap;
-  if (!request.roadmap.empty()) roadmap.emplace(request.roadmap, scene, planner, solve_options);
+  if (!request.roadmap.empty()) {
+    // A roadmap file holds Bézier control points.
+    require_bezier_model(scene.plate, scene.path, "plate.model", "--roadmap files");
+    roadmap.emplace(request.roadmap, scene, planner, solve_options);
+  }
   try {
     planner.set_query(setup.start, setup.goal);
   } catch (const InputError& error) {
@@ -163,8 +169,8 @@ PlanResult plan_scene(const Scene& scene, const PlanRequest& request) {
     const auto smoothing_started = Clock::now();
     SmoothingOptions smoothing;
     smoothing.seed = settings.options.seed;
-    SmoothingResult smoothed = smooth_path(path, scene.plate, planner.local_planner(),
-                                           solver.solver().energy(), smoothing);
+    SmoothingResult smoothed =
+        smooth_path(path, scene.plate, planner.local_planner(), *solver, smoothing);
     path = smoothed.path;
     path_stats["smoothing"] = smoothing_json(smoothed, seconds_since(smoothing_started));
     result.smoothing = std::move(smoothed);

@@ -58,7 +58,7 @@ struct PlanResult {
   Plate plate;      ///< the scene's, for path_file()
   bool solved() const { return !path.empty(); }
   /// The path file for this result (plate, waypoints, stats).
-  PathFile path_file() const { return PathFile{plate, path, path_stats}; }
+  PathFile path_file() const { return PathFile{plate, path, path_stats, {}}; }
 };
 
 /// The scene's planner settings with the request's seed, budget and rigid flag applied. Throws

@@ -5,10 +5,10 @@
 #include "fprm/api/plate_mesh.hpp"
 #include "fprm/api/value_checks.hpp"
 #include "fprm/geometry/plate_surface.hpp"
-#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/render_camera.hpp"
 #include "fprm/io/render_frames.hpp"
 #include "fprm/io/scene_renderer.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 
 namespace fprm {
 
@@ -44,12 +44,10 @@ Rendering render_scene(const Scene& scene, const PathFile* path, const RenderReq
   check_render_request(request);
   std::vector<Snapshot> snapshots;
   if (path) {
-    require_bezier_model(scene.plate, scene.path, "plate.model", "fprm render --path");
-    require_bezier_model(path->plate, "", "plate.model", "fprm render --path");
     for (std::size_t index : frame_indices(path->waypoints.size(), request.frames)) {
       const Configuration& waypoint = path->waypoints[index];
       snapshots.push_back(
-          {waypoint.pose, triangulate_plate(BezierCurve(waypoint.shape), path->plate.width)});
+          {waypoint.pose, shape_mesh(path->plate, waypoint.shape, PlateMeshOptions{})});
     }
   } else {
     snapshots = {solved(scene.plate, scene.start, "start"),

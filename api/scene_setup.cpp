@@ -1,26 +1,26 @@
 #include "fprm/api/scene_setup.hpp"
 
-#include "fprm/io/bezier_only.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 
 namespace fprm {
 
 namespace {
 
-const Scene& bezier_scene(const Scene& scene) {
-  require_bezier_model(scene.plate, scene.path, "plate.model", "planning and path validation");
-  return scene;
-}
-
-Configuration configuration(const ConfigurationSpec& spec) {
-  return Configuration{spec.grasp, spec.pose, spec.control_points.value_or(ControlPoints())};
+// The scene's control points are a Bézier warm start; an elastica plate takes its midline,
+// sampled at four points per control point, as its warm start instead.
+Configuration configuration(const Plate& plate, const ConfigurationSpec& spec) {
+  ControlPoints shape = spec.control_points.value_or(ControlPoints());
+  if (shapes_are_polylines(plate) && shape.cols() > 0)
+    shape = BezierCurve(shape).sample(4 * static_cast<int>(shape.cols()));
+  return Configuration{spec.grasp, spec.pose, shape};
 }
 
 }  // namespace
 
 SceneSetup::SceneSetup(const Scene& scene)
-    : world(ObstacleAssembly::load(bezier_scene(scene).obstacles)),
+    : world(ObstacleAssembly::load(scene.obstacles)),
       validator(scene.plate, world, ValidityRules{scene.workspace, scene.clearance, {}}),
-      start(configuration(scene.start)),
-      goal(configuration(scene.goal)) {}
+      start(configuration(scene.plate, scene.start)),
+      goal(configuration(scene.plate, scene.goal)) {}
 
 }  // namespace fprm

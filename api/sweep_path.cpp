@@ -8,8 +8,8 @@
 #include "fprm/geometry/input_limits.hpp"
 #include "fprm/geometry/input_text.hpp"
 #include "fprm/geometry/plate_surface.hpp"
-#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/planner_settings.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 #include "fprm/planning/configuration_motion.hpp"
 
 namespace fprm {
@@ -64,6 +64,24 @@ std::vector<std::size_t> evenly_spaced(const PathFile& path, int count) {
   return picked;
 }
 
+// The midsurface at each waypoint in the world, one segment across the width (plate_sheets for
+// the Bézier model; the elastica's polylines are meshed exactly).
+std::vector<TriangleMesh> path_sheets(const PathFile& path, double tolerance) {
+  if (!shapes_are_polylines(path.plate)) {
+    std::vector<PlateState> states;
+    states.reserve(path.waypoints.size());
+    for (const Configuration& c : path.waypoints) states.push_back({c.shape, c.pose});
+    return plate_sheets(states, path.plate.width, tolerance);
+  }
+  PlateMeshOptions options;
+  options.width_segments = 1;
+  std::vector<TriangleMesh> sheets;
+  sheets.reserve(path.waypoints.size());
+  for (const Configuration& c : path.waypoints)
+    sheets.push_back(transformed(shape_mesh(path.plate, c.shape, options), c.pose));
+  return sheets;
+}
+
 }  // namespace
 
 void check_sweep_request(const SweepRequest& request) {
@@ -74,8 +92,6 @@ void check_sweep_request(const SweepRequest& request) {
 SweepPlan plan_sweep(const Scene& scene, const PathFile& path, const SweepRequest& request,
                      const std::string& path_source) {
   check_sweep_request(request);
-  require_bezier_model(scene.plate, scene.path, "plate.model", "fprm sweep");
-  require_bezier_model(path.plate, path_source, "plate.model", "fprm sweep");
   SweepPlan plan;
   plan.resolution = parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace)
                         .options.resolution;
@@ -97,10 +113,7 @@ PathSweep sweep_path(const PathFile& path, const SweepPlan& plan) {
   result.resolution = plan.resolution;
   result.required_margin = plan.options.margin;
   const auto started = std::chrono::steady_clock::now();
-  std::vector<PlateState> states;
-  states.reserve(path.waypoints.size());
-  for (const Configuration& c : path.waypoints) states.push_back({c.shape, c.pose});
-  result.swept = swept_volume(plate_sheets(states, path.plate.width, plan.tolerance), plan.options);
+  result.swept = swept_volume(path_sheets(path, plan.tolerance), plan.options);
   result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   result.volume = enclosed_volume(result.swept.mesh);
@@ -113,15 +126,13 @@ PathSweep sweep_path(const Scene& scene, const PathFile& path, const SweepReques
 }
 
 std::vector<TriangleMesh> plate_frames(const PathFile& path, int count) {
-  require_bezier_model(path.plate, "", "plate.model", "plate_frames");
   PlateMeshOptions options;
   options.solid = true;
   options.thickness = path.plate.thickness;
   std::vector<TriangleMesh> frames;
   for (std::size_t index : evenly_spaced(path, count)) {
     const Configuration& c = path.waypoints[index];
-    frames.push_back(
-        transformed(triangulate_plate(BezierCurve(c.shape), path.plate.width, options), c.pose));
+    frames.push_back(transformed(shape_mesh(path.plate, c.shape, options), c.pose));
   }
   return frames;
 }

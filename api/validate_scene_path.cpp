@@ -2,9 +2,9 @@
 
 #include "fprm/api/scene_setup.hpp"
 #include "fprm/geometry/input_error.hpp"
-#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 
 namespace fprm {
 
@@ -24,17 +24,22 @@ void require_same_plate(const Plate& scene, const Plate& path, const std::string
 
 PathValidation validate_scene_path(const Scene& scene, const PathFile& path,
                                    const std::string& path_source) {
-  require_bezier_model(scene.plate, scene.path, "plate.model", "path validation");
   require_same_plate(scene.plate, path.plate, path_source);
   const PlannerSettings settings =
       parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace);
   const SceneSetup setup(scene);
-  // Twice the planner's Gauss points on other nodes: a path is only accepted if its equilibria
-  // do not depend on the quadrature (docs/path-format.md asks writers for that).
-  const EquilibriumSolver solver(path.plate, validation_solve_options(path.plate));
   PathValidation validation;
   validation.rules.resolution = settings.options.resolution;
   validation.rules.clearance = scene.clearance;
+  if (shapes_are_polylines(path.plate)) {
+    validation.report = validate_elastica_path(
+        path.waypoints, path.starts, setup.start, setup.goal, path.plate,
+        setup.validator.rules().mesh.chordal_tolerance, setup.validator, validation.rules);
+    return validation;
+  }
+  // Twice the planner's Gauss points on other nodes: a path is only accepted if its equilibria
+  // do not depend on the quadrature (docs/path-format.md asks writers for that).
+  const EquilibriumSolver solver(path.plate, validation_solve_options(path.plate));
   // Branches are followed in the model the planner solved with (the default options).
   SolveOptions planner_options;
   planner_options.compute_min_eigenvalue = false;  // as EquilibriumShapeSolver solves

@@ -150,8 +150,8 @@ int run_ompl_plan(const OmplPlanRun& run) {
   if (run.smooth) {
     SmoothingOptions smoothing;
     smoothing.seed = run.settings.options.seed;
-    SmoothingResult smoothed = smooth_path(path, run.scene.plate, planner.local_planner(),
-                                           run.solver.solver().energy(), smoothing);
+    SmoothingResult smoothed =
+        smooth_path(path, run.scene.plate, planner.local_planner(), run.solver, smoothing);
     path = std::move(smoothed.path);
     stats["smoothing"] = {{"attempts", smoothed.attempts}, {"shortcuts", smoothed.shortcuts}};
     if (run.cancellation.cancelled()) {
@@ -160,7 +160,7 @@ int run_ompl_plan(const OmplPlanRun& run) {
     }
   }
   stats["waypoints"] = path.size();
-  write_path_file(run.out, PathFile{run.scene.plate, path, stats});
+  write_path_file(run.out, PathFile{run.scene.plate, path, stats, {}});
   if (!run.quiet)
     std::cerr << "fprm plan: wrote " << path.size() << " waypoints to " << run.out << "\n";
   return exit_code::ok;

@@ -10,7 +10,7 @@ void require_bezier_model(const Plate& plate, const std::string& source, const s
   throw InputError(source, key, to_string(plate.model),
                    "is not supported by " + user +
                        ", which works with the bezier model only (the elastica model is for "
-                       "fprm solve, mesh, check, and render without --path)");
+                       "fprm solve, mesh, check, plan, validate, sweep and render)");
 }
 
 }  // namespace fprm

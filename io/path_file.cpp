@@ -1,11 +1,17 @@
 #include "fprm/io/path_file.hpp"
 
+#include <cmath>
+
 #include "fprm/geometry/input_error.hpp"
+#include "fprm/geometry/input_limits.hpp"
 #include "fprm/io/atomic_file.hpp"
-#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/equilibrium_json.hpp"
 #include "fprm/io/json_reader.hpp"
 #include "fprm/io/plate_file.hpp"
+#include "fprm/mechanics/default_start.hpp"
+#include "fprm/mechanics/elastica_model.hpp"
+#include "fprm/mechanics/elastica_shape.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 
 namespace fprm {
 
@@ -13,13 +19,54 @@ namespace {
 
 constexpr const char* kFormat = "fprm-path";
 constexpr int kVersion = 1;
+// The most midline vertices a path file may give a waypoint (elastica_shape_segments' most
+// segments, plus one).
+constexpr std::size_t kMaxMidlineVertices = (std::size_t{1} << 16) + 1;
 
 nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+// An elastica waypoint's own key: what re-solves it (its start curvature and force) and the
+// midline polyline that is its shape.
+nlohmann::json elastica_json(const StartWrench& start, const ControlPoints& midline) {
+  return {{"start_curvature", start.curvature},
+          {"force", {start.force.x(), start.force.y()}},
+          {"midline", control_points_to_json(midline)}};
+}
+
+// The start wrench and Bézier fit written for an elastica waypoint without a known wrench: the
+// elastica shot from its midline.
+struct ElasticaFit {
+  StartWrench start;
+  ControlPoints control_points;
+};
+
+ElasticaFit fit_elastica(const Plate& plate, const Configuration& waypoint) {
+  const int segments = static_cast<int>(waypoint.shape.cols()) - 1;
+  const ElasticaSolution solved =
+      ElasticaSolver(plate, elastica_shape_options(segments)).solve(waypoint.grasp, waypoint.shape);
+  return {{solved.curvature[0], solved.force},
+          fit_arc_length_samples(plate, waypoint.grasp, solved.nodes)};
+}
+
+StartWrench read_start(const JsonObjectReader& reader) {
+  StartWrench start;
+  start.curvature = reader.number("start_curvature");
+  const nlohmann::json& force = reader.member("force");
+  if (!force.is_array() || force.size() != 2 || !force[0].is_number() || !force[1].is_number())
+    reader.fail("force", "must be two numbers [n1, n3] (N)");
+  start.force << force[0].get<double>(), force[1].get<double>();
+  if (!start.force.allFinite()) reader.fail("force", "must be finite");
+  return start;
+}
+
 Configuration read_waypoint(const nlohmann::json& value, const std::string& file,
-                            const std::string& key, const Plate& plate) {
+                            const std::string& key, const Plate& plate, PathFile& path) {
   const JsonObjectReader reader(value, file, key);
-  reader.reject_unknown_keys({"grasp", "translation", "rotation", "control_points"});
+  const bool elastica = shapes_are_polylines(plate);
+  if (elastica)
+    reader.reject_unknown_keys({"grasp", "translation", "rotation", "control_points", "elastica"});
+  else
+    reader.reject_unknown_keys({"grasp", "translation", "rotation", "control_points"});
   const Eigen::Vector3d grasp = reader.grasp("grasp");
   Configuration configuration;
   configuration.grasp = Grasp{grasp[0], grasp[1], grasp[2]};
@@ -27,18 +74,41 @@ Configuration read_waypoint(const nlohmann::json& value, const std::string& file
   configuration.shape =
       control_points_from_json(reader.member("control_points"), plate.control_points, file,
                                reader.key_path("control_points"));
+  if (!elastica) return configuration;
+  // The elastica's shape is its midline; the control points are its Bézier fit, for readers
+  // that know the Bézier model only.
+  const JsonObjectReader own = reader.object("elastica");
+  own.reject_unknown_keys({"start_curvature", "force", "midline"});
+  path.starts.push_back(read_start(own));
+  const nlohmann::json& midline = own.member("midline");
+  if (!midline.is_array() || midline.size() < 3 || midline.size() > kMaxMidlineVertices)
+    own.fail("midline", "must be an array of 3 to " + std::to_string(kMaxMidlineVertices) +
+                            " points [x1, 0, x3]");
+  configuration.shape = control_points_from_json(midline, static_cast<int>(midline.size()), file,
+                                                 own.key_path("midline"));
   return configuration;
 }
 
 }  // namespace
 
 void write_path_file(const std::string& file, const PathFile& path) {
+  const bool elastica = shapes_are_polylines(path.plate);
   nlohmann::json waypoints = nlohmann::json::array();
-  for (const Configuration& waypoint : path.waypoints)
-    waypoints.push_back({{"grasp", grasp_to_json(waypoint.grasp)},
-                         {"translation", vector_json(waypoint.pose.translation)},
-                         {"rotation", vector_json(waypoint.pose.rotation)},
-                         {"control_points", control_points_to_json(waypoint.shape)}});
+  for (std::size_t i = 0; i < path.waypoints.size(); ++i) {
+    const Configuration& waypoint = path.waypoints[i];
+    nlohmann::json entry = {{"grasp", grasp_to_json(waypoint.grasp)},
+                            {"translation", vector_json(waypoint.pose.translation)},
+                            {"rotation", vector_json(waypoint.pose.rotation)}};
+    if (elastica) {
+      ElasticaFit fit = fit_elastica(path.plate, waypoint);
+      if (i < path.starts.size()) fit.start = path.starts[i];
+      entry["control_points"] = control_points_to_json(fit.control_points);
+      entry["elastica"] = elastica_json(fit.start, waypoint.shape);
+    } else {
+      entry["control_points"] = control_points_to_json(waypoint.shape);
+    }
+    waypoints.push_back(std::move(entry));
+  }
   const nlohmann::json document = {{"format", kFormat},
                                    {"version", kVersion},
                                    {"plate", plate_to_json(path.plate)},
@@ -55,14 +125,12 @@ PathFile read_path_file(const std::string& file) {
   if (reader.integer("version") != kVersion) reader.fail("version", "must be 1");
   PathFile path;
   path.plate = parse_plate(reader.member("plate"), file, "plate").plate;
-  // Its waypoints hold Bézier control points only: nothing an elastica shape can be re-solved from.
-  require_bezier_model(path.plate, file, "plate.model", "fprm-path files");
   const nlohmann::json& waypoints = reader.member("waypoints");
   if (!waypoints.is_array() || waypoints.empty())
     reader.fail("waypoints", "must be a non-empty array of waypoints");
   for (std::size_t i = 0; i < waypoints.size(); ++i)
-    path.waypoints.push_back(
-        read_waypoint(waypoints[i], file, "waypoints[" + std::to_string(i) + "]", path.plate));
+    path.waypoints.push_back(read_waypoint(
+        waypoints[i], file, "waypoints[" + std::to_string(i) + "]", path.plate, path));
   if (reader.has("stats")) path.stats = reader.member("stats");
   return path;
 }

@@ -7,6 +7,7 @@ fprm_add_module(planning
     configuration_motion.cpp
     configuration_validator.cpp
     edge_validator.cpp
+    elastica_shape_solver.cpp
     equilibrium_shape_solver.cpp
     flexible_prm.cpp
     grasp_pose_sampler.cpp
@@ -18,6 +19,7 @@ fprm_add_module(planning
     planner_options.cpp
     plate_move_chains.cpp
     plate_moves.cpp
+    plate_shape_solver.cpp
     query_bridge.cpp
     query_endpoint.cpp
     query_trees.cpp
@@ -37,6 +39,7 @@ fprm_add_module(planning
     configuration_motion.hpp
     configuration_validator.hpp
     edge_validator.hpp
+    elastica_shape_solver.hpp
     equilibrium_shape_solver.hpp
     flexible_prm.hpp
     grasp_pose_sampler.hpp
@@ -49,6 +52,7 @@ fprm_add_module(planning
     planner_options.hpp
     plate_move_chains.hpp
     plate_moves.hpp
+    plate_shape_solver.hpp
     query_bridge.hpp
     query_endpoint.hpp
     query_trees.hpp

@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fprm/mechanics/plate_shape.hpp"
+
 namespace fprm {
 
 BoxWorldValidator::BoxWorldValidator(const Plate& plate, BoxWorld world, int length_samples,
@@ -17,7 +19,7 @@ BoxWorldValidator::BoxWorldValidator(const Plate& plate, BoxWorld world, int len
 }
 
 Eigen::Matrix3Xd BoxWorldValidator::surface_points(const ControlPoints& shape) const {
-  const Eigen::Matrix2Xd midline = BezierCurve(shape).sample(length_samples_);
+  const Eigen::Matrix2Xd midline = shape_samples(plate_, shape, length_samples_);
   Eigen::Matrix3Xd points(3, length_samples_ * width_samples_);
   for (int j = 0; j < width_samples_; ++j) {
     const double x2 = plate_.width * (static_cast<double>(j) / (width_samples_ - 1) - 0.5);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "fprm/geometry/input_error.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 
 namespace fprm {
 
@@ -24,15 +25,14 @@ double required_midsurface_distance(const Plate& plate, const ValidityRules& rul
 
 CollisionValidator::CollisionValidator(const Plate& plate, const CollisionWorld& world,
                                        ValidityRules rules)
-    : width_(plate.width),
-      thickness_(plate.thickness),
+    : plate_(plate),
       required_(required_midsurface_distance(plate, rules)),
       world_(world),
       rules_(std::move(rules)),
       id_(++next_validator_id) {}
 
 PlateCollisionModel CollisionValidator::model(const ControlPoints& shape) const {
-  return PlateCollisionModel(triangulate_plate(BezierCurve(shape), width_, rules_.mesh));
+  return PlateCollisionModel(shape_mesh(plate_, shape, rules_.mesh));
 }
 
 const PlateCollisionModel* CollisionValidator::cached_model(const ControlPoints& shape) const {
@@ -99,7 +99,7 @@ std::string CollisionValidator::explain(const Configuration& configuration) cons
     std::ostringstream out;
     out.precision(4);
     out << "the plate's midsurface is " << midsurface << " m from an obstacle, so its solid ("
-        << thickness_ << " m thick, mesh error " << rules_.mesh.chordal_tolerance
+        << plate_.thickness << " m thick, mesh error " << rules_.mesh.chordal_tolerance
         << " m) keeps only " << midsurface - (required_ - rules_.clearance)
         << " m, less than the clearance " << rules_.clearance << " m";
     return out.str();

@@ -35,6 +35,8 @@ class CollisionValidator final : public ConfigurationValidator {
 
   std::string explain(const Configuration& configuration) const override;
 
+  const ValidityRules& rules() const { return rules_; }
+
  protected:
   std::size_t evaluate(const ControlPoints& shape, std::span<const Pose> poses, double cap,
                        bool stop_at_invalid, std::vector<double>& margin) const override;
@@ -44,8 +46,7 @@ class CollisionValidator final : public ConfigurationValidator {
   // model(shape), reused while a thread asks for the same shape; nullptr when it cannot be meshed.
   const PlateCollisionModel* cached_model(const ControlPoints& shape) const;
 
-  double width_;
-  double thickness_;
+  Plate plate_;
   double required_;  // required_midsurface_distance
   const CollisionWorld& world_;
   ValidityRules rules_;

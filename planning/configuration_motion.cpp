@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "fprm/geometry/uniform_bernstein.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 
 namespace fprm {
 
@@ -28,6 +29,13 @@ double bezier_norm_bound(const Eigen::Matrix3Xd& controls) {
   const double gap = 1.0 / (kMotionSamples - 1);
   return std::min(hull, samples.colwise().norm().maxCoeff() +
                             gap * gap / 8.0 * n * (n - 1) * second.colwise().norm().maxCoeff());
+}
+
+// The same bound for the plate's shapes: a polyline's norm peaks at a vertex (each of its
+// points is a convex combination of two), so for the elastica the largest vector is exact.
+double shape_norm_bound(const Plate& plate, const Eigen::Matrix3Xd& controls) {
+  if (shapes_are_polylines(plate)) return controls.colwise().norm().maxCoeff();
+  return bezier_norm_bound(controls);
 }
 
 // Plate-frame points (x1, x2, x3) of the control points on the width edge x2 = side.
@@ -57,7 +65,7 @@ double largest_displacement(const Plate& plate, const Configuration& a, const Co
   for (const double side : {-0.5 * plate.width, 0.5 * plate.width}) {
     const Eigen::Matrix3Xd moved =
         (rb * edge_points(b.shape, side) - ra * edge_points(a.shape, side)).colwise() + shift;
-    worst = std::max(worst, bezier_norm_bound(moved));
+    worst = std::max(worst, shape_norm_bound(plate, moved));
   }
   return worst;
 }
@@ -80,7 +88,7 @@ double motion_speed_bound(const Plate& plate, const Configuration& a, const Conf
       speed.col(j) = phi * axis.cross(middle.col(j)) + shift_mid;
     speed.row(0) += change.row(0);
     speed.row(2) += change.row(1);
-    worst = std::max(worst, bezier_norm_bound(speed));
+    worst = std::max(worst, shape_norm_bound(plate, speed));
   }
   return worst + 0.5 * phi * (shape_speed + shift.norm());
 }

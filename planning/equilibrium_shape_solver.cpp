@@ -62,4 +62,8 @@ bool EquilibriumShapeSolver::blend_admissible(const ControlPoints& a,
   return elastic_limits_along_blend(solver_.plate(), a, b).within;
 }
 
+double EquilibriumShapeSolver::shape_energy(const ControlPoints& shape) const {
+  return solver_.energy().parts(shape).total();
+}
+
 }  // namespace fprm

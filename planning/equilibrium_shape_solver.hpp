@@ -21,6 +21,8 @@ class EquilibriumShapeSolver final : public ShapeSolver {
 
   /// elastic_limits_along_blend() of the plate: strain and curvature bounded over the blend.
   bool blend_admissible(const ControlPoints& a, const ControlPoints& b) const override;
+  /// ElasticEnergy of the solver's rule.
+  double shape_energy(const ControlPoints& shape) const override;
 
  protected:
   ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const override;

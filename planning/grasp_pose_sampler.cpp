@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "fprm/mechanics/plate_shape.hpp"
 #include "fprm/planning/random_streams.hpp"
 
 namespace fprm {
@@ -29,6 +30,9 @@ ShapeResult GraspPoseSampler::solve_sample(std::uint64_t index, std::mt19937_64&
   if (drawn.kept.empty()) return {};
   const ElasticaSolution& e = drawn.kept.front();
   grasp = e.grasp;
+  // The sampled elastica is the warm start: its trace for an elastica solver, its Bezier fit
+  // for a Bezier one.
+  if (shapes_are_polylines(elastica_->plate())) return solver_.solve(grasp, e.nodes);
   return solver_.solve(grasp, bezier_start(elastica_->plate(), e));
 }
 

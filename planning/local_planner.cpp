@@ -7,8 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "fprm/geometry/midline_self_contact.hpp"
-#include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 #include "fprm/planning/configuration_motion.hpp"
 #include "fprm/planning/motion_certificate.hpp"
 
@@ -43,9 +42,8 @@ LocalPlannerOptions with_cap(LocalPlannerOptions options) {
 // No self-contact and no damaging bend anywhere on the blend of a's shape into b's.
 bool blend_admissible(const Plate& plate, const ShapeSolver& solver, const Configuration& a,
                       const Configuration& b) {
-  const SelfDistanceOptions self = self_contact_options(plate);
-  return blended_self_distance(a.shape, self_distance(BezierCurve(a.shape), self), b.shape,
-                               self_distance(BezierCurve(b.shape), self)) >= plate.thickness &&
+  return blended_self_distance(a.shape, shape_self_distance(plate, a.shape), b.shape,
+                               shape_self_distance(plate, b.shape)) >= plate.thickness &&
          solver.blend_admissible(a.shape, b.shape);
 }
 
@@ -194,7 +192,7 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Conf
   // Conservative advancement: `margin` is a lower bound of the current configuration's margin
   // (its own, or what is left of the last computed one after the motion since), and a step
   // whose points move less than it needs no check.
-  double current_self = self_distance(BezierCurve(start.shape), self_contact_options(plate_));
+  double current_self = shape_self_distance(plate_, start.shape);
   double s = 0.0;
   double h = std::min(1.0, options_.resolution / grasp_length);
   const double h_min = options_.min_grasp_step / grasp_length;

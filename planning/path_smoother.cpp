@@ -19,11 +19,11 @@ struct ScoredPath {
 };
 
 ScoredPath score(std::vector<Configuration> configurations, const Plate& plate,
-                 const ElasticEnergy& energy) {
+                 const ShapeSolver& solver) {
   ScoredPath scored;
   scored.energies.reserve(configurations.size());
   for (const Configuration& configuration : configurations)
-    scored.energies.push_back(energy.parts(configuration.shape).total());
+    scored.energies.push_back(solver.shape_energy(configuration.shape));
   for (std::size_t i = 0; i + 1 < configurations.size(); ++i)
     scored.steps.push_back(displacement_bound(plate, configurations[i], configurations[i + 1]));
   scored.configurations = std::move(configurations);
@@ -66,15 +66,15 @@ PathQuality quality(const ScoredPath& path, double scale) {
 }  // namespace
 
 PathQuality path_quality(const std::vector<Configuration>& path, const Plate& plate,
-                         const ElasticEnergy& energy, double energy_weight) {
-  return quality(score(path, plate, energy), energy_scale(plate, energy_weight));
+                         const ShapeSolver& solver, double energy_weight) {
+  return quality(score(path, plate, solver), energy_scale(plate, energy_weight));
 }
 
 SmoothingResult smooth_path(const std::vector<Configuration>& path, const Plate& plate,
-                            const LocalPlanner& planner, const ElasticEnergy& energy,
+                            const LocalPlanner& planner, const ShapeSolver& solver,
                             const SmoothingOptions& options) {
   const double scale = energy_scale(plate, options.energy_weight);
-  ScoredPath current = score(path, plate, energy);
+  ScoredPath current = score(path, plate, solver);
   SmoothingResult result;
   result.before = quality(current, scale);
   std::mt19937_64 engine = random_stream(options.seed, kShortcutPurpose, 0);
@@ -98,7 +98,7 @@ SmoothingResult smooth_path(const std::vector<Configuration>& path, const Plate&
     // refuse the shortcut if that makes its last step longer than the resolution.
     shortcut.configurations.front() = current.configurations[first];
     shortcut.configurations.back() = current.configurations[last];
-    ScoredPath replacement = score(std::move(shortcut.configurations), plate, energy);
+    ScoredPath replacement = score(std::move(shortcut.configurations), plate, solver);
     if (*std::max_element(replacement.steps.begin(), replacement.steps.end()) >
         planner.options().resolution)
       continue;

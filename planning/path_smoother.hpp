@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "fprm/mechanics/elastic_energy.hpp"
 #include "fprm/planning/local_planner.hpp"
+#include "fprm/planning/shape_solver.hpp"
 
 namespace fprm {
 
@@ -36,8 +36,9 @@ struct SmoothingResult {
   std::size_t attempts = 0, shortcuts = 0;
 };
 
+/// Energies are `solver`'s (ShapeSolver::shape_energy).
 PathQuality path_quality(const std::vector<Configuration>& path, const Plate& plate,
-                         const ElasticEnergy& energy, double energy_weight);
+                         const ShapeSolver& solver, double energy_weight);
 
 /// Replaces sub-paths by direct local plans (rigid motion, then grasp change, every sample an
 /// equilibrium warm-started from the previous one and checked, as LocalPlanner::plan does)
@@ -45,7 +46,7 @@ PathQuality path_quality(const std::vector<Configuration>& path, const Plate& pl
 /// checked, consecutive ones at most the local planner's resolution apart, and a cost no higher
 /// than the input's. Deterministic for a given seed.
 SmoothingResult smooth_path(const std::vector<Configuration>& path, const Plate& plate,
-                            const LocalPlanner& planner, const ElasticEnergy& energy,
+                            const LocalPlanner& planner, const ShapeSolver& solver,
                             const SmoothingOptions& options = {});
 
 }  // namespace fprm

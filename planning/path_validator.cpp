@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <sstream>
 
 #include "fprm/mechanics/elastic_limits.hpp"
 #include "fprm/mechanics/elastic_limits_along_blend.hpp"
+#include "fprm/mechanics/elastica_shape.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 #include "fprm/planning/configuration_motion.hpp"
 #include "fprm/planning/motion_certificate.hpp"
 #include "fprm/planning/planner_options.hpp"
@@ -56,30 +60,41 @@ bool finite(const Configuration& c) {
          c.pose.translation.allFinite() && c.pose.rotation.allFinite() && c.shape.allFinite();
 }
 
-// The branch check of one step (see validate_path): whether the equilibria a and b of grasps
-// ga and gb lie on one branch. `problem` says why not.
+// An equilibrium as the branch check follows it: its grasp, its shape and, for the elastica,
+// the start wrench its trace integrates from.
+struct BranchState {
+  Grasp grasp;
+  ControlPoints shape;
+  StartWrench start;
+};
+
+// The equilibrium continued from `from` to grasp `to`, or none when it is not a converged, stable
+// equilibrium.
+using Continuation = std::function<std::optional<BranchState>(const BranchState&, const Grasp&)>;
+
+// The branch check of one step (see validate_path): whether the equilibria a and b lie on one
+// branch. `problem` says why not.
 class BranchCheck {
  public:
-  BranchCheck(const EquilibriumSolver& solver, const PathRules& rules, std::size_t& solves)
-      : solver_(solver),
+  BranchCheck(Continuation continued, const PathRules& rules, double length, std::size_t& solves)
+      : continued_(std::move(continued)),
         rules_(rules),
-        tolerance_(rules.equilibrium_tolerance * solver.plate().length),
+        tolerance_(rules.equilibrium_tolerance * length),
         solves_(solves) {}
 
-  bool same_branch(const Grasp& ga, const ControlPoints& a, const Grasp& gb, const ControlPoints& b,
-                   int depth, std::string& problem) {
+  bool same_branch(const BranchState& a, const BranchState& b, int depth, std::string& problem) {
     // Shapes within the equilibrium tolerance are one equilibrium as far as any check can tell;
     // a jump stays larger than that however fine the grasp step.
-    if (max_control_point_distance(a, b) < tolerance_) return true;
+    const double apart = max_control_point_distance(a.shape, b.shape);
+    if (apart < tolerance_) return true;
     // Continuing either end to the other's grasp must reach the other's shape.
-    const bool reversible = continues_to(ga, a, gb, b, "this waypoint's", "the next", problem) &&
-                            continues_to(gb, b, ga, a, "the next waypoint's", "this", problem);
-    if (reversible && max_control_point_distance(a, b) <= 0.25 * rules_.resolution) return true;
+    const bool reversible = continues_to(a, b, "this waypoint's", "the next", problem) &&
+                            continues_to(b, a, "the next waypoint's", "this", problem);
+    if (reversible && apart <= 0.25 * rules_.resolution) return true;
     if (depth >= rules_.branch_depth) {
       if (reversible)
-        problem = "the equilibrium moves by " + metres(max_control_point_distance(a, b)) +
-                  " over a grasp step of 2^-" + std::to_string(depth) +
-                  " of this step: a jump between the waypoints";
+        problem = "the equilibrium moves by " + metres(apart) + " over a grasp step of 2^-" +
+                  std::to_string(depth) + " of this step: a jump between the waypoints";
       else
         problem += " (over a grasp step of 2^-" + std::to_string(depth) + " of this step)";
       return false;
@@ -87,34 +102,33 @@ class BranchCheck {
     // The middle solved from either end: from a bifurcation (a plate pulled taut that starts to
     // buckle) the two ends may pick different equilibria there, and one continuous branch is
     // enough; past a fold neither joins the two halves.
-    const Grasp gm = interpolate(ga, gb, 0.5);
-    for (const ControlPoints* from : {&a, &b}) {
-      const Equilibrium middle = solver_.solve(gm, *from, from == &a ? ga : gb);
+    const Grasp gm = interpolate(a.grasp, b.grasp, 0.5);
+    for (const BranchState* from : {&a, &b}) {
+      const std::optional<BranchState> middle = continued_(*from, gm);
       ++solves_;
-      if (!middle.converged || !middle.stable) {
+      if (!middle) {
         problem = "the equilibrium followed between the waypoints loses stability (a fold)";
         continue;
       }
-      if (same_branch(ga, a, gm, middle.control_points, depth + 1, problem) &&
-          same_branch(gm, middle.control_points, gb, b, depth + 1, problem))
+      if (same_branch(a, *middle, depth + 1, problem) &&
+          same_branch(*middle, b, depth + 1, problem))
         return true;
     }
     return false;
   }
 
  private:
-  // The equilibrium continued from `from` (at grasp gf) to grasp gt must be `to`.
-  bool continues_to(const Grasp& gf, const ControlPoints& from, const Grasp& gt,
-                    const ControlPoints& to, const char* from_name, const char* to_name,
-                    std::string& problem) {
-    const Equilibrium continued = solver_.solve(gt, from, gf);
+  // The equilibrium continued from `from` to the grasp of `to` must be `to`.
+  bool continues_to(const BranchState& from, const BranchState& to, const char* from_name,
+                    const char* to_name, std::string& problem) {
+    const std::optional<BranchState> continued = continued_(from, to.grasp);
     ++solves_;
-    if (!continued.converged || !continued.stable) {
+    if (!continued) {
       problem = std::string("continuing ") + from_name + " equilibrium to " + to_name +
                 " grasp gives no stable equilibrium (a fold between the waypoints)";
       return false;
     }
-    const double off = max_control_point_distance(continued.control_points, to);
+    const double off = max_control_point_distance(continued->shape, to.shape);
     if (off >= tolerance_) {
       problem = std::string("continuing ") + from_name + " equilibrium to " + to_name +
                 " grasp ends " + metres(off) + " from " + to_name +
@@ -124,26 +138,28 @@ class BranchCheck {
     return true;
   }
 
-  const EquilibriumSolver& solver_;
+  Continuation continued_;
   const PathRules& rules_;
   double tolerance_;
   std::size_t& solves_;
 };
 
-}  // namespace
+// What validate_path's checks ask of the plate's model.
+struct PathModel {
+  // The waypoint's own checks (its form, that it is a stable equilibrium of its grasp within
+  // the elastic limits), problems reported through `problem`; its state for the branch checks
+  // and self-distance for the steps, or none when its numbers cannot be computed with.
+  std::function<std::optional<BranchState>(std::size_t, const Configuration&,
+                                           const std::function<void(std::string)>&, PathReport&,
+                                           double&)>
+      check_waypoint;
+  Continuation continued;
+  std::function<BlendElasticBound(const ControlPoints&, const ControlPoints&)> along;
+};
 
-SolveOptions validation_solve_options(const Plate& plate) {
-  SolveOptions options;
-  options.quadrature = Quadrature::gauss_legendre;
-  options.gauss_points = 2 * default_gauss_points(plate.control_points);
-  return options;
-}
-
-PathReport validate_path(const std::vector<Configuration>& waypoints, const Configuration& start,
-                         const Configuration& goal, const EquilibriumSolver& solver,
-                         const ConfigurationValidator& validator, const PathRules& rules,
-                         const EquilibriumSolver* branch_solver) {
-  const Plate& plate = solver.plate();
+PathReport validate_with(const std::vector<Configuration>& waypoints, const Configuration& start,
+                         const Configuration& goal, const Plate& plate, const PathModel& model,
+                         const ConfigurationValidator& validator, const PathRules& rules) {
   const double length = plate.length;
   PathReport report;
   report.waypoints = waypoints.size();
@@ -161,50 +177,30 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
 
   CertificateOptions certificate;
   certificate.cap = certificate_cap(rules.resolution);
-  // Per waypoint: usable (its numbers can be computed with), margin, self-distance.
-  std::vector<bool> usable(waypoints.size(), false);
+  // Per waypoint: its branch state when usable (its numbers can be computed with), margin,
+  // self-distance.
+  std::vector<std::optional<BranchState>> states(waypoints.size());
   std::vector<double> margin(waypoints.size(), ConfigurationValidator::kInvalid);
   std::vector<double> self(waypoints.size(), 0.0);
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     const Configuration& waypoint = waypoints[i];
-    if (waypoint.shape.cols() != plate.control_points) {
-      problem(i, "has " + std::to_string(waypoint.shape.cols()) + " control points, the plate " +
-                     std::to_string(plate.control_points));
-      continue;
-    }
     if (!finite(waypoint)) {
       problem(i, "has a value that is not a finite number");
       continue;
     }
-    usable[i] = true;
-    ControlPoints fixed = waypoint.shape;
-    apply_grasp(plate, waypoint.grasp, fixed);
-    const double fixed_error = max_control_point_distance(fixed, waypoint.shape);
-    if (!(fixed_error <= rules.grasp_tolerance * length))
-      problem(i, "its control points miss the grasp's fixed points by " + metres(fixed_error));
-
-    const Equilibrium again = solver.solve(waypoint.grasp, waypoint.shape);
-    const double drift = max_control_point_distance(again.control_points, waypoint.shape);
-    report.largest_equilibrium_drift = std::max(report.largest_equilibrium_drift, drift);
-    report.largest_energy = std::max(report.largest_energy, again.energy.total());
-    if (!again.converged || !(drift < rules.equilibrium_tolerance * length))
-      problem(i, "is not an equilibrium: re-minimizing moves a control point by " + metres(drift));
-    else if (!again.stable)
-      problem(i, "is not a stable equilibrium (the Hessian is not positive definite)");
-
-    const ElasticCheck elastic = check_elastic_limits(plate, waypoint.grasp, waypoint.shape);
-    self[i] = elastic.self_distance;
-    report.least_self_distance = std::min(report.least_self_distance, elastic.self_distance);
-    if (!elastic.admissible) problem(i, "is outside the elastic limits: " + elastic.reason);
+    states[i] = model.check_waypoint(
+        i, waypoint, [&](std::string what) { problem(i, std::move(what)); }, report, self[i]);
+    if (!states[i]) continue;
+    report.least_self_distance = std::min(report.least_self_distance, self[i]);
     margin[i] = validator.margin(waypoint, certificate.cap);
     if (!(margin[i] >= 0.0)) problem(i, "is not valid: " + validator.explain(waypoint));
   }
 
   std::size_t least_step = 0;
   double least_at = 0.0, least_margin = std::numeric_limits<double>::infinity();
-  BranchCheck branch(branch_solver ? *branch_solver : solver, rules, report.branch_solves);
+  BranchCheck branch(model.continued, rules, length, report.branch_solves);
   for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
-    if (!usable[i] || !usable[i + 1]) continue;
+    if (!states[i] || !states[i + 1]) continue;
     const Configuration& a = waypoints[i];
     const Configuration& b = waypoints[i + 1];
     const std::string step = "the step to waypoint " + std::to_string(i + 1) + " ";
@@ -240,7 +236,7 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
     if (!(blend_self >= plate.thickness))
       problem(i, step + "may bring two parts of the plate within " + metres(blend_self) +
                      " of each other, less than its thickness (self-contact)");
-    const BlendElasticBound along = elastic_limits_along_blend(plate, a.shape, b.shape);
+    const BlendElasticBound along = model.along(a.shape, b.shape);
     if (!along.within)
       problem(i,
               step + "may leave the elastic limits between its waypoints: " + blend_excess(along));
@@ -248,7 +244,7 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
     // A step already refused for its length is not followed along its branch: the check bisects
     // the grasp step, and over a long one it can take up to 4^branch_depth solves.
     std::string why;
-    if (within_resolution && !branch.same_branch(a.grasp, a.shape, b.grasp, b.shape, 0, why))
+    if (within_resolution && !branch.same_branch(*states[i], *states[i + 1], 0, why))
       problem(i, step + "does not stay on one equilibrium branch: " + why);
   }
   if (waypoints.size() == 1 && margin[0] >= 0.0) least_margin = margin[0];
@@ -259,6 +255,140 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
       report.problems.begin(), report.problems.end(),
       [](const PathProblem& x, const PathProblem& y) { return x.waypoint < y.waypoint; });
   return report;
+}
+
+}  // namespace
+
+SolveOptions validation_solve_options(const Plate& plate) {
+  SolveOptions options;
+  options.quadrature = Quadrature::gauss_legendre;
+  options.gauss_points = 2 * default_gauss_points(plate.control_points);
+  return options;
+}
+
+PathReport validate_path(const std::vector<Configuration>& waypoints, const Configuration& start,
+                         const Configuration& goal, const EquilibriumSolver& solver,
+                         const ConfigurationValidator& validator, const PathRules& rules,
+                         const EquilibriumSolver* branch_solver) {
+  const Plate& plate = solver.plate();
+  const double length = plate.length;
+  const EquilibriumSolver& follower = branch_solver ? *branch_solver : solver;
+  PathModel model;
+  model.check_waypoint = [&](std::size_t, const Configuration& waypoint,
+                             const std::function<void(std::string)>& problem, PathReport& report,
+                             double& self) -> std::optional<BranchState> {
+    if (waypoint.shape.cols() != plate.control_points) {
+      problem("has " + std::to_string(waypoint.shape.cols()) + " control points, the plate " +
+              std::to_string(plate.control_points));
+      return std::nullopt;
+    }
+    ControlPoints fixed = waypoint.shape;
+    apply_grasp(plate, waypoint.grasp, fixed);
+    const double fixed_error = max_control_point_distance(fixed, waypoint.shape);
+    if (!(fixed_error <= rules.grasp_tolerance * length))
+      problem("its control points miss the grasp's fixed points by " + metres(fixed_error));
+
+    const Equilibrium again = solver.solve(waypoint.grasp, waypoint.shape);
+    const double drift = max_control_point_distance(again.control_points, waypoint.shape);
+    report.largest_equilibrium_drift = std::max(report.largest_equilibrium_drift, drift);
+    report.largest_energy = std::max(report.largest_energy, again.energy.total());
+    if (!again.converged || !(drift < rules.equilibrium_tolerance * length))
+      problem("is not an equilibrium: re-minimizing moves a control point by " + metres(drift));
+    else if (!again.stable)
+      problem("is not a stable equilibrium (the Hessian is not positive definite)");
+
+    const ElasticCheck elastic = check_elastic_limits(plate, waypoint.grasp, waypoint.shape);
+    self = elastic.self_distance;
+    if (!elastic.admissible) problem("is outside the elastic limits: " + elastic.reason);
+    return BranchState{waypoint.grasp, waypoint.shape, {}};
+  };
+  model.continued = [&](const BranchState& from, const Grasp& to) -> std::optional<BranchState> {
+    const Equilibrium continued = follower.solve(to, from.shape, from.grasp);
+    if (!continued.converged || !continued.stable) return std::nullopt;
+    return BranchState{to, continued.control_points, {}};
+  };
+  model.along = [&](const ControlPoints& a, const ControlPoints& b) {
+    return elastic_limits_along_blend(plate, a, b);
+  };
+  return validate_with(waypoints, start, goal, plate, model, validator, rules);
+}
+
+PathReport validate_elastica_path(const std::vector<Configuration>& waypoints,
+                                  const std::vector<StartWrench>& starts,
+                                  const Configuration& start, const Configuration& goal,
+                                  const Plate& plate, double chordal_tolerance,
+                                  const ConfigurationValidator& validator, const PathRules& rules) {
+  const double length = plate.length;
+  const Eigen::Index vertices = waypoints.empty() ? 0 : waypoints.front().shape.cols();
+  const Eigen::Index segments = vertices - 1;
+  std::optional<ElasticaSolver> solver;
+  if (segments >= 2 && (segments & (segments - 1)) == 0) {
+    // Twice the planner's RK4 steps: a shape that is an equilibrium only of the planner's
+    // integration fails.
+    ElasticaOptions options = elastica_shape_options(static_cast<int>(segments));
+    options.steps *= 2;
+    solver.emplace(plate, options);
+  }
+  const int shape_segments = static_cast<int>(segments);
+  PathModel model;
+  model.check_waypoint = [&](std::size_t i, const Configuration& waypoint,
+                             const std::function<void(std::string)>& problem, PathReport& report,
+                             double& self) -> std::optional<BranchState> {
+    if (!solver || waypoint.shape.cols() != vertices) {
+      problem("has a midline of " + std::to_string(waypoint.shape.cols()) +
+              " vertices: every waypoint's must have the same 2^k + 1 (k >= 1)");
+      return std::nullopt;
+    }
+    const bool given = i < starts.size();
+    if (given && !(std::isfinite(starts[i].curvature) && starts[i].force.allFinite())) {
+      problem("has an elastica start curvature or force that is not a finite number");
+      return std::nullopt;
+    }
+    const double coarse = polyline_shape_error(plate, vertices);
+    if (!(coarse <= chordal_tolerance))
+      problem("its midline of " + std::to_string(vertices) + " vertices may be " + metres(coarse) +
+              " from its elastica, more than the mesh tolerance " + metres(chordal_tolerance));
+    const Eigen::Vector2d end(waypoint.grasp.x1, waypoint.grasp.x3);
+    const double end_error =
+        std::max(waypoint.shape.col(0).norm(), (waypoint.shape.col(vertices - 1) - end).norm());
+    if (!(end_error <= rules.grasp_tolerance * length))
+      problem("its midline misses the grasped edges by " + metres(end_error));
+
+    const ElasticaSolution again =
+        given ? solver->solve(waypoint.grasp, starts[i].curvature, starts[i].force)
+              : solver->solve(waypoint.grasp, waypoint.shape);
+    const double drift =
+        again.converged
+            ? max_control_point_distance(elastica_shape(again, shape_segments), waypoint.shape)
+            : std::numeric_limits<double>::infinity();
+    report.largest_equilibrium_drift = std::max(report.largest_equilibrium_drift, drift);
+    report.largest_energy = std::max(report.largest_energy, again.energy);
+    if (!(drift < rules.equilibrium_tolerance * length))
+      problem("is not an equilibrium: the elastica shot from its start wrench ends " +
+              metres(drift) + " from its midline");
+    else if (!again.stable)
+      problem("is not a stable equilibrium (the elastica has a conjugate point)");
+    else if (again.self_crossing)
+      problem("its elastica crosses itself");
+
+    const ElasticCheck elastic = check_elastica_limits(plate, again);
+    self = std::min(elastic.self_distance, shape_self_distance(plate, waypoint.shape));
+    if (!elastic.admissible)
+      problem("is outside the elastic limits: " + elastic.reason);
+    else if (!(self >= plate.thickness))
+      problem("its midline may come within " + metres(self) + " of itself (self-contact)");
+    return BranchState{waypoint.grasp, waypoint.shape, {again.curvature[0], again.force}};
+  };
+  model.continued = [&](const BranchState& from, const Grasp& to) -> std::optional<BranchState> {
+    const ElasticaSolution continued = solver->solve(to, from.start.curvature, from.start.force);
+    if (!continued.converged || !continued.stable || continued.self_crossing) return std::nullopt;
+    return BranchState{
+        to, elastica_shape(continued, shape_segments), {continued.curvature[0], continued.force}};
+  };
+  model.along = [&](const ControlPoints& a, const ControlPoints& b) {
+    return elastica_limits_along_blend(plate, a, b);
+  };
+  return validate_with(waypoints, start, goal, plate, model, validator, rules);
 }
 
 }  // namespace fprm

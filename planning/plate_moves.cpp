@@ -5,9 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/elastica_shape.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 
 namespace fprm {
 
@@ -46,20 +49,64 @@ PlanarFrame continue_on_circle(const PlanarFrame& from, double curvature, double
   return to;
 }
 
-// Cumulative chord lengths of the midline sampled at uniform parameters: the midline's length,
-// and where along it a given arc length lies.
-class ArcLengthTable {
+// The midline as a slide follows it, for either model's shape (plate_shape.hpp): cumulative
+// chord lengths of the Bezier curve sampled at uniform parameters, or of the polyline's
+// vertices, locate an arc length along it; its frame there is evaluated on the curve, or
+// interpolated between the polyline's vertex tangents.
+class MidlineTrack {
  public:
-  explicit ArcLengthTable(const BezierCurve& curve)
-      : points_(curve.sample(kSamplesPerControlPoint * (curve.degree() + 1))),
-        walked_(points_.cols(), 0.0) {
+  MidlineTrack(const Plate& plate, const ControlPoints& shape) {
+    if (shapes_are_polylines(plate)) {
+      points_ = shape;
+      const Eigen::Matrix2Xd normals = polyline_vertex_normals(shape);
+      tangents_.resize(2, normals.cols());
+      tangents_.row(0) = normals.row(1);
+      tangents_.row(1) = -normals.row(0);
+    } else {
+      curve_.emplace(shape);
+      points_ = curve_->sample(kSamplesPerControlPoint * (curve_->degree() + 1));
+    }
+    walked_.assign(points_.cols(), 0.0);
     for (Eigen::Index j = 1; j < points_.cols(); ++j)
       walked_[j] = walked_[j - 1] + (points_.col(j) - points_.col(j - 1)).norm();
   }
 
   double length() const { return walked_.back(); }
 
-  // The parameter u at arc length s from P0 (1 beyond the end), linear between samples.
+  // The frame at arc length s from the first edge (the second edge's beyond the end), its angle
+  // unwrapped toward `angle_hint`.
+  PlanarFrame frame_at(double s, double angle_hint) const {
+    const double u = parameter(s);
+    Eigen::Vector2d point, tangent;
+    if (curve_) {
+      point = curve_->evaluate(u);
+      tangent = curve_->evaluate(u, 1);
+    } else {
+      const double at = u * static_cast<double>(points_.cols() - 1);
+      const Eigen::Index k = std::min(static_cast<Eigen::Index>(at), points_.cols() - 2);
+      const double t = at - static_cast<double>(k);
+      point = (1.0 - t) * points_.col(k) + t * points_.col(k + 1);
+      tangent = (1.0 - t) * tangents_.col(k) + t * tangents_.col(k + 1);
+    }
+    const double angle = std::atan2(tangent.y(), tangent.x());
+    const double turns = std::round((angle_hint - angle) / (2.0 * std::numbers::pi));
+    return {point, angle + 2.0 * std::numbers::pi * turns};
+  }
+
+  // Signed curvature at the first (true) or second edge: the Bezier curve's, or the turning of
+  // the polyline's two end segments per their mean length.
+  double end_curvature(bool first) const {
+    if (curve_) return signed_curvature(*curve_, first ? 0.0 : 1.0);
+    const Eigen::Index k = first ? 0 : points_.cols() - 3;
+    const Eigen::Vector2d e1 = points_.col(k + 1) - points_.col(k);
+    const Eigen::Vector2d e2 = points_.col(k + 2) - points_.col(k + 1);
+    const double turn = std::atan2(e1.x() * e2.y() - e1.y() * e2.x(), e1.dot(e2));
+    return turn / (0.5 * (e1.norm() + e2.norm()));
+  }
+
+ private:
+  // The fraction (the Bezier parameter u) at arc length s from the first edge (1 beyond the
+  // end), linear between the table's points.
   double parameter(double s) const {
     const auto after = std::lower_bound(walked_.begin() + 1, walked_.end(), s);
     if (after == walked_.end()) return 1.0;
@@ -68,18 +115,10 @@ class ArcLengthTable {
     return (j - 1.0 + (s - *(after - 1)) / chord) / double(points_.cols() - 1);
   }
 
- private:
-  Eigen::Matrix2Xd points_;
+  std::optional<BezierCurve> curve_;
+  Eigen::Matrix2Xd points_, tangents_;
   std::vector<double> walked_;
 };
-
-// The frame on the midline at parameter u, its angle unwrapped toward `angle_hint`.
-PlanarFrame frame_at(const BezierCurve& curve, double u, double angle_hint) {
-  const Eigen::Vector2d tangent = curve.evaluate(u, 1);
-  const double angle = std::atan2(tangent.y(), tangent.x());
-  const double turns = std::round((angle_hint - angle) / (2.0 * std::numbers::pi));
-  return {curve.evaluate(u), angle + 2.0 * std::numbers::pi * turns};
-}
 
 // The grasp and pose that put the plate's first edge at `first` and its second at `second`,
 // both planar frames in the current plate frame.
@@ -109,26 +148,25 @@ PlanarFrame second_edge(const Grasp& grasp) { return {{grasp.x1, grasp.x3}, gras
 
 SlideTarget slide_target(const Plate& plate, const Configuration& configuration, double distance,
                          SlideLead lead) {
-  const BezierCurve curve(configuration.shape);
-  const auto lead_curvature = [&](double u) {
-    return lead == SlideLead::on_circle ? signed_curvature(curve, u) : 0.0;
+  const MidlineTrack track(plate, configuration.shape);
+  const auto lead_curvature = [&](bool first) {
+    return lead == SlideLead::on_circle ? track.end_curvature(first) : 0.0;
   };
-  const ArcLengthTable table(curve);
   const PlanarFrame first{Eigen::Vector2d::Zero(), 0.0};
   const PlanarFrame second = second_edge(configuration.grasp);
   PlanarFrame new_first, new_second;
   if (distance >= 0.0) {
-    new_first = frame_at(curve, table.parameter(distance), first.angle);
-    new_second = continue_on_circle(second, lead_curvature(1.0), distance);
+    new_first = track.frame_at(distance, first.angle);
+    new_second = continue_on_circle(second, lead_curvature(false), distance);
   } else {
-    new_first = continue_on_circle(first, lead_curvature(0.0), distance);
-    new_second = frame_at(curve, table.parameter(table.length() + distance), second.angle);
+    new_first = continue_on_circle(first, lead_curvature(true), distance);
+    new_second = track.frame_at(track.length() + distance, second.angle);
   }
   return regrasped(configuration.pose, new_first, new_second, plate.length);
 }
 
 double slide_step_length(const Plate& plate, const Configuration& configuration, double swing) {
-  const double curvature = signed_curvature(BezierCurve(configuration.shape), 0.0);
+  const double curvature = MidlineTrack(plate, configuration.shape).end_curvature(true);
   return swing / (1.0 + std::abs(curvature) * plate.length);
 }
 

@@ -43,4 +43,6 @@ bool ShapeSolver::blend_admissible(const ControlPoints&, const ControlPoints&) c
   return true;
 }
 
+double ShapeSolver::shape_energy(const ControlPoints&) const { return 0.0; }
+
 }  // namespace fprm

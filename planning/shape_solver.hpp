@@ -53,6 +53,10 @@ class ShapeSolver {
   /// default, for a solver without limits beyond its equilibria's admissibility: true.
   virtual bool blend_admissible(const ControlPoints& a, const ControlPoints& b) const;
 
+  /// J: the elastic energy of `shape`, an equilibrium this solver gave (what path smoothing
+  /// weighs motion by). The default, for a solver that knows no energy: 0.
+  virtual double shape_energy(const ControlPoints& shape) const;
+
   /// Number of solves so far (thread-safe).
   std::uint64_t solves() const { return solves_.load(std::memory_order_relaxed); }
 

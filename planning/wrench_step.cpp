@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fprm/mechanics/plate_shape.hpp"
+
 namespace fprm {
 
 namespace {
@@ -25,9 +27,12 @@ WrenchStep::WrenchStep(const Plate& plate, double length)
                    (plate.length * plate.length * plate.length)) {}
 
 std::optional<StartWrench> WrenchStep::fit(const Grasp& grasp, const ControlPoints& shape) const {
-  // Twice the control points, and at least the 8 points the fit needs.
+  // A polyline shape is its own midline; a Bezier one is sampled at twice its control points,
+  // and at least the 8 points the fit needs.
   const int samples = std::max(8, 2 * static_cast<int>(shape.cols()));
-  const ElasticaSolution fitted = elastica_.solve(grasp, sample_bezier(shape, samples));
+  const ElasticaSolution fitted = elastica_.solve(grasp, shapes_are_polylines(elastica_.plate())
+                                                             ? Eigen::Matrix2Xd(shape)
+                                                             : sample_bezier(shape, samples));
   if (!fitted.converged) return std::nullopt;
   return StartWrench{fitted.curvature[0], fitted.force};
 }

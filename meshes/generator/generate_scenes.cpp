@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
                            {{"status", "witness"},
                             {"family", scene.family},
                             {"seed", scene.seed},
-                            {"margin", scene.margin}}};
+                            {"margin", scene.margin}},
+                           {}};
     fprm::write_path_file((dir / "witness.json").string(), witness);
     std::cout << scene.family << ' ' << scene.seed << ": margin " << scene.margin << " m, "
               << scene.assembly.pieces.size() << " pieces, " << triangles << " triangles, "

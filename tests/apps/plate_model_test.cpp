@@ -1,6 +1,7 @@
 // The plate's "model" key as a user meets it: solve, mesh and check follow the exact elastica
 // when it says "elastica" (checked against the elliptic-integral buckle, which the locking
-// 8-point Bézier model misses by millimetres), and every command that cannot use it refuses it.
+// 8-point Bézier model misses by millimetres), plan, validate, sweep and render its paths, and
+// what holds Bézier control points only refuses it.
 
 #include <gtest/gtest.h>
 
@@ -136,20 +137,46 @@ TEST(PlateModel, UnknownModelIsBadInputNamingTheKey) {
   EXPECT_NE(run.err.find("rod"), std::string::npos) << run.err;
 }
 
-// The planner and what reads its paths refuse the elastica, naming the scene and the key; none
-// silently plans, validates, sweeps or draws with the Bézier model instead.
-TEST(PlateModel, CommandsWithoutTheElasticaRefuseIt) {
+// The elastica's path: planned, written with each waypoint's midline and start wrench,
+// validated by shooting each again, swept and drawn; a midline moved off its equilibrium is not
+// valid.
+TEST(PlateModel, PlanValidateSweepAndRenderFollowTheElastica) {
   const std::string scene = scene_file("elastica");
   const std::string path = test::temp_file("plate_model_path.json", "");
-  const std::string picture = test::temp_file("plate_model.png", "");
-  const std::string swept = test::temp_file("plate_model_swept.off", "");
-  const auto planned =
-      test::run_fprm("plan " + scene_file("") + " --quiet --max-time 30 --out " + path);
+  const auto planned = test::run_fprm("plan " + scene + " --quiet --max-time 30 --out " + path);
   ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  const json written = json::parse(test::slurp(path));
+  const json& first = written["waypoints"][0];
+  EXPECT_EQ(first["control_points"].size(), 8u);
+  EXPECT_EQ(first["elastica"]["midline"].size(), 129u);
+  EXPECT_TRUE(first["elastica"]["force"].is_array());
+
+  const auto validated = test::run_fprm("validate " + scene + " " + path);
+  EXPECT_EQ(validated.exit_code, 0) << validated.out << validated.err;
+  const std::string swept = test::temp_file("plate_model_swept.off", "");
+  EXPECT_EQ(test::run_fprm("sweep " + scene + " " + path + " --out " + swept).exit_code, 0);
+  EXPECT_GT(read_mesh(swept).faces.rows(), 0);
+  const std::string picture = test::temp_file("plate_model_path.png", "");
+  EXPECT_EQ(test::run_fprm("render " + scene + " --path " + path + " --size 64x48 --out " + picture)
+                .exit_code,
+            0);
+
+  json moved = written;
+  const std::size_t middle = moved["waypoints"].size() / 2;
+  moved["waypoints"][middle]["elastica"]["midline"][64][2] =
+      moved["waypoints"][middle]["elastica"]["midline"][64][2].get<double>() + 0.002;
+  const std::string moved_path = test::temp_file("plate_model_moved.json", moved.dump());
+  const auto refused = test::run_fprm("validate " + scene + " " + moved_path);
+  EXPECT_EQ(refused.exit_code, 5) << refused.out;
+  EXPECT_NE(refused.out.find("not an equilibrium"), std::string::npos) << refused.out;
+}
+
+// What holds Bézier control points only refuses the elastica, naming the scene and the key.
+TEST(PlateModel, CommandsWithoutTheElasticaRefuseIt) {
+  const std::string scene = scene_file("elastica");
   for (const std::string& command :
-       {"plan " + scene + " --out " + test::temp_file("unused.json", ""),
-        "validate " + scene + " " + path, "sweep " + scene + " " + path + " --out " + swept,
-        "render " + scene + " --path " + path + " --out " + picture,
+       {"plan " + scene + " --roadmap " + test::temp_file("plate_model_roadmap.json", "") +
+            " --out " + test::temp_file("unused.json", ""),
         "bench " + scene + " --runs 1"}) {
     const auto run = test::run_fprm(command);
     EXPECT_EQ(run.exit_code, 2) << command << "\n" << run.err;

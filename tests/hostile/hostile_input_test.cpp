@@ -49,6 +49,24 @@ std::function<void(json&)> set_inner(const std::string& pointer, json value) {
   };
 }
 
+/// The planned path with an elastica plate, every waypoint given `midline` (2 x K points [x1, 0,
+/// x3]) and the start wrench (`curvature`, `force`).
+std::function<void(json&)> as_elastica(json midline, double curvature, json force) {
+  return [midline, curvature, force](json& path) {
+    path["plate"]["model"] = "elastica";
+    for (json& waypoint : path["waypoints"])
+      waypoint["elastica"] = {
+          {"start_curvature", curvature}, {"force", force}, {"midline", midline}};
+  };
+}
+
+/// 129 points along the x1 axis over the plate's 0.5 m.
+json straight_midline() {
+  json points = json::array();
+  for (int j = 0; j <= 128; ++j) points.push_back({0.5 * j / 128, 0.0, 0.0});
+  return points;
+}
+
 std::string check_args(const std::string& scene) {
   return "check " + scene + " --grasp 0.5 0 0 --translation 0 0 0 --rotation 0 0 0";
 }
@@ -353,8 +371,6 @@ std::vector<Case> catalogue() {
       {"PlateUnknownMaterial", "/plate/material", "unobtainium", "'plate.material'", "unobtainium"},
       {"PlateUnknownModel", "/plate/model", "rod", "'plate.model'", "rod"},
       {"PlateModelNotAString", "/plate/model", 7, "'plate.model'", "7"},
-      // The planner works with the Bézier model only: never plans an elastica plate as one.
-      {"PlateModelElastica", "/plate/model", "elastica", "'plate.model'", "elastica"},
       {"StartRotationHuge", "/start/rotation", {1e300, 0, 0}, "'start.rotation'", "1e+300"},
       {"StartRotationJustBeyondBound",
        "/start/rotation",
@@ -495,9 +511,28 @@ std::vector<Case> catalogue() {
     const std::string path = w.path(set("/plate/width", 0.07));
     return Invocation{"validate " + w.scene() + " " + path, {path, "'plate'", "scene's plate"}};
   });
+  // A Bézier path that says its plate is an elastica has no midlines to check.
   add("ValidatePathOfTheElasticaModel", 2, [](W w) {
     const std::string path = w.path(set("/plate/model", "elastica"));
-    return Invocation{"validate " + w.scene() + " " + path, {path, "'plate.model'", "elastica"}};
+    return Invocation{"validate " + w.scene(set("/plate/model", "elastica")) + " " + path,
+                      {path, "'waypoints[0].elastica'", "missing"}};
+  });
+  add("ValidateElasticaMidlineOfTwoPoints", 2, [](W w) {
+    const std::string path = w.path(as_elastica({{0, 0, 0}, {0.5, 0, 0}}, 0.0, {0.0, 0.0}));
+    return Invocation{"validate " + w.scene(set("/plate/model", "elastica")) + " " + path,
+                      {path, "'waypoints[0].elastica.midline'", "3 to"}};
+  });
+  add("ValidateElasticaForceOfOneNumber", 2, [](W w) {
+    const std::string path = w.path(as_elastica(straight_midline(), 0.0, {1.0}));
+    return Invocation{"validate " + w.scene(set("/plate/model", "elastica")) + " " + path,
+                      {path, "'waypoints[0].elastica.force'", "[n1, n3]"}};
+  });
+  // Straight midlines whatever the grasps, shot from huge wrenches: nothing to re-solve them to,
+  // never a crash or a "valid".
+  add("ValidateElasticaWrenchesHuge", 5, [](W w) {
+    const std::string path = w.path(as_elastica(straight_midline(), 1e300, {1e300, -1e300}));
+    return Invocation{"validate " + w.scene(set("/plate/model", "elastica")) + " " + path,
+                      {"NOT valid"}};
   });
   add("ValidatePathWrongFormat", 2, [](W w) {
     const std::string path = w.path(set("/format", "fprm-scene"));

@@ -2,6 +2,7 @@ fprm_add_test_suite(fprm_io_tests
   SOURCES
     atomic_file_test.cpp
     bundled_scenes_test.cpp
+    elastica_path_file_test.cpp
     json_reader_test.cpp
     planner_settings_test.cpp
     plate_file_test.cpp

@@ -2,11 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-
 #include "fprm/geometry/input_error.hpp"
-#include "fprm/io/path_file.hpp"
 
 namespace fprm {
 namespace {
@@ -60,25 +56,6 @@ TEST(PlateFile, ModelIsWrittenOnlyWhenItIsNotTheDefault) {
   const json written = plate_to_json(parse_plate(object, "", "").plate);
   EXPECT_EQ(written["model"], "elastica");
   EXPECT_EQ(parse_plate(written, "", "").plate.model, PlateModel::elastica);
-}
-
-// A path file holds Bézier control points only, so an elastica plate in one is refused.
-TEST(PlateFile, PathFileWithAnElasticaPlateIsRefused) {
-  json plate = plate_to_json(parse_plate(belt(), "", "").plate);
-  plate["model"] = "elastica";
-  json document = {{"format", "fprm-path"}, {"version", 1}, {"plate", plate}};
-  document["waypoints"] = json::array();
-  const std::string file =
-      (std::filesystem::temp_directory_path() / "fprm_plate_file_test_path.json").string();
-  std::ofstream(file) << document.dump();
-  try {
-    read_path_file(file);
-    ADD_FAILURE() << "an elastica path file was read";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.field(), "plate.model");
-    EXPECT_EQ(error.value(), "elastica");
-  }
-  std::filesystem::remove(file);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@ fprm_add_test_suite(fprm_planning_tests
     configuration_metric_test.cpp
     configuration_motion_test.cpp
     configuration_test.cpp
+    elastica_planning_test.cpp
     equilibrium_shape_solver_test.cpp
     flexible_prm_test.cpp
     grasp_pose_sampler_test.cpp

@@ -46,7 +46,7 @@ class PathSmootherTest : public ::testing::Test {
 
 TEST_F(PathSmootherTest, ShortensADetourAndKeepsEveryGuarantee) {
   const std::vector<Configuration> path = detour();
-  const SmoothingResult result = smooth_path(path, plate, planner, solver.solver().energy());
+  const SmoothingResult result = smooth_path(path, plate, planner, solver);
   EXPECT_GT(result.shortcuts, 0u);
   EXPECT_LT(result.after.cost, result.before.cost);
   EXPECT_LT(result.after.length, 0.6 * result.before.length);
@@ -63,19 +63,19 @@ TEST_F(PathSmootherTest, ShortensADetourAndKeepsEveryGuarantee) {
           << "step " << i;
     }
   }
-  const PathQuality again = path_quality(result.path, plate, solver.solver().energy(), 1.0);
+  const PathQuality again = path_quality(result.path, plate, solver, 1.0);
   EXPECT_NEAR(again.cost, result.after.cost, 1e-12 * result.after.cost);
 }
 
 TEST_F(PathSmootherTest, IsDeterministicAndNeverWorsensAPath) {
   const std::vector<Configuration> path = detour();
-  const SmoothingResult first = smooth_path(path, plate, planner, solver.solver().energy());
-  const SmoothingResult second = smooth_path(path, plate, planner, solver.solver().energy());
+  const SmoothingResult first = smooth_path(path, plate, planner, solver);
+  const SmoothingResult second = smooth_path(path, plate, planner, solver);
   ASSERT_EQ(first.path.size(), second.path.size());
   for (std::size_t i = 0; i < first.path.size(); ++i)
     EXPECT_TRUE(test::near(first.path[i].shape, second.path[i].shape, 0.0));
   // Smoothing an already smoothed path keeps it at least as good.
-  const SmoothingResult twice = smooth_path(first.path, plate, planner, solver.solver().energy());
+  const SmoothingResult twice = smooth_path(first.path, plate, planner, solver);
   EXPECT_LE(twice.after.cost, first.after.cost * (1 + 1e-12));
 }
 

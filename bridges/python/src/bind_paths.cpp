@@ -88,7 +88,7 @@ PathFile plan(const Scene& scene, std::optional<double> max_time, std::optional<
   }
   if (raised) std::rethrow_exception(raised);
   if (result.solved()) return result.path_file();
-  return PathFile{scene.plate, {}, result.stats};
+  return PathFile{scene.plate, {}, result.stats, {}};
 }
 
 }  // namespace

@@ -159,3 +159,20 @@ def test_render_is_an_rgb_array_with_the_plate_in_it(scene, planned, tmp_path):
     assert (tmp_path / "scene.png").read_bytes()[:4] == b"\x89PNG"
     with pytest.raises(ValueError, match="width"):
         fprm.render(scene, width=0)
+
+
+def test_an_elastica_plate_is_planned_validated_and_written_with_its_midlines(tmp_path):
+    with open(OPEN_SCENE) as file:
+        document = json.load(file)
+    document["plate"]["model"] = "elastica"
+    scene = fprm.make_scene(document, OPEN_SCENE)
+    path = fprm.plan(scene, seed=3, max_time=60)
+    assert path.solved
+    assert path.waypoints[0].control_points.shape == (129, 2)  # the midline's vertices
+    assert not fprm.validate(scene, path).problems
+    file = str(tmp_path / "elastica_path.json")
+    fprm.write_path(path, file)
+    with open(file) as written:
+        waypoint = json.load(written)["waypoints"][1]
+    assert len(waypoint["elastica"]["midline"]) == 129
+    assert not fprm.validate(scene, fprm.read_path(file)).problems

@@ -1,0 +1,47 @@
+#include "fprm/planning/elastica_shape_solver.hpp"
+
+#include "fprm/mechanics/elastic_limits.hpp"
+#include "fprm/mechanics/elastic_limits_along_blend.hpp"
+#include "fprm/mechanics/elastica_shape.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
+
+namespace fprm {
+
+namespace {
+
+const Plate& validated(const Plate& plate) {
+  validate(plate);
+  return plate;
+}
+
+}  // namespace
+
+ElasticaShapeSolver::ElasticaShapeSolver(const Plate& plate, double chordal_tolerance)
+    : segments_(elastica_shape_segments(validated(plate), chordal_tolerance)),
+      solver_(plate, elastica_shape_options(segments_)) {}
+
+ShapeResult ElasticaShapeSolver::compute(const Grasp& grasp,
+                                         const ControlPoints* warm_start) const {
+  return judged(warm_start ? solver_.solve(grasp, *warm_start) : solver_.solve(grasp));
+}
+
+ShapeResult ElasticaShapeSolver::judged(const ElasticaSolution& solution) const {
+  ShapeResult result;
+  result.shape = elastica_shape(solution, segments_);
+  const Plate& plate = solver_.plate();
+  const ElasticCheck limits = check_elastica_limits(plate, solution);
+  result.self_distance = shape_self_distance(plate, result.shape);
+  result.admissible = solution.converged && solution.stable && !solution.self_crossing &&
+                      limits.admissible && result.self_distance >= plate.thickness;
+  return result;
+}
+
+bool ElasticaShapeSolver::blend_admissible(const ControlPoints& a, const ControlPoints& b) const {
+  return elastica_limits_along_blend(solver_.plate(), a, b).within;
+}
+
+double ElasticaShapeSolver::shape_energy(const ControlPoints& shape) const {
+  return polyline_bending_energy(solver_.plate(), shape);
+}
+
+}  // namespace fprm

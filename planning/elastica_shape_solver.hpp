@@ -1,0 +1,41 @@
+#pragma once
+/// ShapeSolver backed by the exact elastica (docs/mechanics.md, "Choosing the model"): shooting
+/// with the stability test by conjugate points, the elastic limits of check_elastica_limits, and
+/// shapes as polylines of one vertex count per plate (elastica_shape.hpp).
+
+#include "fprm/mechanics/elastica_model.hpp"
+#include "fprm/planning/shape_solver.hpp"
+
+namespace fprm {
+
+/// Admissible = the shooting converged, there is no conjugate point (stable), the midline does
+/// not cross itself, check_elastica_limits accepts it and its polyline keeps the thickness from
+/// itself (shape_self_distance). Every shape has elastica_shape_segments(plate,
+/// chordal_tolerance) segments. Thread-safe.
+class ElasticaShapeSolver final : public ShapeSolver {
+ public:
+  /// `chordal_tolerance` (m): how far a shape's polyline may be from its elastica, the plate
+  /// mesh's tolerance (PlateMeshOptions). Throws InputError for an invalid plate or tolerance.
+  ElasticaShapeSolver(const Plate& plate, double chordal_tolerance);
+
+  const ElasticaSolver& solver() const { return solver_; }
+  int segments() const { return segments_; }
+
+  /// elastica_limits_along_blend() of the plate.
+  bool blend_admissible(const ControlPoints& a, const ControlPoints& b) const override;
+  /// polyline_bending_energy of the shape.
+  double shape_energy(const ControlPoints& shape) const override;
+
+ protected:
+  /// Cold: ElasticaSolver::solve(grasp). Warm: shooting from `warm_start` taken as a midline
+  /// polyline (a shape, or any curve sampled from the first edge to the second).
+  ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const override;
+
+ private:
+  ShapeResult judged(const ElasticaSolution& solution) const;
+
+  int segments_;
+  ElasticaSolver solver_;
+};
+
+}  // namespace fprm
