@@ -3,20 +3,20 @@
 // end-shortening buckles from x1 = 0.2 L to 0.99 L, S-shapes, tilted ends, U-turns), one row
 //   csv,plate,family,x1/L,x3/L,theta,control_points,converged_stable,U_bezier,U_exact,
 //       energy_error,shape_error/L,max_curvature_error
-// with the energy error (U_bezier - U_exact) / U_exact, the shape error the largest distance of
-// the two midlines at equal fractions of arc length, and the relative error of the largest
-// curvature. Both models start from their default starts.
+// with the energy error (U_bezier - U_exact) / U_exact (U_bezier integrated densely), the shape
+// error the largest distance of the two midlines at equal fractions of arc length, and the
+// relative error of the largest curvature (validation/midline_gap.hpp). Both models start from
+// their default starts.
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <vector>
 
-#include "fprm/geometry/bezier_curve.hpp"
-#include "fprm/mechanics/elastic_limits.hpp"
 #include "fprm/mechanics/elastica_model.hpp"
 #include "fprm/mechanics/equilibrium.hpp"
-#include "fprm/validation/reference_model.hpp"
+#include "fprm/validation/bezier_measures.hpp"
+#include "fprm/validation/midline_gap.hpp"
 
 namespace fprm {
 namespace {
@@ -53,18 +53,12 @@ void table(const char* name, const Plate& plate) {
     const Grasp grasp{c.x1 * length, c.x3 * length, c.theta};
     const Equilibrium b = bezier.solve(grasp);
     const ElasticaSolution e = exact.solve(grasp);
-    const BezierCurve curve(b.control_points);
-    constexpr int kSamples = 4001;
-    Eigen::Matrix2Xd line(2, kSamples);
-    for (int j = 0; j < kSamples; ++j) line.col(j) = curve.evaluate(j / (kSamples - 1.0));
-    const Eigen::Matrix2Xd even =
-        resample_by_arc_length(line, static_cast<int>(e.nodes.cols()) - 1);
-    const double shape = (even - e.nodes).colwise().norm().maxCoeff() / length;
-    const double chi = check_elastic_limits(plate, grasp, b.control_points).max_curvature;
+    const BezierMeasures measures = measure_bezier(plate, b.control_points);
+    const MidlineGap gap = midline_gap(plate, measures.midline, summary_of(e));
     std::printf("csv,%s,%s,%.3f,%.3f,%.4f,%d,%d,%.6g,%.6g,%.2e,%.2e,%.2e\n", name, c.family, c.x1,
                 c.x3, c.theta, plate.control_points, b.converged && b.stable && e.stable,
-                b.energy.total(), e.energy, (b.energy.total() - e.energy) / e.energy, shape,
-                (chi - e.max_curvature) / e.max_curvature);
+                measures.midline.energy, e.energy, gap.energy_error, gap.shape_error,
+                gap.curvature_error);
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fprm/validation/convergence_study.hpp"
 
 namespace fprm {
@@ -25,14 +27,14 @@ TEST(DefaultControlPoints, GrowsWithSlendernessAndNeverLocks) {
   }
 }
 
-TEST(DefaultControlPoints, KeepsTheEnergyErrorBelowOnePercentOnTheStudyGrasps) {
+TEST(DefaultControlPoints, KeepsTheEnergyErrorAgainstTheElasticaBelowOnePercent) {
   for (const double h : {0.0002, 0.0005, 0.005}) {
     Plate plate = belt(h);
     plate.control_points = default_control_points(plate);
     for (const StudyGrasp& g : study_grasps()) {
-      const StudyPoint point = study_point(plate, g.grasp, solve_reference(plate, g.grasp));
-      EXPECT_LT(point.error.energy_error, 1e-2) << "h " << h << " " << g.name;
-      EXPECT_LT(point.error.stretching_share, 1e-2) << "h " << h << " " << g.name;
+      const StudyPoint point = study_point(plate, g.grasp, study_truths(plate, g.grasp));
+      EXPECT_LT(std::abs(point.against_exact.energy_error), 1e-2) << "h " << h << " " << g.name;
+      EXPECT_LT(point.bezier.stretching_share, 1e-2) << "h " << h << " " << g.name;
     }
   }
 }
