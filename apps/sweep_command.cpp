@@ -1,5 +1,5 @@
 // fprm sweep: the swept volume of a planned path as one closed mesh for CAD review, and
-// optionally the plate at evenly spaced configurations along it (issue 5, docs/sweep.md).
+// optionally the plate at evenly spaced configurations along it (docs/sweep.md).
 
 #include <algorithm>
 #include <cctype>

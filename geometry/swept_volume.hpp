@@ -1,5 +1,5 @@
 #pragma once
-/// The swept volume of a moving plate for CAD review (issue 5): one closed, 2-manifold,
+/// The swept volume of a moving plate for CAD review: one closed, 2-manifold,
 /// outward-oriented mesh around the plate meshes sampled along a path, with a certified margin.
 
 #include <vector>

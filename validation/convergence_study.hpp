@@ -21,7 +21,7 @@ struct StudyGrasp {
   Grasp grasp;
 };
 
-/// The study grasps for a plate of length 0.5 m (issue 2): "bent" (0.4, 0.05, 0.5), "shortened"
+/// The study grasps for a plate of length 0.5 m: "bent" (0.4, 0.05, 0.5), "shortened"
 /// (0.45, 0, 0), "u_turn" (0.15, 0.16, pi) and "arc" (the arc of curvature 4 /m: turning 2 rad).
 std::vector<StudyGrasp> study_grasps();
 

@@ -1,4 +1,4 @@
-// The bundled scenes (meshes/pipes, box, slot) state what issue 3 and 4 ask of them: every
+// The bundled scenes (meshes/pipes, box, slot) are what they promise: every
 // obstacle is a closed solid, start and goal are equilibria within the elastic limits and free
 // of collision, and the flat plate at the goal pose collides, so the goal needs bending.
 
