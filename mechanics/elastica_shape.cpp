@@ -36,9 +36,12 @@ int elastica_shape_segments(const Plate& plate, double tolerance) {
   return segments;
 }
 
-ElasticaOptions elastica_shape_options(int segments) {
+ElasticaOptions elastica_shape_options(const Plate& plate, int segments) {
+  constexpr double kLongestTurnPerStep = 0.1;  // kappa_max h, rad
+  const double needed = plate.curvature_limit() * plate.length / kLongestTurnPerStep;
   ElasticaOptions options;
-  if (segments > options.steps) options.steps = segments;
+  options.steps = segments;
+  while (options.steps < needed && options.steps < kMaxShapeSegments) options.steps *= 2;
   return options;
 }
 

@@ -18,7 +18,7 @@ const Plate& validated(const Plate& plate) {
 
 ElasticaShapeSolver::ElasticaShapeSolver(const Plate& plate, double chordal_tolerance)
     : segments_(elastica_shape_segments(validated(plate), chordal_tolerance)),
-      solver_(plate, elastica_shape_options(segments_)) {}
+      solver_(plate, elastica_shape_options(plate, segments_)) {}
 
 ShapeResult ElasticaShapeSolver::compute(const Grasp& grasp,
                                          const ControlPoints* warm_start) const {

@@ -325,7 +325,7 @@ PathReport validate_elastica_path(const std::vector<Configuration>& waypoints,
   if (segments >= 2 && (segments & (segments - 1)) == 0) {
     // Twice the planner's RK4 steps: a shape that is an equilibrium only of the planner's
     // integration fails.
-    ElasticaOptions options = elastica_shape_options(static_cast<int>(segments));
+    ElasticaOptions options = elastica_shape_options(plate, static_cast<int>(segments));
     options.steps *= 2;
     solver.emplace(plate, options);
   }

@@ -171,9 +171,15 @@ TEST(PlateModel, PlanValidateSweepAndRenderFollowTheElastica) {
   EXPECT_NE(refused.out.find("not an equilibrium"), std::string::npos) << refused.out;
 }
 
-// What holds Bézier control points only refuses the elastica, naming the scene and the key.
+// What holds Bézier control points only refuses the elastica, naming the scene and the key:
+// saved roadmaps and the OMPL planners (fprm bench runs them by default; with fprm alone it
+// benchmarks the elastica).
 TEST(PlateModel, CommandsWithoutTheElasticaRefuseIt) {
   const std::string scene = scene_file("elastica");
+  const auto benched = test::run_fprm("bench " + scene + " --runs 1 --planners fprm --out " +
+                                      test::temp_file("plate_model_bench.log", ""));
+  EXPECT_EQ(benched.exit_code, 0) << benched.err;
+  EXPECT_NE(benched.out.find(",fprm,1,1,1,"), std::string::npos) << benched.out;
   for (const std::string& command :
        {"plan " + scene + " --roadmap " + test::temp_file("plate_model_roadmap.json", "") +
             " --out " + test::temp_file("unused.json", ""),

@@ -35,7 +35,7 @@ struct TwoWaypoints {
 TwoWaypoints two_waypoints() {
   TwoWaypoints out;
   out.path.plate = elastica_belt();
-  const ElasticaSolver solver(out.path.plate, elastica_shape_options(128));
+  const ElasticaSolver solver(out.path.plate, elastica_shape_options(out.path.plate, 128));
   for (const Grasp& grasp : {Grasp{0.4, 0.0, 0.0}, Grasp{0.4, 0.05, 0.5}}) {
     out.solved.push_back(solver.solve(grasp));
     Configuration waypoint;

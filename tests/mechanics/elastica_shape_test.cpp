@@ -45,21 +45,27 @@ TEST(ElasticaShape, SegmentsComeFromTheCurvatureLimitAndTheTolerance) {
   EXPECT_LE(polyline_shape_error(belt, 129), 1e-4);
   EXPECT_GT(polyline_shape_error(belt, 65), 1e-4);
   EXPECT_THROW(elastica_shape_segments(belt, 1e-7), InputError);
-  EXPECT_EQ(elastica_shape_options(128).steps, 512);
-  EXPECT_EQ(elastica_shape_options(1024).steps, 1024);
+  // RK4 steps: 10 kappa_max L = 120 for the belt, so its 128 segments; a thinner plate more.
+  EXPECT_EQ(elastica_shape_options(belt, 128).steps, 128);
+  EXPECT_EQ(elastica_shape_options(belt, 16).steps, 128);
+  EXPECT_EQ(elastica_shape_options(belt, 1024).steps, 1024);
+  Plate foil = belt;
+  foil.thickness = 0.0001;  // kappa_max = 120 /m: 600 steps
+  EXPECT_EQ(elastica_shape_options(foil, 128).steps, 1024);
 }
 
 // The shape is the trace's nodes, so its chords keep the bound: on the tightest admissible
 // buckle of the belt every point of a 16 times finer trace is within polyline_shape_error.
 TEST(ElasticaShape, ShapeIsTheTracesNodesWithinTheBound) {
   const Plate belt = elastica_belt();
-  const ElasticaSolver solver(belt, elastica_shape_options(128));
+  const ElasticaSolver solver(belt, elastica_shape_options(belt, 128));
   const ElasticaSolution buckle = solver.solve(Grasp{0.3, 0.0, 0.0});
   ASSERT_TRUE(buckle.converged && buckle.stable);
   ASSERT_LE(buckle.max_curvature, belt.curvature_limit());
   const Eigen::Matrix2Xd shape = elastica_shape(buckle, 128);
   ASSERT_EQ(shape.cols(), 129);
-  EXPECT_EQ(shape.col(32), buckle.nodes.col(128));
+  const Eigen::Index stride = (buckle.nodes.cols() - 1) / 128;
+  EXPECT_EQ(shape.col(32), buckle.nodes.col(32 * stride));
   ElasticaOptions fine;
   fine.steps = 16 * 512;
   const ElasticaSolution traced =

@@ -40,8 +40,9 @@ TEST(ElasticaPlanning, SolverGivesTheElasticaAsAPolyline) {
   ASSERT_EQ(solved.shape.cols(), 129);
   EXPECT_EQ(solved.shape.col(0), Eigen::Vector2d::Zero());
   EXPECT_LT((solved.shape.col(128) - Eigen::Vector2d(0.4, 0.05)).norm(), 1e-9);
+  // The planner integrates with 128 RK4 steps (elastica_shape_options), the default 512.
   const ElasticaSolution exact = ElasticaSolver(plate).solve(grasp);
-  EXPECT_LT((solved.shape - elastica_shape(exact, 128)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((solved.shape - elastica_shape(exact, 128)).cwiseAbs().maxCoeff(), 1e-7);
   EXPECT_NEAR(solver.shape_energy(solved.shape), exact.energy, 0.02 * exact.energy);
   EXPECT_GE(solved.self_distance, plate.thickness);
   // Beyond full extension there is no equilibrium; a buckle at 0.2 L bends past the limit
@@ -120,7 +121,7 @@ struct PushedBuckle {
   std::vector<StartWrench> starts;
 
   PushedBuckle() {
-    const ElasticaSolver exact(plate, elastica_shape_options(128));
+    const ElasticaSolver exact(plate, elastica_shape_options(plate, 128));
     for (int i = 0; i <= 5; ++i) {
       Configuration c;
       c.grasp = Grasp{0.40 - 0.004 * i, 0.0, 0.0};
@@ -148,7 +149,7 @@ TEST(ElasticaPlanning, ValidatorAcceptsContinuedEquilibria) {
   const PushedBuckle scene;
   const PathReport report = scene.validate(scene.path, scene.starts);
   EXPECT_TRUE(report.valid()) << report.problems.front().what;
-  EXPECT_LT(report.largest_equilibrium_drift, 1e-9);
+  EXPECT_LT(report.largest_equilibrium_drift, 1e-7);  // RK4 at 256 steps against 128
   // Margins are computed up to certificate_cap(resolution), far below the 0.5 m to the cube; the
   // steps' motion takes at most one resolution off them.
   EXPECT_GT(report.certified_clearance,
