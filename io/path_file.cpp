@@ -42,8 +42,10 @@ struct ElasticaFit {
 
 ElasticaFit fit_elastica(const Plate& plate, const Configuration& waypoint) {
   const int segments = static_cast<int>(waypoint.shape.cols()) - 1;
-  const ElasticaSolution solved = ElasticaSolver(plate, elastica_shape_options(plate, segments))
-                                      .solve(waypoint.grasp, waypoint.shape);
+  const ElasticaSolver solver(plate, elastica_shape_options(plate, segments));
+  const ElasticaSolution solved = at_full_extension(plate, waypoint.grasp)
+                                      ? solver.solve(waypoint.grasp)
+                                      : solver.solve(waypoint.grasp, waypoint.shape);
   return {{solved.curvature[0], solved.force},
           fit_arc_length_samples(plate, waypoint.grasp, solved.nodes)};
 }

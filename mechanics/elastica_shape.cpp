@@ -57,6 +57,10 @@ Eigen::Matrix2Xd elastica_shape(const ElasticaSolution& solution, int segments) 
   return points;
 }
 
+bool at_full_extension(const Plate& plate, const Grasp& grasp) {
+  return std::hypot(grasp.x1, grasp.x3) >= plate.length;
+}
+
 Eigen::Matrix2Xd polyline_vertex_normals(const Eigen::Matrix2Xd& points) {
   const Eigen::Index count = points.cols();
   if (count < 2) throw std::invalid_argument("polyline_vertex_normals: need at least 2 points");

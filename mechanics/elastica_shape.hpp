@@ -29,6 +29,14 @@ ElasticaOptions elastica_shape_options(const Plate& plate, int segments);
 /// Throws std::invalid_argument unless `segments` divides the trace's steps.
 Eigen::Matrix2Xd elastica_shape(const ElasticaSolution& solution, int segments);
 
+/// Whether the grasp's edges are L apart or more: then the only inextensible shape is the straight
+/// one (or none), so no warm start can choose among equilibria. There the shooting from a straight
+/// start is singular (its axial force is undetermined, and the conjugate-point test with it
+/// degenerate), while ElasticaSolver::solve(grasp) reaches the limit of the buckle towards +x3
+/// at the Euler load, from which continuations leave full extension; a solver of shapes takes
+/// that one.
+bool at_full_extension(const Plate& plate, const Grasp& grasp);
+
 /// Unit normals (-sin, cos of the tangent angle) at the vertices of the polyline `points` (2 x K,
 /// K >= 2): at an end the end segment's, inside the bisector of the two segments'. For the sheets
 /// of a solid mesh over a shape that is not a traced equilibrium (a blend of two).

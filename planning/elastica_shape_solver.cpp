@@ -22,7 +22,8 @@ ElasticaShapeSolver::ElasticaShapeSolver(const Plate& plate, double chordal_tole
 
 ShapeResult ElasticaShapeSolver::compute(const Grasp& grasp,
                                          const ControlPoints* warm_start) const {
-  return judged(warm_start ? solver_.solve(grasp, *warm_start) : solver_.solve(grasp));
+  const bool warm = warm_start && !at_full_extension(solver_.plate(), grasp);
+  return judged(warm ? solver_.solve(grasp, *warm_start) : solver_.solve(grasp));
 }
 
 ShapeResult ElasticaShapeSolver::judged(const ElasticaSolution& solution) const {

@@ -355,8 +355,9 @@ PathReport validate_elastica_path(const std::vector<Configuration>& waypoints,
       problem("its midline misses the grasped edges by " + metres(end_error));
 
     const ElasticaSolution again =
-        given ? solver->solve(waypoint.grasp, starts[i].curvature, starts[i].force)
-              : solver->solve(waypoint.grasp, waypoint.shape);
+        at_full_extension(plate, waypoint.grasp) ? solver->solve(waypoint.grasp)
+        : given ? solver->solve(waypoint.grasp, starts[i].curvature, starts[i].force)
+                : solver->solve(waypoint.grasp, waypoint.shape);
     const double drift =
         again.converged
             ? max_control_point_distance(elastica_shape(again, shape_segments), waypoint.shape)

@@ -93,13 +93,13 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
 /// The same checks for a path of the elastica model (docs/path-format.md, "Elastica paths"),
 /// whose shapes are midline polylines (elastica_shape.hpp) and `starts[i]` waypoint i's start
 /// curvature and force (where `starts` is shorter, the shooting starts from the midline itself,
-/// ElasticaSolver::solve(grasp, curve)): every waypoint's midline has the same 2^k + 1 vertices,
-/// few enough that polyline_shape_error stays within `chordal_tolerance` (the collision mesh's),
-/// ends at the origin and the grasp's edge (grasp_tolerance L), and is the elastica shot from its
-/// start (twice the planner's RK4 steps) to equilibrium_tolerance L: converged, no conjugate
-/// point, not self-crossing, within check_elastica_limits and keeping the thickness from itself.
-/// Steps as validate_path, with elastica_limits_along_blend and branches followed by shooting
-/// from each end's wrench.
+/// ElasticaSolver::solve(grasp, curve); at full extension it is solved cold, at_full_extension):
+/// every waypoint's midline has the same 2^k + 1 vertices, few enough that polyline_shape_error
+/// stays within `chordal_tolerance` (the collision mesh's), ends at the origin and the grasp's edge
+/// (grasp_tolerance L), and is the elastica shot from its start (twice the planner's RK4 steps) to
+/// equilibrium_tolerance L: converged, no conjugate point, not self-crossing, within
+/// check_elastica_limits and keeping the thickness from itself. Steps as validate_path, with
+/// elastica_limits_along_blend and branches followed by shooting from each end's wrench.
 PathReport validate_elastica_path(const std::vector<Configuration>& waypoints,
                                   const std::vector<StartWrench>& starts,
                                   const Configuration& start, const Configuration& goal,

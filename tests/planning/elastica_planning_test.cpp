@@ -68,6 +68,27 @@ TEST(ElasticaPlanning, ContinuationStaysOnTheBranchOfItsStart) {
   EXPECT_LT((continued_up.shape - solver.solve(to).shape).cwiseAbs().maxCoeff(), 1e-9);
 }
 
+// Held taut, the plate has one shape, which no warm start chooses: a straight one (where the
+// shooting is singular) gives the cold solution, the limit of the buckle up, and the step to a
+// slightly shorter chord from it buckles up.
+TEST(ElasticaPlanning, FullExtensionIsSolvedColdWhateverTheWarmStart) {
+  const Plate plate = elastica_belt();
+  const ElasticaShapeSolver solver(plate, kTolerance);
+  const Grasp taut{plate.length, 0.0, 0.0};
+  Eigen::Matrix2Xd straight(2, 129);
+  straight.row(0) = Eigen::RowVectorXd::LinSpaced(129, 0.0, plate.length);
+  straight.row(1).setZero();
+  const ShapeResult cold = solver.solve(taut);
+  const ShapeResult warm = solver.solve(taut, straight);
+  ASSERT_TRUE(cold.admissible);
+  EXPECT_TRUE(warm.admissible);
+  EXPECT_EQ(warm.shape, cold.shape);
+  const Grasp shorter{0.99 * plate.length, 0.0, 0.0};
+  const ShapeResult buckled = solver.solve(shorter, warm.shape, taut);
+  ASSERT_TRUE(buckled.admissible);
+  EXPECT_GT(middle_height(buckled.shape), 0.02);  // (2/pi) sqrt(0.01) L = 0.032 m
+}
+
 // A slide along an arc: the elastica's polyline and the Bézier curve of the same arc lead to the
 // same new grasp.
 TEST(ElasticaPlanning, SlidesFollowThePolylineAsTheBezierCurve) {
