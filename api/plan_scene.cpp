@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include "fprm/api/scene_setup.hpp"
@@ -11,6 +12,8 @@
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/bezier_only.hpp"
 #include "fprm/io/roadmap_file.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
+#include "fprm/planning/elastica_shape_solver.hpp"
 #include "fprm/planning/motion_certificate.hpp"
 #include "fprm/planning/plate_shape_solver.hpp"
 
@@ -192,6 +195,13 @@ PlanResult plan_scene(const Scene& scene, const PlanRequest& request) {
   path_stats["certified_clearance_step"] = proof.step;
   path_stats["certified_clearance_at"] = proof.where;
   result.path_stats = std::move(path_stats);
+  if (shapes_are_polylines(scene.plate)) {
+    const auto& elastica = static_cast<const ElasticaShapeSolver&>(*solver);
+    for (const Configuration& waypoint : path)
+      result.starts.push_back(elastica.start_of(waypoint.shape)
+                                  .value_or(StartWrench{std::numeric_limits<double>::quiet_NaN(),
+                                                        Eigen::Vector2d::Zero()}));
+  }
   result.path = std::move(path);
   return result;
 }

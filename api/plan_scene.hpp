@@ -56,9 +56,12 @@ struct PlanResult {
   std::size_t roadmap_loaded_nodes = 0, roadmap_nodes = 0, roadmap_edges = 0;
   int threads = 0;  ///< threads the planner ran on
   Plate plate;      ///< the scene's, for path_file()
+  /// Elastica plates: each waypoint's start curvature and force as the planner solved it (a
+  /// NaN curvature where it is not known), for path_file(); empty for the Bézier model.
+  std::vector<StartWrench> starts;
   bool solved() const { return !path.empty(); }
   /// The path file for this result (plate, waypoints, stats).
-  PathFile path_file() const { return PathFile{plate, path, path_stats, {}}; }
+  PathFile path_file() const { return PathFile{plate, path, path_stats, starts}; }
 };
 
 /// The scene's planner settings with the request's seed, budget and rigid flag applied. Throws

@@ -103,7 +103,8 @@ void write_path_file(const std::string& file, const PathFile& path) {
                             {"rotation", vector_json(waypoint.pose.rotation)}};
     if (elastica) {
       ElasticaFit fit = fit_elastica(path.plate, waypoint);
-      if (i < path.starts.size()) fit.start = path.starts[i];
+      if (i < path.starts.size() && std::isfinite(path.starts[i].curvature))
+        fit.start = path.starts[i];
       entry["control_points"] = control_points_to_json(fit.control_points);
       entry["elastica"] = elastica_json(fit.start, waypoint.shape);
     } else {

@@ -18,7 +18,8 @@ struct PathFile {
   std::vector<Configuration> waypoints;
   nlohmann::json stats = nlohmann::json::object();
   /// Elastica plates: each waypoint's start curvature and force (the `elastica` key), read from
-  /// the file; empty for the Bézier model, and when writing a path whose wrenches are not known.
+  /// the file; empty for the Bézier model. When writing, a missing entry or a NaN curvature
+  /// means not known.
   std::vector<StartWrench> starts;
 };
 

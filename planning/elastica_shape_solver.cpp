@@ -1,5 +1,8 @@
 #include "fprm/planning/elastica_shape_solver.hpp"
 
+#include <functional>
+#include <string_view>
+
 #include "fprm/mechanics/elastic_limits.hpp"
 #include "fprm/mechanics/elastic_limits_along_blend.hpp"
 #include "fprm/mechanics/elastica_shape.hpp"
@@ -12,6 +15,12 @@ namespace {
 const Plate& validated(const Plate& plate) {
   validate(plate);
   return plate;
+}
+
+std::uint64_t shape_key(const ControlPoints& shape) {
+  const std::string_view bytes(reinterpret_cast<const char*>(shape.data()),
+                               sizeof(double) * static_cast<std::size_t>(shape.size()));
+  return std::hash<std::string_view>{}(bytes);
 }
 
 }  // namespace
@@ -34,11 +43,22 @@ ShapeResult ElasticaShapeSolver::judged(const ElasticaSolution& solution) const 
   result.self_distance = shape_self_distance(plate, result.shape);
   result.admissible = solution.converged && solution.stable && !solution.self_crossing &&
                       limits.admissible && result.self_distance >= plate.thickness;
+  if (result.admissible) {
+    const std::lock_guard<std::mutex> lock(starts_mutex_);
+    starts_[shape_key(result.shape)] = {solution.curvature[0], solution.force};
+  }
   return result;
 }
 
 bool ElasticaShapeSolver::blend_admissible(const ControlPoints& a, const ControlPoints& b) const {
   return elastica_limits_along_blend(solver_.plate(), a, b).within;
+}
+
+std::optional<StartWrench> ElasticaShapeSolver::start_of(const ControlPoints& shape) const {
+  const std::lock_guard<std::mutex> lock(starts_mutex_);
+  const auto found = starts_.find(shape_key(shape));
+  if (found == starts_.end()) return std::nullopt;
+  return found->second;
 }
 
 double ElasticaShapeSolver::shape_energy(const ControlPoints& shape) const {

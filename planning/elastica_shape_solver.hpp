@@ -3,7 +3,13 @@
 /// with the stability test by conjugate points, the elastic limits of check_elastica_limits, and
 /// shapes as polylines of one vertex count per plate (elastica_shape.hpp).
 
+#include <cstdint>
+#include <mutex>
+#include <optional>
+#include <unordered_map>
+
 #include "fprm/mechanics/elastica_model.hpp"
+#include "fprm/mechanics/wrench_sampler.hpp"
 #include "fprm/planning/shape_solver.hpp"
 
 namespace fprm {
@@ -26,6 +32,12 @@ class ElasticaShapeSolver final : public ShapeSolver {
   /// polyline_bending_energy of the shape.
   double shape_energy(const ControlPoints& shape) const override;
 
+  /// The start curvature and force of the equilibrium this solver gave `shape` as an admissible
+  /// result, or none. Near a bifurcation equilibria of another stability lie within the path
+  /// file's tolerance of a shape, so what a path file stores to re-solve a waypoint must be the
+  /// planner's own wrench, not one fitted to the polyline afterwards.
+  std::optional<StartWrench> start_of(const ControlPoints& shape) const;
+
  protected:
   /// Cold: ElasticaSolver::solve(grasp). Warm: shooting from `warm_start` taken as a midline
   /// polyline (a shape, or any curve sampled from the first edge to the second), except at full
@@ -37,6 +49,10 @@ class ElasticaShapeSolver final : public ShapeSolver {
 
   int segments_;
   ElasticaSolver solver_;
+  // The wrenches of the admissible results, by a hash of the shape's coordinates. Only read by
+  // start_of, so planning never depends on it.
+  mutable std::mutex starts_mutex_;
+  mutable std::unordered_map<std::uint64_t, StartWrench> starts_;
 };
 
 }  // namespace fprm

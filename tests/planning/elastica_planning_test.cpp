@@ -45,6 +45,14 @@ TEST(ElasticaPlanning, SolverGivesTheElasticaAsAPolyline) {
   EXPECT_LT((solved.shape - elastica_shape(exact, 128)).cwiseAbs().maxCoeff(), 1e-7);
   EXPECT_NEAR(solver.shape_energy(solved.shape), exact.energy, 0.02 * exact.energy);
   EXPECT_GE(solved.self_distance, plate.thickness);
+  // The planner's own wrench of each admissible shape, for the path file; none for other shapes.
+  const std::optional<StartWrench> start = solver.start_of(solved.shape);
+  ASSERT_TRUE(start.has_value());
+  EXPECT_NEAR(start->curvature, exact.curvature[0], 1e-6 * std::abs(exact.curvature[0]));
+  EXPECT_LT((start->force - exact.force).norm(), 1e-6 * exact.force.norm());
+  ControlPoints other = solved.shape;
+  other(1, 64) += 1e-3;
+  EXPECT_FALSE(solver.start_of(other).has_value());
   // Beyond full extension there is no equilibrium; a buckle at 0.2 L bends past the limit
   // (about 32 /m at its ends, the limit 24 /m) without crossing itself.
   EXPECT_FALSE(solver.solve(Grasp{0.6, 0.0, 0.0}).admissible);
