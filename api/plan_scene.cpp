@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <limits>
 #include <stdexcept>
 
 #include "fprm/api/scene_setup.hpp"
@@ -195,13 +194,8 @@ PlanResult plan_scene(const Scene& scene, const PlanRequest& request) {
   path_stats["certified_clearance_step"] = proof.step;
   path_stats["certified_clearance_at"] = proof.where;
   result.path_stats = std::move(path_stats);
-  if (shapes_are_polylines(scene.plate)) {
-    const auto& elastica = static_cast<const ElasticaShapeSolver&>(*solver);
-    for (const Configuration& waypoint : path)
-      result.starts.push_back(elastica.start_of(waypoint.shape)
-                                  .value_or(StartWrench{std::numeric_limits<double>::quiet_NaN(),
-                                                        Eigen::Vector2d::Zero()}));
-  }
+  if (shapes_are_polylines(scene.plate))
+    result.starts = planned_starts(static_cast<const ElasticaShapeSolver&>(*solver), path);
   result.path = std::move(path);
   return result;
 }

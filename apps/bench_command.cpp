@@ -30,7 +30,6 @@
 #include "apps/refused_path.hpp"
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/atomic_file.hpp"
-#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/io/scene_file.hpp"
 
@@ -270,17 +269,8 @@ int run_bench(const BenchFlags& flags) {
     throw InputError("", "--threads", std::to_string(flags.threads), "must be >= 1");
   const std::vector<NamedPlanner> planners = planner_list(flags.planners);
   // Every scene is read first: bad input fails before any run.
-  // The OMPL planners' state space holds Bézier control points; fprm plans either model.
-  const bool ompl = std::any_of(planners.begin(), planners.end(), [](const NamedPlanner& named) {
-    return named.spec.planner != "fprm";
-  });
   std::vector<Scene> scenes;
-  for (const std::string& file : flags.scenes) {
-    scenes.push_back(read_scene(file));
-    if (ompl)
-      require_bezier_model(scenes.back().plate, file, "plate.model",
-                           "fprm bench with OMPL planners (--planners fprm benchmarks it)");
-  }
+  for (const std::string& file : flags.scenes) scenes.push_back(read_scene(file));
   const fs::path scratch = fs::temp_directory_path() / ("fprm_bench_" + std::to_string(::getpid()));
   fs::create_directories(scratch);
   const RunFiles files{(scratch / "path.json").string(), (scratch / "out.txt").string(),

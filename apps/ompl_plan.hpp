@@ -10,7 +10,7 @@
 #include "fprm/api/scene_setup.hpp"
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/io/scene_file.hpp"
-#include "fprm/planning/equilibrium_shape_solver.hpp"
+#include "fprm/planning/shape_solver.hpp"
 
 namespace fprm::cli {
 
@@ -38,7 +38,7 @@ struct OmplPlanRun {
   const Scene& scene;
   const PlannerSettings& settings;  ///< with --seed and --max-time applied
   const SceneSetup& setup;
-  const EquilibriumShapeSolver& solver;
+  const ShapeSolver& solver;
   std::string planner;  ///< "ompl:NAME"
   /// --planner-param NAME=VALUE, in order: OMPL planner parameters (docs/ompl.md).
   std::vector<std::string> planner_parameters;

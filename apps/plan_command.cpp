@@ -17,10 +17,9 @@
 #include "apps/ompl_plan.hpp"
 #include "fprm/api/plan_scene.hpp"
 #include "fprm/api/scene_setup.hpp"
-#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/output_file.hpp"
 #include "fprm/io/path_file.hpp"
-#include "fprm/planning/equilibrium_shape_solver.hpp"
+#include "fprm/planning/plate_shape_solver.hpp"
 
 namespace fprm::cli {
 
@@ -129,11 +128,10 @@ int run_plan(const PlanFlags& flags) {
             ? flags.threads
             : tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
     const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, threads);
-    // The OMPL state space holds Bézier control points.
-    require_bezier_model(scene.plate, scene.path, "plate.model", "--planner ompl:NAME");
     const SceneSetup setup(scene);
-    const EquilibriumShapeSolver solver(scene.plate, SolveOptions{});
-    return run_ompl_plan({scene, settings, setup, solver, flags.planner, flags.planner_parameters,
+    const std::unique_ptr<const ShapeSolver> solver =
+        plate_shape_solver(scene.plate, SolveOptions{}, setup.validator.rules().mesh);
+    return run_ompl_plan({scene, settings, setup, *solver, flags.planner, flags.planner_parameters,
                           flags.out, !flags.roadmap.empty(), flags.quiet, flags.smooth,
                           flags.json_stats, started, cancellation});
   }

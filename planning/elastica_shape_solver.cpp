@@ -1,6 +1,7 @@
 #include "fprm/planning/elastica_shape_solver.hpp"
 
 #include <functional>
+#include <limits>
 #include <string_view>
 
 #include "fprm/mechanics/elastic_limits.hpp"
@@ -63,6 +64,17 @@ std::optional<StartWrench> ElasticaShapeSolver::start_of(const ControlPoints& sh
 
 double ElasticaShapeSolver::shape_energy(const ControlPoints& shape) const {
   return polyline_bending_energy(solver_.plate(), shape);
+}
+
+std::vector<StartWrench> planned_starts(const ElasticaShapeSolver& solver,
+                                        const std::vector<Configuration>& path) {
+  std::vector<StartWrench> starts;
+  starts.reserve(path.size());
+  for (const Configuration& waypoint : path)
+    starts.push_back(solver.start_of(waypoint.shape)
+                         .value_or(StartWrench{std::numeric_limits<double>::quiet_NaN(),
+                                               Eigen::Vector2d::Zero()}));
+  return starts;
 }
 
 }  // namespace fprm

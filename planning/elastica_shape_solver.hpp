@@ -10,6 +10,7 @@
 
 #include "fprm/mechanics/elastica_model.hpp"
 #include "fprm/mechanics/wrench_sampler.hpp"
+#include "fprm/planning/configuration.hpp"
 #include "fprm/planning/shape_solver.hpp"
 
 namespace fprm {
@@ -54,5 +55,10 @@ class ElasticaShapeSolver final : public ShapeSolver {
   mutable std::mutex starts_mutex_;
   mutable std::unordered_map<std::uint64_t, StartWrench> starts_;
 };
+
+/// The start wrench (ElasticaShapeSolver::start_of) of every configuration of a path `solver`
+/// planned, a NaN curvature where it has none: what the path file stores for each waypoint.
+std::vector<StartWrench> planned_starts(const ElasticaShapeSolver& solver,
+                                        const std::vector<Configuration>& path);
 
 }  // namespace fprm

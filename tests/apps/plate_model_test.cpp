@@ -1,7 +1,7 @@
 // The plate's "model" key as a user meets it: solve, mesh and check follow the exact elastica
 // when it says "elastica" (checked against the elliptic-integral buckle, which the locking
-// 8-point Bézier model misses by millimetres), plan, validate, sweep and render its paths, and
-// what holds Bézier control points only refuses it.
+// 8-point Bézier model misses by millimetres), plan (f-PRM and OMPL), validate, sweep and render
+// its paths, and a saved roadmap, which holds Bézier control points only, refuses it.
 
 #include <gtest/gtest.h>
 
@@ -171,24 +171,23 @@ TEST(PlateModel, PlanValidateSweepAndRenderFollowTheElastica) {
   EXPECT_NE(refused.out.find("not an equilibrium"), std::string::npos) << refused.out;
 }
 
-// What holds Bézier control points only refuses the elastica, naming the scene and the key:
-// saved roadmaps and the OMPL planners (fprm bench runs them by default; with fprm alone it
-// benchmarks the elastica).
-TEST(PlateModel, CommandsWithoutTheElasticaRefuseIt) {
+// The OMPL planners plan the elastica too (fprm bench runs them beside f-PRM, every path
+// validated); a saved roadmap, which holds Bézier control points, refuses it, naming the scene and
+// the key.
+TEST(PlateModel, OmplPlansTheElasticaAndRoadmapsRefuseIt) {
   const std::string scene = scene_file("elastica");
-  const auto benched = test::run_fprm("bench " + scene + " --runs 1 --planners fprm --out " +
-                                      test::temp_file("plate_model_bench.log", ""));
+  const auto benched = test::run_fprm(
+      "bench " + scene + " --runs 1 --max-time 20 --planners fprm,ompl:RRTConnect --out " +
+      test::temp_file("plate_model_bench.log", ""));
   EXPECT_EQ(benched.exit_code, 0) << benched.err;
   EXPECT_NE(benched.out.find(",fprm,1,1,1,"), std::string::npos) << benched.out;
-  for (const std::string& command :
-       {"plan " + scene + " --roadmap " + test::temp_file("plate_model_roadmap.json", "") +
-            " --out " + test::temp_file("unused.json", ""),
-        "bench " + scene + " --runs 1"}) {
-    const auto run = test::run_fprm(command);
-    EXPECT_EQ(run.exit_code, 2) << command << "\n" << run.err;
-    EXPECT_NE(run.err.find(scene), std::string::npos) << command << "\n" << run.err;
-    EXPECT_NE(run.err.find("plate.model"), std::string::npos) << command << "\n" << run.err;
-  }
+  EXPECT_NE(benched.out.find(",ompl:RRTConnect,1,1,1,"), std::string::npos) << benched.out;
+  const auto refused = test::run_fprm("plan " + scene + " --roadmap " +
+                                      test::temp_file("plate_model_roadmap.json", "") + " --out " +
+                                      test::temp_file("unused.json", ""));
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find(scene), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("plate.model"), std::string::npos) << refused.err;
 }
 
 }  // namespace
