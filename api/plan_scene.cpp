@@ -3,13 +3,13 @@
 #include <tbb/global_control.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "fprm/api/scene_setup.hpp"
 #include "fprm/api/value_checks.hpp"
 #include "fprm/geometry/input_error.hpp"
-#include "fprm/io/bezier_only.hpp"
 #include "fprm/io/roadmap_file.hpp"
 #include "fprm/mechanics/plate_shape.hpp"
 #include "fprm/planning/elastica_shape_solver.hpp"
@@ -85,20 +85,38 @@ struct SavedRoadmap {
   std::size_t loaded_nodes = 0, loaded_edges = 0;
 
   /// Restores the planner from `file` if it exists (refusing one built for another context).
+  /// For an elastica plate `elastica` is the planner's solver: it learns the loaded nodes'
+  /// start wrenches, and the saved file gets every node's.
   SavedRoadmap(std::string roadmap_file, const Scene& scene, FlexiblePrm& planner,
-               const SolveOptions& solve_options)
+               const SolveOptions& solve_options, const PlateMeshOptions& mesh,
+               const ElasticaShapeSolver* elastica)
       : file(std::move(roadmap_file)),
-        context(roadmap_context(scene, planner.options(), solve_options)) {
+        context(roadmap_context(scene, planner.options(), solve_options, mesh)),
+        elastica_(elastica) {
     if (!std::filesystem::exists(file)) return;
     RoadmapFile saved = read_roadmap_file(file, context);
     loaded_nodes = saved.roadmap.node_count();
     loaded_edges = saved.roadmap.edge_count();
+    if (elastica_)
+      for (std::size_t i = 0; i < saved.starts.size(); ++i)
+        if (std::isfinite(saved.starts[i].curvature))
+          elastica_->remember(saved.roadmap.node(i).configuration.shape, saved.starts[i]);
     planner.restore(std::move(saved.roadmap), saved.streams);
   }
 
   void save(const FlexiblePrm& planner) const {
-    write_roadmap_file(file, context, planner.roadmap(), planner.stream_positions());
+    std::vector<StartWrench> starts;
+    if (elastica_) {
+      std::vector<Configuration> nodes;
+      for (std::size_t i = 0; i < planner.roadmap().node_count(); ++i)
+        nodes.push_back(planner.roadmap().node(i).configuration);
+      starts = planned_starts(*elastica_, nodes);
+    }
+    write_roadmap_file(file, context, planner.roadmap(), planner.stream_positions(), starts);
   }
+
+ private:
+  const ElasticaShapeSolver* elastica_;
 };
 
 bool cancelled(const PlanRequest& request) { return request.cancel && request.cancel->load(); }
@@ -133,11 +151,12 @@ PlanResult plan_scene(const Scene& scene, const PlanRequest& request) {
       plate_shape_solver(scene.plate, solve_options, setup.validator.rules().mesh);
   FlexiblePrm planner(scene.plate, *solver, setup.validator, settings.options);
   std::optional<SavedRoadmap> roadmap;
-  if (!request.roadmap.empty()) {
-    // A roadmap file holds Bézier control points.
-    require_bezier_model(scene.plate, scene.path, "plate.model", "--roadmap files");
-    roadmap.emplace(request.roadmap, scene, planner, solve_options);
-  }
+  const ElasticaShapeSolver* elastica = shapes_are_polylines(scene.plate)
+                                            ? static_cast<const ElasticaShapeSolver*>(solver.get())
+                                            : nullptr;
+  if (!request.roadmap.empty())
+    roadmap.emplace(request.roadmap, scene, planner, solve_options, setup.validator.rules().mesh,
+                    elastica);
   try {
     planner.set_query(setup.start, setup.goal);
   } catch (const InputError& error) {
@@ -194,8 +213,7 @@ PlanResult plan_scene(const Scene& scene, const PlanRequest& request) {
   path_stats["certified_clearance_step"] = proof.step;
   path_stats["certified_clearance_at"] = proof.where;
   result.path_stats = std::move(path_stats);
-  if (shapes_are_polylines(scene.plate))
-    result.starts = planned_starts(static_cast<const ElasticaShapeSolver&>(*solver), path);
+  if (elastica) result.starts = planned_starts(*elastica, path);
   result.path = std::move(path);
   return result;
 }

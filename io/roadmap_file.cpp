@@ -1,10 +1,13 @@
 #include "fprm/io/roadmap_file.hpp"
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -15,6 +18,8 @@
 #include "fprm/io/equilibrium_json.hpp"
 #include "fprm/io/json_reader.hpp"
 #include "fprm/io/plate_file.hpp"
+#include "fprm/mechanics/elastica_shape.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 
 namespace fprm {
 
@@ -82,14 +87,21 @@ nlohmann::json built_for_json(const RoadmapContext& context) {
           {"quadrature", context.quadrature}};
 }
 
-nlohmann::json node_json(const RoadmapNode& node) {
+nlohmann::json node_json(const RoadmapNode& node, const StartWrench* start) {
   const Configuration& c = node.configuration;
-  return {{"grasp", grasp_to_json(c.grasp)},
-          {"translation", vector_json(c.pose.translation)},
-          {"rotation", vector_json(c.pose.rotation)},
-          {"control_points", control_points_to_json(c.shape)},
-          {"attempts", node.attempts},
-          {"failures", node.failures}};
+  nlohmann::json out = {{"grasp", grasp_to_json(c.grasp)},
+                        {"translation", vector_json(c.pose.translation)},
+                        {"rotation", vector_json(c.pose.rotation)},
+                        {"control_points", control_points_to_json(c.shape)},
+                        {"attempts", node.attempts},
+                        {"failures", node.failures}};
+  // An unknown wrench is written as null (NaN has no JSON form).
+  if (start)
+    out["elastica_start"] =
+        std::isfinite(start->curvature)
+            ? nlohmann::json{start->curvature, start->force.x(), start->force.y()}
+            : nlohmann::json(nullptr);
+  return out;
 }
 
 /// A non-negative integer member.
@@ -170,15 +182,16 @@ class ElementCollector {
   }
 
   std::vector<RoadmapNode> nodes;
+  std::vector<std::optional<StartWrench>> starts;  ///< one per node
   std::vector<std::pair<std::uint64_t, std::uint64_t>> edges;
 
  private:
   /// The node as written; its control points may be as many as it has (checked against the
   /// plate once the whole file is read, as members may come in any order).
-  RoadmapNode read_node(const nlohmann::json& value, const std::string& key) const {
+  RoadmapNode read_node(const nlohmann::json& value, const std::string& key) {
     const JsonObjectReader reader(value, file_, key);
-    reader.reject_unknown_keys(
-        {"grasp", "translation", "rotation", "control_points", "attempts", "failures"});
+    reader.reject_unknown_keys({"grasp", "translation", "rotation", "control_points", "attempts",
+                                "failures", "elastica_start"});
     const Eigen::Vector3d grasp = reader.grasp("grasp");
     RoadmapNode node;
     node.configuration.grasp = Grasp{grasp[0], grasp[1], grasp[2]};
@@ -190,7 +203,24 @@ class ElementCollector {
     node.attempts = count(reader, "attempts");
     node.failures = count(reader, "failures");
     if (node.failures > node.attempts) reader.fail("failures", "must not exceed attempts");
+    starts.push_back(read_start(reader));
     return node;
+  }
+
+  /// A node's elastica_start [curvature, n1, n3], none when absent or null.
+  static std::optional<StartWrench> read_start(const JsonObjectReader& reader) {
+    if (!reader.has("elastica_start") || reader.member("elastica_start").is_null())
+      return std::nullopt;
+    StartWrench start;
+    const nlohmann::json& value = reader.member("elastica_start");
+    if (!value.is_array() || value.size() != 3 || !value[0].is_number() || !value[1].is_number() ||
+        !value[2].is_number())
+      reader.fail("elastica_start", "must be null or three numbers [curvature, n1, n3]");
+    start.curvature = value[0].get<double>();
+    start.force << value[1].get<double>(), value[2].get<double>();
+    if (!std::isfinite(start.curvature) || !start.force.allFinite())
+      reader.fail("elastica_start", "must be finite");
+    return start;
   }
 
   std::string file_;
@@ -204,19 +234,29 @@ nlohmann::json parse_roadmap_document(const std::string& file, ElementCollector&
 }  // namespace
 
 RoadmapContext roadmap_context(const Scene& scene, const PlannerOptions& resolved_options,
-                               const SolveOptions& solve_options) {
-  return RoadmapContext{scene.plate,
-                        obstacles_fingerprint(scene.obstacles),
-                        resolved_options.resolution,
-                        resolved_options.shape_match_tolerance,
-                        scene.clearance,
-                        scene.workspace,
-                        resolved_options.rigid,
-                        quadrature_description(solve_options, scene.plate.control_points)};
+                               const SolveOptions& solve_options, const PlateMeshOptions& mesh) {
+  RoadmapContext context{scene.plate,
+                         obstacles_fingerprint(scene.obstacles),
+                         resolved_options.resolution,
+                         resolved_options.shape_match_tolerance,
+                         scene.clearance,
+                         scene.workspace,
+                         resolved_options.rigid,
+                         quadrature_description(solve_options, scene.plate.control_points),
+                         scene.plate.control_points};
+  if (shapes_are_polylines(scene.plate)) {
+    const int segments = elastica_shape_segments(scene.plate, mesh.chordal_tolerance);
+    context.quadrature = "elastica, " +
+                         std::to_string(elastica_shape_options(scene.plate, segments).steps) +
+                         " RK4 steps, " + std::to_string(segments + 1) + " vertices";
+    context.shape_points = segments + 1;
+  }
+  return context;
 }
 
 void write_roadmap_file(const std::string& file, const RoadmapContext& context,
-                        const Roadmap& roadmap, FlexiblePrm::StreamPositions streams) {
+                        const Roadmap& roadmap, FlexiblePrm::StreamPositions streams,
+                        const std::vector<StartWrench>& starts) {
   // Written piece by piece, one node or edge per line, rather than as one JSON document: a
   // roadmap of 1e5 nodes would otherwise be held twice in memory (document and text).
   write_file_atomically(file, [&](std::ostream& out) {
@@ -226,7 +266,8 @@ void write_roadmap_file(const std::string& file, const RoadmapContext& context,
         << nlohmann::json{{"grasp_samples", streams.grasp_samples}, {"walks", streams.walks}}
         << ",\n\"nodes\":[";
     for (std::size_t i = 0; i < roadmap.node_count(); ++i)
-      out << (i ? ",\n" : "\n") << node_json(roadmap.node(i)).dump();
+      out << (i ? ",\n" : "\n")
+          << node_json(roadmap.node(i), i < starts.size() ? &starts[i] : nullptr).dump();
     out << "\n],\n\"edges\":[";
     const std::vector<RoadmapEdge>& edges = roadmap.edges();
     for (std::size_t e = 0; e < edges.size(); ++e)
@@ -247,7 +288,7 @@ RoadmapFile read_roadmap_file(const std::string& file, const RoadmapContext& exp
   check_plate(file, plate, expected.plate);
   check_built_for(file, reader.object("built_for"), expected);
 
-  RoadmapFile out{expected, Roadmap(ConfigurationMetric(plate.length)), {}};
+  RoadmapFile out{expected, Roadmap(ConfigurationMetric(plate.length)), {}, {}};
   const JsonObjectReader streams = reader.object("streams");
   streams.reject_unknown_keys({"grasp_samples", "walks"});
   out.streams.grasp_samples = count(streams, "grasp_samples");
@@ -260,12 +301,18 @@ RoadmapFile read_roadmap_file(const std::string& file, const RoadmapContext& exp
   };
   if (!emptied("nodes")) reader.fail("nodes", "must be an array of node objects");
   if (!emptied("edges")) reader.fail("edges", "must be an array of [from, to] pairs");
+  const bool elastica = shapes_are_polylines(plate);
   for (std::size_t i = 0; i < elements.nodes.size(); ++i) {
+    const std::string node = "nodes[" + std::to_string(i) + "]";
     const Eigen::Index points = elements.nodes[i].configuration.shape.cols();
-    if (points != plate.control_points)
-      throw InputError(file, "nodes[" + std::to_string(i) + "].control_points",
-                       std::to_string(points) + " points",
-                       "must have the plate's " + std::to_string(plate.control_points));
+    if (points != expected.shape_points)
+      throw InputError(file, node + ".control_points", std::to_string(points) + " points",
+                       "must have the plate's " + std::to_string(expected.shape_points));
+    if (elastica)
+      out.starts.push_back(elements.starts[i].value_or(
+          StartWrench{std::numeric_limits<double>::quiet_NaN(), Eigen::Vector2d::Zero()}));
+    else if (elements.starts[i])
+      throw InputError(file, node + ".elastica_start", "", "is only for an elastica plate");
     out.roadmap.add_node(std::move(elements.nodes[i]));
   }
   const std::uint64_t node_count = out.roadmap.node_count();

@@ -6,8 +6,10 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "fprm/geometry/plate_surface.hpp"
 #include "fprm/io/scene_file.hpp"
 #include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/mechanics/wrench_sampler.hpp"
 #include "fprm/planning/flexible_prm.hpp"
 #include "fprm/planning/roadmap.hpp"
 
@@ -28,16 +30,21 @@ struct RoadmapContext {
   Eigen::AlignedBox3d workspace;       ///< m (the scene's workspace)
   bool rigid = false;                  ///< rigid baseline (PlannerOptions::rigid)
   /// The equilibrium solver's energy quadrature (quadrature_description()): the shapes of the
-  /// nodes and along the edges are minima of that rule's energy.
+  /// nodes and along the edges are minima of that rule's energy. For an elastica plate, the
+  /// shooting's RK4 steps and the shapes' vertices (elastica_shape_options).
   std::string quadrature;
+  /// Points of every node's shape: the plate's control points, or an elastica shape's vertices.
+  /// Derived from the rest, not written.
+  Eigen::Index shape_points = 0;
 };
 
 /// The context of a roadmap planned in `scene` with `resolved_options` (resolved() or
-/// FlexiblePrm::options()) and equilibria solved with `solve_options` (EquilibriumShapeSolver's).
-/// Reads every obstacle mesh file to hash it; throws InputError naming a file that cannot be
-/// read.
+/// FlexiblePrm::options()) and equilibria solved with `solve_options` (EquilibriumShapeSolver's),
+/// or for an elastica plate as plate_shape_solver solves it for `mesh`. Reads every obstacle
+/// mesh file to hash it; throws InputError naming a file that cannot be read.
 RoadmapContext roadmap_context(const Scene& scene, const PlannerOptions& resolved_options,
-                               const SolveOptions& solve_options);
+                               const SolveOptions& solve_options,
+                               const PlateMeshOptions& mesh = {});
 
 /// A roadmap as read back: the nodes (configurations, attempts, failures) and edges in their
 /// saved order, and where the planner's random streams stood.
@@ -45,6 +52,9 @@ struct RoadmapFile {
   RoadmapContext context;
   Roadmap roadmap;
   FlexiblePrm::StreamPositions streams;
+  /// Elastica plates: each node's start curvature and force (NaN curvature where the file has
+  /// none); empty for the Bézier model.
+  std::vector<StartWrench> starts;
 };
 
 /// Writes `roadmap` atomically (temporary file + rename): format, version, plate, `built_for`
@@ -52,8 +62,11 @@ struct RoadmapFile {
 /// that reads back to the same bits, so a restored roadmap is bit-identical. The tried-pair set
 /// is not saved (see Roadmap::mark_tried). Throws InputError naming `file` if it cannot be
 /// written.
+/// `starts` (elastica plates: one per node, a NaN curvature where unknown) are written as each
+/// node's `elastica_start`.
 void write_roadmap_file(const std::string& file, const RoadmapContext& context,
-                        const Roadmap& roadmap, FlexiblePrm::StreamPositions streams);
+                        const Roadmap& roadmap, FlexiblePrm::StreamPositions streams,
+                        const std::vector<StartWrench>& starts = {});
 
 /// Reads a roadmap file and checks that it was built for `expected`. Throws InputError naming
 /// `file`, the key and the value for: an unreadable, truncated or non-JSON file, a wrong format or

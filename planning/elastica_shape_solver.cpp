@@ -44,10 +44,7 @@ ShapeResult ElasticaShapeSolver::judged(const ElasticaSolution& solution) const 
   result.self_distance = shape_self_distance(plate, result.shape);
   result.admissible = solution.converged && solution.stable && !solution.self_crossing &&
                       limits.admissible && result.self_distance >= plate.thickness;
-  if (result.admissible) {
-    const std::lock_guard<std::mutex> lock(starts_mutex_);
-    starts_[shape_key(result.shape)] = {solution.curvature[0], solution.force};
-  }
+  if (result.admissible) remember(result.shape, {solution.curvature[0], solution.force});
   return result;
 }
 
@@ -60,6 +57,11 @@ std::optional<StartWrench> ElasticaShapeSolver::start_of(const ControlPoints& sh
   const auto found = starts_.find(shape_key(shape));
   if (found == starts_.end()) return std::nullopt;
   return found->second;
+}
+
+void ElasticaShapeSolver::remember(const ControlPoints& shape, const StartWrench& start) const {
+  const std::lock_guard<std::mutex> lock(starts_mutex_);
+  starts_[shape_key(shape)] = start;
 }
 
 double ElasticaShapeSolver::shape_energy(const ControlPoints& shape) const {

@@ -38,6 +38,9 @@ class ElasticaShapeSolver final : public ShapeSolver {
   /// file's tolerance of a shape, so what a path file stores to re-solve a waypoint must be the
   /// planner's own wrench, not one fitted to the polyline afterwards.
   std::optional<StartWrench> start_of(const ControlPoints& shape) const;
+  /// Makes start_of(shape) give `start`: for the nodes of a roadmap read from a file, solved by
+  /// an earlier run.
+  void remember(const ControlPoints& shape, const StartWrench& start) const;
 
  protected:
   /// Cold: ElasticaSolver::solve(grasp). Warm: shooting from `warm_start` taken as a midline

@@ -1,7 +1,7 @@
 // The plate's "model" key as a user meets it: solve, mesh and check follow the exact elastica
 // when it says "elastica" (checked against the elliptic-integral buckle, which the locking
-// 8-point Bézier model misses by millimetres), plan (f-PRM and OMPL), validate, sweep and render
-// its paths, and a saved roadmap, which holds Bézier control points only, refuses it.
+// 8-point Bézier model misses by millimetres), and plan (f-PRM, OMPL, saved roadmaps), validate,
+// sweep and render its paths.
 
 #include <gtest/gtest.h>
 
@@ -172,9 +172,9 @@ TEST(PlateModel, PlanValidateSweepAndRenderFollowTheElastica) {
 }
 
 // The OMPL planners plan the elastica too (fprm bench runs them beside f-PRM, every path
-// validated); a saved roadmap, which holds Bézier control points, refuses it, naming the scene and
-// the key.
-TEST(PlateModel, OmplPlansTheElasticaAndRoadmapsRefuseIt) {
+// validated), and a saved roadmap is planned on again: its nodes' start wrenches come back with
+// it, so the path through them validates.
+TEST(PlateModel, OmplAndSavedRoadmapsPlanTheElastica) {
   const std::string scene = scene_file("elastica");
   const auto benched = test::run_fprm(
       "bench " + scene + " --runs 1 --max-time 20 --planners fprm,ompl:RRTConnect --out " +
@@ -182,12 +182,18 @@ TEST(PlateModel, OmplPlansTheElasticaAndRoadmapsRefuseIt) {
   EXPECT_EQ(benched.exit_code, 0) << benched.err;
   EXPECT_NE(benched.out.find(",fprm,1,1,1,"), std::string::npos) << benched.out;
   EXPECT_NE(benched.out.find(",ompl:RRTConnect,1,1,1,"), std::string::npos) << benched.out;
-  const auto refused = test::run_fprm("plan " + scene + " --roadmap " +
-                                      test::temp_file("plate_model_roadmap.json", "") + " --out " +
-                                      test::temp_file("unused.json", ""));
-  EXPECT_EQ(refused.exit_code, 2) << refused.err;
-  EXPECT_NE(refused.err.find(scene), std::string::npos) << refused.err;
-  EXPECT_NE(refused.err.find("plate.model"), std::string::npos) << refused.err;
+  const std::string roadmap = test::temp_file("plate_model_roadmap.json", "");
+  std::filesystem::remove(roadmap);
+  const std::string path = test::temp_file("plate_model_roadmap_path.json", "");
+  for (int run = 0; run < 2; ++run) {
+    const auto planned =
+        test::run_fprm("plan " + scene + " --quiet --roadmap " + roadmap + " --out " + path);
+    ASSERT_EQ(planned.exit_code, 0) << planned.err;
+  }
+  const json saved = json::parse(test::slurp(roadmap));
+  EXPECT_TRUE(saved["nodes"][0]["elastica_start"].is_array());
+  const auto validated = test::run_fprm("validate " + scene + " " + path);
+  EXPECT_EQ(validated.exit_code, 0) << validated.out;
 }
 
 }  // namespace

@@ -7,8 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "fprm/geometry/collision_world.hpp"
 #include "fprm/geometry/input_error.hpp"
@@ -248,6 +250,47 @@ TEST_F(RoadmapFileTest, WritingLeavesNoTemporaryFileBehind) {
               std::string::npos)
         << entry.path();
   EXPECT_EQ(read_roadmap_file(file, context).streams.walks, 2u);
+}
+
+// An elastica plate's roadmap: its nodes' midlines and the planner's start wrenches read back bit
+// for bit (an unknown one as none); the shapes' vertex count and the shooting's steps are what it
+// was built for, so a Bézier roadmap is refused for it, and a Bézier roadmap takes no wrenches.
+TEST_F(RoadmapFileTest, AnElasticaRoadmapKeepsItsMidlinesAndStartWrenches) {
+  Scene elastica_scene = open.scene;
+  elastica_scene.plate.model = PlateModel::elastica;
+  const RoadmapContext elastica =
+      roadmap_context(elastica_scene, open.settings.options, SolveOptions{});
+  EXPECT_EQ(elastica.shape_points, 129);
+  EXPECT_EQ(elastica.quadrature, "elastica, 128 RK4 steps, 129 vertices");
+  Roadmap roadmap{ConfigurationMetric(elastica_scene.plate.length)};
+  for (int i = 0; i < 2; ++i) {
+    Configuration c;
+    c.grasp = Grasp{0.4 + 0.01 * i, 0.0, 0.0};
+    c.shape = ControlPoints::Zero(2, 129);
+    c.shape.row(0).setLinSpaced(0.0, c.grasp.x1);
+    c.shape(1, 64) = 0.1 / 3.0;
+    roadmap.add_node(std::move(c));
+  }
+  const std::vector<StartWrench> starts = {{1.0 / 3.0, {-21.5, 0.1}},
+                                           {std::numeric_limits<double>::quiet_NaN(), {0.0, 0.0}}};
+  const std::string file = temp_path("elastica.json");
+  write_roadmap_file(file, elastica, roadmap, {3, 4}, starts);
+  const RoadmapFile read = read_roadmap_file(file, elastica);
+  ASSERT_EQ(read.starts.size(), 2u);
+  EXPECT_TRUE(same_bits(read.starts[0].curvature, 1.0 / 3.0));
+  EXPECT_EQ(read.starts[0].force, Eigen::Vector2d(-21.5, 0.1));
+  EXPECT_TRUE(std::isnan(read.starts[1].curvature));
+  EXPECT_TRUE(same_bits(read.roadmap.node(0).configuration, roadmap.node(0).configuration));
+
+  const std::string bezier = temp_path("bezier_for_elastica.json");
+  write_roadmap_file(bezier, context, tiny_roadmap(open.scene.plate), {1, 2});
+  EXPECT_EQ(refusal(bezier, elastica).field(), "built_for.quadrature");
+  std::string text = slurp(bezier);
+  text.replace(text.find("\"attempts\""), 0, "\"elastica_start\":[1,2,3],");
+  std::ofstream(bezier) << text;
+  EXPECT_EQ(refusal(bezier, context).field(), "nodes[0].elastica_start");
+  fs::remove(file);
+  fs::remove(bezier);
 }
 
 }  // namespace
