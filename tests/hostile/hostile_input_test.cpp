@@ -792,6 +792,17 @@ std::vector<Case> catalogue() {
   };
   roadmap_case("Truncated", [](std::string& text) { text.resize(text.size() / 2); },
                {"not valid JSON"});
+  // A Bézier plate's roadmap node with an elastica start wrench, and one of the wrong form.
+  roadmap_case("ElasticaStartOnABezierPlate",
+               [](std::string& text) {
+                 text.replace(text.find("\"attempts\""), 0, "\"elastica_start\":[1,2,3],");
+               },
+               {"'nodes[0].elastica_start'", "elastica plate"});
+  roadmap_case("ElasticaStartOfTwoNumbers",
+               [](std::string& text) {
+                 text.replace(text.find("\"attempts\""), 0, "\"elastica_start\":[1,2],");
+               },
+               {"'nodes[0].elastica_start'", "three numbers"});
   roadmap_case("RepeatsANodeKey",
                [](std::string& text) {
                  text.replace(text.find("\"attempts\""), 10, "\"attempts\":1,\"attempts\"");
