@@ -11,7 +11,6 @@
 #include "fprm/api/value_checks.hpp"
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/roadmap_file.hpp"
-#include "fprm/mechanics/plate_shape.hpp"
 #include "fprm/planning/elastica_shape_solver.hpp"
 #include "fprm/planning/motion_certificate.hpp"
 #include "fprm/planning/plate_shape_solver.hpp"
@@ -151,9 +150,8 @@ PlanResult plan_scene(const Scene& scene, const PlanRequest& request) {
       plate_shape_solver(scene.plate, solve_options, setup.validator.rules().mesh);
   FlexiblePrm planner(scene.plate, *solver, setup.validator, settings.options);
   std::optional<SavedRoadmap> roadmap;
-  const ElasticaShapeSolver* elastica = shapes_are_polylines(scene.plate)
-                                            ? static_cast<const ElasticaShapeSolver*>(solver.get())
-                                            : nullptr;
+  // The elastica's solver knows each shape's start wrench, which its files store.
+  const auto* elastica = dynamic_cast<const ElasticaShapeSolver*>(solver.get());
   if (!request.roadmap.empty())
     roadmap.emplace(request.roadmap, scene, planner, solve_options, setup.validator.rules().mesh,
                     elastica);

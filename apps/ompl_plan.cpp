@@ -13,7 +13,6 @@
 #include "fprm/bridges/ompl/planner_names.hpp"
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/path_file.hpp"
-#include "fprm/mechanics/plate_shape.hpp"
 #include "fprm/planning/elastica_shape_solver.hpp"
 #include "fprm/planning/path_smoother.hpp"
 
@@ -163,8 +162,8 @@ int run_ompl_plan(const OmplPlanRun& run) {
   }
   stats["waypoints"] = path.size();
   std::vector<StartWrench> starts;
-  if (shapes_are_polylines(run.scene.plate))
-    starts = planned_starts(static_cast<const ElasticaShapeSolver&>(run.solver), path);
+  if (const auto* elastica = dynamic_cast<const ElasticaShapeSolver*>(&run.solver))
+    starts = planned_starts(*elastica, path);
   write_path_file(run.out, PathFile{run.scene.plate, path, stats, starts});
   if (!run.quiet)
     std::cerr << "fprm plan: wrote " << path.size() << " waypoints to " << run.out << "\n";

@@ -8,6 +8,7 @@
 #include "fprm/io/equilibrium_json.hpp"
 #include "fprm/io/json_reader.hpp"
 #include "fprm/io/plate_file.hpp"
+#include "fprm/mechanics/arc_length_resampling.hpp"
 #include "fprm/mechanics/default_start.hpp"
 #include "fprm/mechanics/elastica_model.hpp"
 #include "fprm/mechanics/elastica_shape.hpp"
@@ -19,9 +20,8 @@ namespace {
 
 constexpr const char* kFormat = "fprm-path";
 constexpr int kVersion = 1;
-// The most midline vertices a path file may give a waypoint (elastica_shape_segments' most
-// segments, plus one).
-constexpr std::size_t kMaxMidlineVertices = (std::size_t{1} << 16) + 1;
+// The most midline vertices a path file may give a waypoint.
+constexpr std::size_t kMaxMidlineVertices = kMaxElasticaShapeSegments + 1;
 
 nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -33,21 +33,24 @@ nlohmann::json elastica_json(const StartWrench& start, const ControlPoints& midl
           {"midline", control_points_to_json(midline)}};
 }
 
-// The start wrench and Bézier fit written for an elastica waypoint without a known wrench: the
-// elastica shot from its midline.
-struct ElasticaFit {
-  StartWrench start;
-  ControlPoints control_points;
-};
-
-ElasticaFit fit_elastica(const Plate& plate, const Configuration& waypoint) {
+// The start wrench of an elastica waypoint whose planner's is not known: that of the elastica
+// shot from its midline.
+StartWrench shot_start(const Plate& plate, const Configuration& waypoint) {
   const int segments = static_cast<int>(waypoint.shape.cols()) - 1;
-  const ElasticaSolver solver(plate, elastica_shape_options(plate, segments));
-  const ElasticaSolution solved = at_full_extension(plate, waypoint.grasp)
-                                      ? solver.solve(waypoint.grasp)
-                                      : solver.solve(waypoint.grasp, waypoint.shape);
-  return {{solved.curvature[0], solved.force},
-          fit_arc_length_samples(plate, waypoint.grasp, solved.nodes)};
+  const ElasticaSolution solved =
+      continued_elastica(ElasticaSolver(plate, elastica_shape_options(plate, segments)),
+                         waypoint.grasp, waypoint.shape);
+  return {solved.curvature[0], solved.force};
+}
+
+// The Bézier fit of an elastica waypoint: its midline's vertices lie at equal arc length, as
+// the fit takes them; a midline of no more vertices than control points is resampled first.
+ControlPoints bezier_fit(const Plate& plate, const Configuration& waypoint) {
+  const Eigen::Matrix2Xd& midline = waypoint.shape;
+  return fit_arc_length_samples(plate, waypoint.grasp,
+                                midline.cols() > plate.control_points
+                                    ? midline
+                                    : resample_by_arc_length(midline, 2 * plate.control_points));
 }
 
 StartWrench read_start(const JsonObjectReader& reader) {
@@ -102,11 +105,10 @@ void write_path_file(const std::string& file, const PathFile& path) {
                             {"translation", vector_json(waypoint.pose.translation)},
                             {"rotation", vector_json(waypoint.pose.rotation)}};
     if (elastica) {
-      ElasticaFit fit = fit_elastica(path.plate, waypoint);
-      if (i < path.starts.size() && std::isfinite(path.starts[i].curvature))
-        fit.start = path.starts[i];
-      entry["control_points"] = control_points_to_json(fit.control_points);
-      entry["elastica"] = elastica_json(fit.start, waypoint.shape);
+      const bool known = i < path.starts.size() && std::isfinite(path.starts[i].curvature);
+      entry["control_points"] = control_points_to_json(bezier_fit(path.plate, waypoint));
+      entry["elastica"] =
+          elastica_json(known ? path.starts[i] : shot_start(path.plate, waypoint), waypoint.shape);
     } else {
       entry["control_points"] = control_points_to_json(waypoint.shape);
     }

@@ -27,7 +27,7 @@ struct PathFile {
 /// control_points [[x1, 0, x3], ...]) and stats. Numbers with full double precision. A waypoint
 /// of an elastica plate also gets `elastica` (start_curvature, force, midline): its start wrench
 /// from `path.starts`, or shot from its midline when not given, and its control points are the
-/// least-squares Bézier fit of that elastica.
+/// least-squares Bézier fit of its midline.
 void write_path_file(const std::string& file, const PathFile& path);
 
 /// Reads and checks a path file. Throws InputError naming the file and key

@@ -15,7 +15,10 @@ namespace {
 // Fewest segments: a polyline's tangent is constant along a segment, and the slides and the
 // blend bounds read it at the vertices; 16 is the Bezier model's default control-point count.
 constexpr int kMinShapeSegments = 16;
-constexpr int kMaxShapeSegments = 1 << 16;
+
+bool at_full_extension(const Plate& plate, const Grasp& grasp) {
+  return std::hypot(grasp.x1, grasp.x3) >= plate.length;
+}
 
 }  // namespace
 
@@ -27,9 +30,9 @@ int elastica_shape_segments(const Plate& plate, double tolerance) {
   const double longest_chord = std::sqrt(8.0 * (tolerance - floor) / plate.curvature_limit());
   int segments = kMinShapeSegments;
   while (plate.length / segments > longest_chord) {
-    if (segments >= kMaxShapeSegments)
+    if (segments >= kMaxElasticaShapeSegments)
       throw InputError("", "chordal_tolerance", number_text(tolerance),
-                       "needs more than " + std::to_string(kMaxShapeSegments) +
+                       "needs more than " + std::to_string(kMaxElasticaShapeSegments) +
                            " elastica segments along the plate");
     segments *= 2;
   }
@@ -41,7 +44,7 @@ ElasticaOptions elastica_shape_options(const Plate& plate, int segments) {
   const double needed = plate.curvature_limit() * plate.length / kLongestTurnPerStep;
   ElasticaOptions options;
   options.steps = segments;
-  while (options.steps < needed && options.steps < kMaxShapeSegments) options.steps *= 2;
+  while (options.steps < needed && options.steps < kMaxElasticaShapeSegments) options.steps *= 2;
   return options;
 }
 
@@ -57,8 +60,20 @@ Eigen::Matrix2Xd elastica_shape(const ElasticaSolution& solution, int segments) 
   return points;
 }
 
-bool at_full_extension(const Plate& plate, const Grasp& grasp) {
-  return std::hypot(grasp.x1, grasp.x3) >= plate.length;
+ElasticaSolution continued_elastica(const ElasticaSolver& solver, const Grasp& grasp,
+                                    const Eigen::Matrix2Xd& start) {
+  if (at_full_extension(solver.plate(), grasp)) return solver.solve(grasp);
+  return solver.solve(grasp, start);
+}
+
+ElasticaSolution continued_elastica(const ElasticaSolver& solver, const Grasp& grasp,
+                                    const StartWrench& start) {
+  if (at_full_extension(solver.plate(), grasp)) return solver.solve(grasp);
+  return solver.solve(grasp, start.curvature, start.force);
+}
+
+double turning_angle(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  return std::atan2(from.x() * to.y() - from.y() * to.x(), from.dot(to));
 }
 
 Eigen::Matrix2Xd polyline_vertex_normals(const Eigen::Matrix2Xd& points) {
@@ -86,9 +101,8 @@ double polyline_bending_energy(const Plate& plate, const Eigen::Matrix2Xd& point
   const double chord = plate.length / static_cast<double>(segments);
   double sum = 0.0;
   for (Eigen::Index j = 1; j < segments; ++j) {
-    const Eigen::Vector2d e1 = points.col(j) - points.col(j - 1);
-    const Eigen::Vector2d e2 = points.col(j + 1) - points.col(j);
-    const double turn = std::atan2(e1.x() * e2.y() - e1.y() * e2.x(), e1.dot(e2));
+    const double turn =
+        turning_angle(points.col(j) - points.col(j - 1), points.col(j + 1) - points.col(j));
     sum += turn * turn;
   }
   return 0.5 * plate.bending_stiffness() * sum / chord;

@@ -7,6 +7,7 @@
 
 #include "fprm/mechanics/elastica_model.hpp"
 #include "fprm/mechanics/plate.hpp"
+#include "fprm/mechanics/wrench_sampler.hpp"
 
 namespace fprm {
 
@@ -29,13 +30,24 @@ ElasticaOptions elastica_shape_options(const Plate& plate, int segments);
 /// Throws std::invalid_argument unless `segments` divides the trace's steps.
 Eigen::Matrix2Xd elastica_shape(const ElasticaSolution& solution, int segments);
 
-/// Whether the grasp's edges are L apart or more: then the only inextensible shape is the straight
-/// one (or none), so no warm start can choose among equilibria. There the shooting from a straight
-/// start is singular (its axial force is undetermined, and the conjugate-point test with it
-/// degenerate), while ElasticaSolver::solve(grasp) reaches the limit of the buckle towards +x3
-/// at the Euler load, from which continuations leave full extension; a solver of shapes takes
-/// that one.
-bool at_full_extension(const Plate& plate, const Grasp& grasp);
+/// Most segments an elastica shape may have (elastica_shape_segments).
+inline constexpr int kMaxElasticaShapeSegments = 1 << 16;
+
+/// The equilibrium of `grasp` continued from a start, as the planner, the path writer and the
+/// validator take it: shot from `start` (a midline polyline, or a start wrench), except where the
+/// grasp's edges are L apart or more. There the only inextensible shape is the straight one (or
+/// none), so no start can choose among equilibria, and shooting from a straight start is
+/// singular (its axial force is undetermined, the conjugate-point test with it degenerate, and
+/// the taut plate called unstable); ElasticaSolver::solve(grasp) instead reaches the limit of
+/// the buckle towards +x3 at the Euler load, from which continuations leave full extension.
+ElasticaSolution continued_elastica(const ElasticaSolver& solver, const Grasp& grasp,
+                                    const Eigen::Matrix2Xd& start);
+ElasticaSolution continued_elastica(const ElasticaSolver& solver, const Grasp& grasp,
+                                    const StartWrench& start);
+
+/// Signed angle (rad, in [-pi, pi]) from the direction of `from` to that of `to`: a polyline's
+/// turn at the vertex between two segments.
+double turning_angle(const Eigen::Vector2d& from, const Eigen::Vector2d& to);
 
 /// Unit normals (-sin, cos of the tangent angle) at the vertices of the polyline `points` (2 x K,
 /// K >= 2): at an end the end segment's, inside the bisector of the two segments'. For the sheets

@@ -32,8 +32,8 @@ ElasticaShapeSolver::ElasticaShapeSolver(const Plate& plate, double chordal_tole
 
 ShapeResult ElasticaShapeSolver::compute(const Grasp& grasp,
                                          const ControlPoints* warm_start) const {
-  const bool warm = warm_start && !at_full_extension(solver_.plate(), grasp);
-  return judged(warm ? solver_.solve(grasp, *warm_start) : solver_.solve(grasp));
+  return judged(warm_start ? continued_elastica(solver_, grasp, *warm_start)
+                           : solver_.solve(grasp));
 }
 
 ShapeResult ElasticaShapeSolver::judged(const ElasticaSolution& solution) const {

@@ -44,8 +44,8 @@ class ElasticaShapeSolver final : public ShapeSolver {
 
  protected:
   /// Cold: ElasticaSolver::solve(grasp). Warm: shooting from `warm_start` taken as a midline
-  /// polyline (a shape, or any curve sampled from the first edge to the second), except at full
-  /// extension (at_full_extension), which is solved cold.
+  /// polyline (a shape, or any curve sampled from the first edge to the second), as
+  /// continued_elastica takes it.
   ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const override;
 
  private:

@@ -355,9 +355,8 @@ PathReport validate_elastica_path(const std::vector<Configuration>& waypoints,
       problem("its midline misses the grasped edges by " + metres(end_error));
 
     const ElasticaSolution again =
-        at_full_extension(plate, waypoint.grasp) ? solver->solve(waypoint.grasp)
-        : given ? solver->solve(waypoint.grasp, starts[i].curvature, starts[i].force)
-                : solver->solve(waypoint.grasp, waypoint.shape);
+        given ? continued_elastica(*solver, waypoint.grasp, starts[i])
+              : continued_elastica(*solver, waypoint.grasp, waypoint.shape);
     const double drift =
         again.converged
             ? max_control_point_distance(elastica_shape(again, shape_segments), waypoint.shape)
@@ -381,7 +380,7 @@ PathReport validate_elastica_path(const std::vector<Configuration>& waypoints,
     return BranchState{waypoint.grasp, waypoint.shape, {again.curvature[0], again.force}};
   };
   model.continued = [&](const BranchState& from, const Grasp& to) -> std::optional<BranchState> {
-    const ElasticaSolution continued = solver->solve(to, from.start.curvature, from.start.force);
+    const ElasticaSolution continued = continued_elastica(*solver, to, from.start);
     if (!continued.converged || !continued.stable || continued.self_crossing) return std::nullopt;
     return BranchState{
         to, elastica_shape(continued, shape_segments), {continued.curvature[0], continued.force}};

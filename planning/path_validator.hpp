@@ -93,7 +93,7 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
 /// The same checks for a path of the elastica model (docs/path-format.md, "Elastica paths"),
 /// whose shapes are midline polylines (elastica_shape.hpp) and `starts[i]` waypoint i's start
 /// curvature and force (where `starts` is shorter, the shooting starts from the midline itself,
-/// ElasticaSolver::solve(grasp, curve); at full extension it is solved cold, at_full_extension):
+/// as continued_elastica takes each):
 /// every waypoint's midline has the same 2^k + 1 vertices, few enough that polyline_shape_error
 /// stays within `chordal_tolerance` (the collision mesh's), ends at the origin and the grasp's edge
 /// (grasp_tolerance L), and is the elastica shot from its start (twice the planner's RK4 steps) to

@@ -100,8 +100,7 @@ class MidlineTrack {
     const Eigen::Index k = first ? 0 : points_.cols() - 3;
     const Eigen::Vector2d e1 = points_.col(k + 1) - points_.col(k);
     const Eigen::Vector2d e2 = points_.col(k + 2) - points_.col(k + 1);
-    const double turn = std::atan2(e1.x() * e2.y() - e1.y() * e2.x(), e1.dot(e2));
-    return turn / (0.5 * (e1.norm() + e2.norm()));
+    return turning_angle(e1, e2) / (0.5 * (e1.norm() + e2.norm()));
   }
 
  private:
