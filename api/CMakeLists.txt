@@ -10,6 +10,8 @@ fprm_add_module(api
     scene_setup.cpp
     solve_plate.cpp
     sweep_path.cpp
+    thread_limit.cpp
+    thread_limit.hpp
     validate_scene_path.cpp
     value_checks.cpp
   HEADERS

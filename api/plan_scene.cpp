@@ -1,13 +1,12 @@
 #include "fprm/api/plan_scene.hpp"
 
-#include <tbb/global_control.h>
-
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "fprm/api/scene_setup.hpp"
+#include "fprm/api/thread_limit.hpp"
 #include "fprm/api/value_checks.hpp"
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/roadmap_file.hpp"
@@ -18,9 +17,6 @@
 namespace fprm {
 
 namespace {
-
-/// More threads than any machine fprm runs on has cores; each thread costs a stack.
-constexpr int kMaxThreads = 1024;
 
 using Clock = std::chrono::steady_clock;
 
@@ -128,7 +124,7 @@ PlannerSettings plan_settings(const Scene& scene, const PlanRequest& request) {
   if (request.seed) settings.options.seed = *request.seed;
   if (request.max_time) settings.max_time = checked_max_time("max_time", *request.max_time);
   if (request.rigid) settings.options.rigid = true;
-  require_count("threads", request.threads, 0, kMaxThreads);
+  checked_threads(request.threads);
   return settings;
 }
 
@@ -137,12 +133,8 @@ PlanResult plan_scene(const Scene& scene, const PlanRequest& request) {
   const PlannerSettings settings = plan_settings(scene, request);
   PlanResult result;
   result.plate = scene.plate;
-  result.threads =
-      request.threads > 0
-          ? request.threads
-          : tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-  const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism,
-                                        result.threads);
+  const ThreadLimit parallelism(request.threads);
+  result.threads = parallelism.threads();
 
   const SceneSetup setup(scene);
   const SolveOptions solve_options;  // the solver's documented defaults

@@ -1,6 +1,7 @@
 #include "fprm/api/validate_scene_path.hpp"
 
 #include "fprm/api/scene_setup.hpp"
+#include "fprm/api/thread_limit.hpp"
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/io/planner_settings.hpp"
 #include "fprm/mechanics/equilibrium.hpp"
@@ -23,8 +24,9 @@ void require_same_plate(const Plate& scene, const Plate& path, const std::string
 }  // namespace
 
 PathValidation validate_scene_path(const Scene& scene, const PathFile& path,
-                                   const std::string& path_source) {
+                                   const std::string& path_source, int threads) {
   require_same_plate(scene.plate, path.plate, path_source);
+  const ThreadLimit parallelism(threads);
   const PlannerSettings settings =
       parse_planner_settings(scene.planner, scene.path, scene.plate, scene.workspace);
   const SceneSetup setup(scene);

@@ -18,8 +18,10 @@ struct PathValidation {
 /// Validates `path` against `scene`: grasps, equilibria (re-solved with twice the planner's
 /// quadrature), elastic limits, self-contact, the certified motion of the thick plate between
 /// waypoints, one equilibrium branch, workspace and step size. Throws InputError naming
-/// `path_source` when the path's plate is not the scene's. Loads the scene's meshes each call.
+/// `path_source` when the path's plate is not the scene's, or `threads` outside 0..1024. Runs on
+/// `threads` threads (0: all cores); the report is the same whatever their number. Loads the
+/// scene's meshes each call.
 PathValidation validate_scene_path(const Scene& scene, const PathFile& path,
-                                   const std::string& path_source = "");
+                                   const std::string& path_source = "", int threads = 0);
 
 }  // namespace fprm

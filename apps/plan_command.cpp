@@ -1,7 +1,6 @@
 // fprm plan: an f-PRM path (paper section 3) from the scene's start to its goal, written as an
 // fprm-path file; optionally on a roadmap saved by an earlier run (--roadmap), written back grown.
 
-#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -17,6 +16,7 @@
 #include "apps/ompl_plan.hpp"
 #include "fprm/api/plan_scene.hpp"
 #include "fprm/api/scene_setup.hpp"
+#include "fprm/api/thread_limit.hpp"
 #include "fprm/io/output_file.hpp"
 #include "fprm/io/path_file.hpp"
 #include "fprm/planning/plate_shape_solver.hpp"
@@ -123,11 +123,7 @@ int run_plan(const PlanFlags& flags) {
                      "sets an OMPL planner's parameter: only with --planner ompl:NAME (f-PRM's "
                      "settings are the scene's planner object)");
   if (flags.planner != "fprm") {
-    const int threads =
-        flags.threads > 0
-            ? flags.threads
-            : tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-    const tbb::global_control parallelism(tbb::global_control::max_allowed_parallelism, threads);
+    const ThreadLimit parallelism(flags.threads);
     const SceneSetup setup(scene);
     const std::unique_ptr<const ShapeSolver> solver =
         plate_shape_solver(scene.plate, SolveOptions{}, setup.validator.rules().mesh);

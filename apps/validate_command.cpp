@@ -7,6 +7,8 @@
 
 #include "apps/command.hpp"
 #include "apps/exit_codes.hpp"
+#include "apps/flag_values.hpp"
+#include "fprm/api/thread_limit.hpp"
 #include "fprm/api/validate_scene_path.hpp"
 #include "fprm/io/equilibrium_json.hpp"
 #include "fprm/io/path_file.hpp"
@@ -18,12 +20,14 @@ namespace {
 struct ValidateFlags {
   std::string scene, path;
   bool json = false;
+  int threads = 0;
 };
 
 int run_validate(const ValidateFlags& flags) {
+  as_flags([&] { checked_threads(flags.threads); });
   const Scene scene = read_scene(flags.scene);
   const PathFile path = read_path_file(flags.path);
-  const PathValidation validation = validate_scene_path(scene, path, flags.path);
+  const PathValidation validation = validate_scene_path(scene, path, flags.path, flags.threads);
   const PathReport& report = validation.report;
   const PathRules& rules = validation.rules;
 
@@ -85,6 +89,8 @@ void add_validate_command(CLI::App& app, Action& action) {
       ->required()
       ->check(CLI::ExistingFile);
   command->add_flag("--json", flags->json, "Print one JSON object instead of a summary");
+  command->add_option("--threads", flags->threads,
+                      "Worker threads (default: all cores); the verdict does not depend on it");
   command->callback([flags, &action] { action = [flags] { return run_validate(*flags); }; });
 }
 

@@ -6,6 +6,8 @@
 #include <optional>
 #include <sstream>
 
+#include <tbb/parallel_for.h>
+
 #include "fprm/mechanics/elastic_limits.hpp"
 #include "fprm/mechanics/elastic_limits_along_blend.hpp"
 #include "fprm/mechanics/elastica_shape.hpp"
@@ -76,11 +78,11 @@ using Continuation = std::function<std::optional<BranchState>(const BranchState&
 // branch. `problem` says why not.
 class BranchCheck {
  public:
-  BranchCheck(Continuation continued, const PathRules& rules, double length, std::size_t& solves)
-      : continued_(std::move(continued)),
-        rules_(rules),
-        tolerance_(rules.equilibrium_tolerance * length),
-        solves_(solves) {}
+  BranchCheck(const Continuation& continued, const PathRules& rules, double length)
+      : continued_(continued), rules_(rules), tolerance_(rules.equilibrium_tolerance * length) {}
+
+  /// Equilibria solved so far.
+  std::size_t solves() const { return solves_; }
 
   bool same_branch(const BranchState& a, const BranchState& b, int depth, std::string& problem) {
     // Shapes within the equilibrium tolerance are one equilibrium as far as any check can tell;
@@ -138,122 +140,170 @@ class BranchCheck {
     return true;
   }
 
-  Continuation continued_;
+  const Continuation& continued_;
   const PathRules& rules_;
   double tolerance_;
-  std::size_t& solves_;
+  std::size_t solves_ = 0;
 };
 
-// What validate_path's checks ask of the plate's model.
+// What a waypoint's own checks measure, for the report and the steps' checks.
+struct WaypointFigures {
+  double self_distance = 0.0;      // m, the waypoint's self-distance bound
+  double equilibrium_drift = 0.0;  // m, PathReport::largest_equilibrium_drift of this waypoint
+  double energy = 0.0;             // J
+};
+
+// What validate_path's checks ask of the plate's model. Every member is called from several
+// threads at once.
 struct PathModel {
   // The waypoint's own checks (its form, that it is a stable equilibrium of its grasp within
-  // the elastic limits), problems reported through `problem`; its state for the branch checks
-  // and self-distance for the steps, or none when its numbers cannot be computed with.
-  std::function<std::optional<BranchState>(std::size_t, const Configuration&,
-                                           const std::function<void(std::string)>&, PathReport&,
-                                           double&)>
+  // the elastic limits), problems reported through `problem`; its state for the branch checks,
+  // or none when its numbers cannot be computed with.
+  std::function<std::optional<BranchState>(
+      std::size_t, const Configuration&, const std::function<void(std::string)>&, WaypointFigures&)>
       check_waypoint;
   Continuation continued;
   std::function<BlendElasticBound(const ControlPoints&, const ControlPoints&)> along;
 };
 
+// What the checks of one waypoint, or of the step from it, found.
+struct IndexFindings {
+  std::vector<std::string> problems;
+  // The waypoint's:
+  std::optional<BranchState> state;  // when its numbers can be computed with
+  double margin = ConfigurationValidator::kInvalid;
+  WaypointFigures figures;
+  // The step's:
+  double moved = 0.0;
+  bool certified = false;  // and then its least margin and where along the step
+  double least_margin = 0.0, least_at = 0.0;
+  double blend_self = std::numeric_limits<double>::infinity();
+  std::size_t certificate_evaluations = 0, branch_solves = 0;
+};
+
+// The checks of waypoint i, into `out`.
+void find_waypoint_problems(std::size_t i, const Configuration& waypoint, const PathModel& model,
+                            const ConfigurationValidator& validator,
+                            const CertificateOptions& certificate, IndexFindings& out) {
+  if (!finite(waypoint)) {
+    out.problems.push_back("has a value that is not a finite number");
+    return;
+  }
+  out.state = model.check_waypoint(
+      i, waypoint, [&](std::string what) { out.problems.push_back(std::move(what)); }, out.figures);
+  if (!out.state) return;
+  out.margin = validator.margin(waypoint, certificate.cap);
+  if (!(out.margin >= 0.0)) out.problems.push_back("is not valid: " + validator.explain(waypoint));
+}
+
+// The checks of the step from waypoint a (findings `at_a`) to b (`at_b`), into at_a.
+void find_step_problems(std::size_t i, const Configuration& a, const Configuration& b,
+                        const IndexFindings& at_b, const Plate& plate, const PathModel& model,
+                        const ConfigurationValidator& validator,
+                        const CertificateOptions& certificate, const PathRules& rules,
+                        IndexFindings& at_a) {
+  const auto problem = [&](std::string what) { at_a.problems.push_back(std::move(what)); };
+  const std::string step = "the step to waypoint " + std::to_string(i + 1) + " ";
+  at_a.moved = largest_displacement(plate, a, b);
+  const bool within_resolution = at_a.moved <= rules.resolution * (1.0 + 1e-9);
+  if (!within_resolution)
+    problem(step + "moves the plate up to " + metres(at_a.moved) + ", more than the resolution " +
+            metres(rules.resolution));
+
+  if (at_a.margin >= 0.0 && at_b.margin >= 0.0) {
+    const MotionCertificate proof =
+        certify_motion(plate, validator, a, at_a.margin, b, at_b.margin, certificate);
+    at_a.certificate_evaluations = proof.evaluations;
+    at_a.certified = proof.certified;
+    at_a.least_margin = proof.least_margin;
+    at_a.least_at = proof.where;
+    if (!proof.certified) {
+      const Configuration there = interpolate(a, b, proof.where);
+      problem(step + (proof.invalid_sample
+                          ? "is not valid at s = " + fraction(proof.where) + ": " +
+                                validator.explain(there)
+                          : "cannot be certified: near s = " + fraction(proof.where) +
+                                " the plate may come " + metres(-proof.least_margin) +
+                                " closer to an obstacle than the clearance allows"));
+    }
+  }
+
+  at_a.blend_self = blended_self_distance(a.shape, at_a.figures.self_distance, b.shape,
+                                          at_b.figures.self_distance);
+  if (!(at_a.blend_self >= plate.thickness))
+    problem(step + "may bring two parts of the plate within " + metres(at_a.blend_self) +
+            " of each other, less than its thickness (self-contact)");
+  const BlendElasticBound along = model.along(a.shape, b.shape);
+  if (!along.within)
+    problem(step + "may leave the elastic limits between its waypoints: " + blend_excess(along));
+
+  // A step already refused for its length is not followed along its branch: the check bisects
+  // the grasp step, and over a long one it can take up to 4^branch_depth solves.
+  std::string why;
+  BranchCheck branch(model.continued, rules, plate.length);
+  if (within_resolution && !branch.same_branch(*at_a.state, *at_b.state, 0, why))
+    problem(step + "does not stay on one equilibrium branch: " + why);
+  at_a.branch_solves = branch.solves();
+}
+
+// The waypoints' and the steps' checks are independent of each other: they run in parallel
+// (within the caller's tbb::global_control) into findings per index, merged in index order, so
+// the report is the same whatever the number of threads.
 PathReport validate_with(const std::vector<Configuration>& waypoints, const Configuration& start,
                          const Configuration& goal, const Plate& plate, const PathModel& model,
                          const ConfigurationValidator& validator, const PathRules& rules) {
   const double length = plate.length;
   PathReport report;
   report.waypoints = waypoints.size();
-  const auto problem = [&](std::size_t index, std::string what) {
-    report.problems.push_back({index, std::move(what)});
-  };
   if (waypoints.empty()) {
-    problem(0, "the path has no waypoints");
+    report.problems.push_back({0, "the path has no waypoints"});
     return report;
   }
-  if (!same_place(waypoints.front(), start, length))
-    problem(0, "the first waypoint is not the scene's start");
-  if (!same_place(waypoints.back(), goal, length))
-    problem(waypoints.size() - 1, "the last waypoint is not the scene's goal");
+  const std::size_t count = waypoints.size();
+  std::vector<IndexFindings> findings(count);
+  const bool start_missed = !same_place(waypoints.front(), start, length);
+  const bool goal_missed = !same_place(waypoints.back(), goal, length);
 
   CertificateOptions certificate;
   certificate.cap = certificate_cap(rules.resolution);
-  // Per waypoint: its branch state when usable (its numbers can be computed with), margin,
-  // self-distance.
-  std::vector<std::optional<BranchState>> states(waypoints.size());
-  std::vector<double> margin(waypoints.size(), ConfigurationValidator::kInvalid);
-  std::vector<double> self(waypoints.size(), 0.0);
-  for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    const Configuration& waypoint = waypoints[i];
-    if (!finite(waypoint)) {
-      problem(i, "has a value that is not a finite number");
-      continue;
-    }
-    states[i] = model.check_waypoint(
-        i, waypoint, [&](std::string what) { problem(i, std::move(what)); }, report, self[i]);
-    if (!states[i]) continue;
-    report.least_self_distance = std::min(report.least_self_distance, self[i]);
-    margin[i] = validator.margin(waypoint, certificate.cap);
-    if (!(margin[i] >= 0.0)) problem(i, "is not valid: " + validator.explain(waypoint));
-  }
+  tbb::parallel_for(std::size_t{0}, count, [&](std::size_t i) {
+    find_waypoint_problems(i, waypoints[i], model, validator, certificate, findings[i]);
+  });
+  tbb::parallel_for(std::size_t{0}, count - 1, [&](std::size_t i) {
+    if (findings[i].state && findings[i + 1].state)
+      find_step_problems(i, waypoints[i], waypoints[i + 1], findings[i + 1], plate, model,
+                         validator, certificate, rules, findings[i]);
+  });
 
   std::size_t least_step = 0;
   double least_at = 0.0, least_margin = std::numeric_limits<double>::infinity();
-  BranchCheck branch(model.continued, rules, length, report.branch_solves);
-  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
-    if (!states[i] || !states[i + 1]) continue;
-    const Configuration& a = waypoints[i];
-    const Configuration& b = waypoints[i + 1];
-    const std::string step = "the step to waypoint " + std::to_string(i + 1) + " ";
-    const double moved = largest_displacement(plate, a, b);
-    report.largest_step = std::max(report.largest_step, moved);
-    report.length += moved;
-    const bool within_resolution = moved <= rules.resolution * (1.0 + 1e-9);
-    if (!within_resolution)
-      problem(i, step + "moves the plate up to " + metres(moved) + ", more than the resolution " +
-                     metres(rules.resolution));
-
-    if (margin[i] >= 0.0 && margin[i + 1] >= 0.0) {
-      const MotionCertificate proof =
-          certify_motion(plate, validator, a, margin[i], b, margin[i + 1], certificate);
-      report.certificate_evaluations += proof.evaluations;
-      if (!proof.certified) {
-        const Configuration there = interpolate(a, b, proof.where);
-        problem(i, step + (proof.invalid_sample
-                               ? "is not valid at s = " + fraction(proof.where) + ": " +
-                                     validator.explain(there)
-                               : "cannot be certified: near s = " + fraction(proof.where) +
-                                     " the plate may come " + metres(-proof.least_margin) +
-                                     " closer to an obstacle than the clearance allows"));
-      } else if (proof.least_margin < least_margin) {
-        least_margin = proof.least_margin;
-        least_step = i;
-        least_at = proof.where;
-      }
+  for (std::size_t i = 0; i < count; ++i) {
+    IndexFindings& at = findings[i];
+    if (i == 0 && start_missed)
+      report.problems.push_back({i, "the first waypoint is not the scene's start"});
+    if (i + 1 == count && goal_missed)
+      report.problems.push_back({i, "the last waypoint is not the scene's goal"});
+    for (std::string& what : at.problems) report.problems.push_back({i, std::move(what)});
+    if (!at.state) continue;
+    report.largest_equilibrium_drift =
+        std::max(report.largest_equilibrium_drift, at.figures.equilibrium_drift);
+    report.largest_energy = std::max(report.largest_energy, at.figures.energy);
+    report.least_self_distance =
+        std::min({report.least_self_distance, at.figures.self_distance, at.blend_self});
+    report.largest_step = std::max(report.largest_step, at.moved);
+    report.length += at.moved;
+    report.certificate_evaluations += at.certificate_evaluations;
+    report.branch_solves += at.branch_solves;
+    if (at.certified && at.least_margin < least_margin) {
+      least_margin = at.least_margin;
+      least_step = i;
+      least_at = at.least_at;
     }
-
-    const double blend_self = blended_self_distance(a.shape, self[i], b.shape, self[i + 1]);
-    report.least_self_distance = std::min(report.least_self_distance, blend_self);
-    if (!(blend_self >= plate.thickness))
-      problem(i, step + "may bring two parts of the plate within " + metres(blend_self) +
-                     " of each other, less than its thickness (self-contact)");
-    const BlendElasticBound along = model.along(a.shape, b.shape);
-    if (!along.within)
-      problem(i,
-              step + "may leave the elastic limits between its waypoints: " + blend_excess(along));
-
-    // A step already refused for its length is not followed along its branch: the check bisects
-    // the grasp step, and over a long one it can take up to 4^branch_depth solves.
-    std::string why;
-    if (within_resolution && !branch.same_branch(*states[i], *states[i + 1], 0, why))
-      problem(i, step + "does not stay on one equilibrium branch: " + why);
   }
-  if (waypoints.size() == 1 && margin[0] >= 0.0) least_margin = margin[0];
+  if (count == 1 && findings[0].margin >= 0.0) least_margin = findings[0].margin;
   report.certified_clearance = rules.clearance + least_margin;
   report.certified_clearance_step = least_step;
   report.certified_clearance_at = least_at;
-  std::stable_sort(
-      report.problems.begin(), report.problems.end(),
-      [](const PathProblem& x, const PathProblem& y) { return x.waypoint < y.waypoint; });
   return report;
 }
 
@@ -275,8 +325,8 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
   const EquilibriumSolver& follower = branch_solver ? *branch_solver : solver;
   PathModel model;
   model.check_waypoint = [&](std::size_t, const Configuration& waypoint,
-                             const std::function<void(std::string)>& problem, PathReport& report,
-                             double& self) -> std::optional<BranchState> {
+                             const std::function<void(std::string)>& problem,
+                             WaypointFigures& figures) -> std::optional<BranchState> {
     if (waypoint.shape.cols() != plate.control_points) {
       problem("has " + std::to_string(waypoint.shape.cols()) + " control points, the plate " +
               std::to_string(plate.control_points));
@@ -290,15 +340,15 @@ PathReport validate_path(const std::vector<Configuration>& waypoints, const Conf
 
     const Equilibrium again = solver.solve(waypoint.grasp, waypoint.shape);
     const double drift = max_control_point_distance(again.control_points, waypoint.shape);
-    report.largest_equilibrium_drift = std::max(report.largest_equilibrium_drift, drift);
-    report.largest_energy = std::max(report.largest_energy, again.energy.total());
+    figures.equilibrium_drift = drift;
+    figures.energy = again.energy.total();
     if (!again.converged || !(drift < rules.equilibrium_tolerance * length))
       problem("is not an equilibrium: re-minimizing moves a control point by " + metres(drift));
     else if (!again.stable)
       problem("is not a stable equilibrium (the Hessian is not positive definite)");
 
     const ElasticCheck elastic = check_elastic_limits(plate, waypoint.grasp, waypoint.shape);
-    self = elastic.self_distance;
+    figures.self_distance = elastic.self_distance;
     if (!elastic.admissible) problem("is outside the elastic limits: " + elastic.reason);
     return BranchState{waypoint.grasp, waypoint.shape, {}};
   };
@@ -332,8 +382,8 @@ PathReport validate_elastica_path(const std::vector<Configuration>& waypoints,
   const int shape_segments = static_cast<int>(segments);
   PathModel model;
   model.check_waypoint = [&](std::size_t i, const Configuration& waypoint,
-                             const std::function<void(std::string)>& problem, PathReport& report,
-                             double& self) -> std::optional<BranchState> {
+                             const std::function<void(std::string)>& problem,
+                             WaypointFigures& figures) -> std::optional<BranchState> {
     if (!solver || waypoint.shape.cols() != vertices) {
       problem("has a midline of " + std::to_string(waypoint.shape.cols()) +
               " vertices: every waypoint's must have the same 2^k + 1 (k >= 1)");
@@ -361,8 +411,8 @@ PathReport validate_elastica_path(const std::vector<Configuration>& waypoints,
         again.converged
             ? max_control_point_distance(elastica_shape(again, shape_segments), waypoint.shape)
             : std::numeric_limits<double>::infinity();
-    report.largest_equilibrium_drift = std::max(report.largest_equilibrium_drift, drift);
-    report.largest_energy = std::max(report.largest_energy, again.energy);
+    figures.equilibrium_drift = drift;
+    figures.energy = again.energy;
     if (!(drift < rules.equilibrium_tolerance * length))
       problem("is not an equilibrium: the elastica shot from its start wrench ends " +
               metres(drift) + " from its midline");
@@ -372,11 +422,13 @@ PathReport validate_elastica_path(const std::vector<Configuration>& waypoints,
       problem("its elastica crosses itself");
 
     const ElasticCheck elastic = check_elastica_limits(plate, again);
-    self = std::min(elastic.self_distance, shape_self_distance(plate, waypoint.shape));
+    figures.self_distance =
+        std::min(elastic.self_distance, shape_self_distance(plate, waypoint.shape));
     if (!elastic.admissible)
       problem("is outside the elastic limits: " + elastic.reason);
-    else if (!(self >= plate.thickness))
-      problem("its midline may come within " + metres(self) + " of itself (self-contact)");
+    else if (!(figures.self_distance >= plate.thickness))
+      problem("its midline may come within " + metres(figures.self_distance) +
+              " of itself (self-contact)");
     return BranchState{waypoint.grasp, waypoint.shape, {again.curvature[0], again.force}};
   };
   model.continued = [&](const BranchState& from, const Grasp& to) -> std::optional<BranchState> {

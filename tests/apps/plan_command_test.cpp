@@ -66,6 +66,7 @@ TEST(PlanCommand, TheSamePathForOneAndTwoThreads) {
   EXPECT_EQ(paths[0], paths[1]);
 }
 
+// Also on one thread and two, with the same report.
 TEST(PlanCommand, ValidateRejectsATamperedPath) {
   const std::string scene = test::open_scene();
   const std::string out = (fs::temp_directory_path() / "fprm_plan_tampered.json").string();
@@ -79,6 +80,12 @@ TEST(PlanCommand, ValidateRejectsATamperedPath) {
   const auto validate = test::run_fprm("validate " + scene + " " + out + " --json");
   EXPECT_EQ(validate.exit_code, 5) << validate.err;
   EXPECT_FALSE(nlohmann::json::parse(validate.out)["valid"].get<bool>());
+  for (const char* threads : {"1", "2"}) {
+    const auto on =
+        test::run_fprm("validate " + scene + " " + out + " --json --threads " + threads);
+    EXPECT_EQ(on.exit_code, 5) << on.err;
+    EXPECT_EQ(on.out, validate.out) << threads << " threads";
+  }
 }
 
 TEST(PlanCommand, BadInputExitsTwoBeforePlanning) {
@@ -87,6 +94,11 @@ TEST(PlanCommand, BadInputExitsTwoBeforePlanning) {
   EXPECT_EQ(run.exit_code, 2) << run.err;
   run = test::run_fprm("validate " + scene + " /nonexistent/path.json");
   EXPECT_EQ(run.exit_code, 2);
+  const std::string path = (fs::temp_directory_path() / "fprm_plan_bad_threads.json").string();
+  ASSERT_EQ(test::run_fprm("plan " + scene + " --out " + path + " --quiet").exit_code, 0);
+  run = test::run_fprm("validate " + scene + " " + path + " --threads 5000");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("'--threads' = 5000"), std::string::npos) << run.err;
 }
 
 /// The open scene with `planner` merged into its planner object and the goal moved to

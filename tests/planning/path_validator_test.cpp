@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <tbb/global_control.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "fprm/geometry/obstacle_assembly.hpp"
@@ -142,6 +145,53 @@ TEST(PathValidator, RigidSlideInFreeSpaceIsValid) {
   EXPECT_TRUE(report.valid()) << all_problems(report);
   EXPECT_NEAR(report.largest_step, 0.004, 1e-9);
   EXPECT_EQ(report.branch_solves, 0u);  // rigid steps: one equilibrium, nothing to continue
+}
+
+// Waypoints and steps are checked in parallel; the report must not depend on the thread count,
+// and its problems stay in waypoint order, a waypoint's own before its step's, the start's and
+// the goal's first at their waypoints.
+TEST(PathValidator, TheReportIsTheSameOnOneThreadAndOnSeveral) {
+  const GrazingScene scene;
+  std::vector<Configuration> path;
+  for (int k = 0; k <= 12; ++k)
+    path.push_back(standing_belt(scene.plate, scene.solver, 0.2 + 0.004 * k, 0.0));
+  path[4].pose.translation.x() += 0.02;  // the steps to and from it exceed the resolution
+  path[7].shape(1, 5) += 0.002;          // not an equilibrium
+  path.back().shape(1, 6) += 0.002;      // nor the last waypoint
+  Configuration start = path.front(), goal = path.back();
+  start.pose.translation.z() += 0.01;
+  goal.pose.translation.z() += 0.01;
+  const auto validate = [&](int threads) {
+    const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    return validate_path(path, start, goal, scene.solver, scene.validator, scene.path_rules);
+  };
+  const PathReport one = validate(1);
+  const PathReport several = validate(3);
+  ASSERT_EQ(all_problems(one), all_problems(several));
+  EXPECT_EQ(one.largest_step, several.largest_step);
+  EXPECT_EQ(one.length, several.length);
+  EXPECT_EQ(one.largest_equilibrium_drift, several.largest_equilibrium_drift);
+  EXPECT_EQ(one.largest_energy, several.largest_energy);
+  EXPECT_EQ(one.least_self_distance, several.least_self_distance);
+  EXPECT_EQ(one.certificate_evaluations, several.certificate_evaluations);
+  EXPECT_EQ(one.branch_solves, several.branch_solves);
+  EXPECT_EQ(one.certified_clearance, several.certified_clearance);
+
+  const std::vector<PathProblem>& problems = one.problems;
+  ASSERT_FALSE(problems.empty());
+  EXPECT_EQ(problems.front().waypoint, 0u);
+  EXPECT_NE(problems.front().what.find("not the scene's start"), std::string::npos);
+  for (std::size_t i = 1; i < problems.size(); ++i)
+    EXPECT_LE(problems[i - 1].waypoint, problems[i].waypoint) << all_problems(one);
+  EXPECT_TRUE(mentions(one, 3, "the step to waypoint 4 moves")) << all_problems(one);
+  EXPECT_TRUE(mentions(one, 4, "the step to waypoint 5 moves")) << all_problems(one);
+  EXPECT_TRUE(mentions(one, 7, "is not an equilibrium")) << all_problems(one);
+  const std::size_t last = path.size() - 1;
+  const auto at_last = std::find_if(problems.begin(), problems.end(),
+                                    [&](const PathProblem& p) { return p.waypoint == last; });
+  ASSERT_NE(at_last, problems.end());
+  EXPECT_NE(at_last->what.find("not the scene's goal"), std::string::npos) << all_problems(one);
+  EXPECT_TRUE(mentions(one, last, "is not an equilibrium")) << all_problems(one);
 }
 
 // The belt buckled between grasps 0.95 L apart, its second edge turned step by step: at some

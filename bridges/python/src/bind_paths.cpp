@@ -189,13 +189,13 @@ void bind_paths(py::module_& m) {
       });
   m.def(
       "validate",
-      [](const Scene& scene, const PathFile& path) {
+      [](const Scene& scene, const PathFile& path, int threads) {
         py::gil_scoped_release release;
-        return validate_scene_path(scene, path, "path");
+        return validate_scene_path(scene, path, "path", threads);
       },
-      py::arg("scene"), py::arg("path"),
+      py::arg("scene"), py::arg("path"), py::kw_only(), py::arg("threads") = 0,
       "Re-checks a path against its scene as fprm validate does; the report is true when valid. "
-      "Releases the GIL.");
+      "threads 0 uses all cores; the report does not depend on it. Releases the GIL.");
 }
 
 }  // namespace fprm::python

@@ -56,6 +56,15 @@ def test_plan_returns_a_path_that_validates(scene, planned):
                                                        rel=0.5)
 
 
+def test_validate_gives_one_report_whatever_the_threads(scene, planned):
+    every_core = fprm.validate(scene, planned)
+    one = fprm.validate(scene, planned, threads=1)
+    assert one and one.certified_clearance == every_core.certified_clearance
+    assert one.largest_step == every_core.largest_step
+    with pytest.raises(ValueError, match="threads"):
+        fprm.validate(scene, planned, threads=-1)
+
+
 def test_a_path_survives_its_file(planned, tmp_path):
     file = str(tmp_path / "path.json")
     fprm.write_path(planned, file)
