@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/mechanics/arc_length_resampling.hpp"
@@ -83,14 +84,38 @@ bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Ei
   return orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0;
 }
 
+// An upper bound of the angle between the directions a and b, in [0, pi]: tan(phi) >= phi below
+// a right angle, which spares the arctangent on the gently turning polylines of a plate.
+double turn_bound(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double cosine = a.dot(b), sine = std::abs(a.x() * b.y() - a.y() * b.x());
+  if (cosine > 0.0) return std::min(sine / cosine, kPi);
+  return cosine == 0.0 && sine == 0.0 ? kPi : std::atan2(sine, cosine);
+}
+
 }  // namespace
 
 bool polyline_crosses_itself(const Eigen::Matrix2Xd& curve) {
-  const Eigen::Index m = curve.cols() - 1;
-  for (Eigen::Index i = 0; i < m; ++i)
-    for (Eigen::Index j = i + 2; j < m; ++j)
+  const Eigen::Index m = curve.cols() - 1;  // segments
+  if (m < 3) return false;
+  // Segments i and j can only cross where the polyline turns by more than pi at the vertices
+  // i+1 .. j between them: from the crossing along the polyline and back is a closed polygon,
+  // whose exterior angles sum to at least 2 pi (Fenchel's theorem), and at the crossing itself
+  // it turns by less than pi. So each segment is tested only against the segments beyond a half
+  // turn of it. turned[k] bounds the turning at vertices 1 .. k from above.
+  std::vector<double> turned(static_cast<std::size_t>(m), 0.0);
+  for (Eigen::Index k = 1; k < m; ++k)
+    turned[k] = turned[k - 1] +
+                turn_bound(curve.col(k) - curve.col(k - 1), curve.col(k + 1) - curve.col(k));
+  // The bounds' own roundoff, far below any turning that matters.
+  const double half_turn = kPi * (1.0 - 1e-9);
+  Eigen::Index first = 2;  // the first segment beyond a half turn of segment i: nondecreasing in i
+  for (Eigen::Index i = 0; i < m; ++i) {
+    first = std::max(first, i + 2);
+    while (first < m && turned[first] - turned[i] <= half_turn) ++first;
+    for (Eigen::Index j = first; j < m; ++j)
       if (segments_cross(curve.col(i), curve.col(i + 1), curve.col(j), curve.col(j + 1)))
         return true;
+  }
   return false;
 }
 

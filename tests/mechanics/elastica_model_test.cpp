@@ -262,5 +262,61 @@ TEST(Elastica, SelfCrossingIsDetected) {
   EXPECT_FALSE(polyline_crosses_itself(hook));
 }
 
+// The pruned test (only segments more than a half turn apart) against every pair, on random
+// polylines that turn gently, sharply and back on themselves, with coincident vertices among them.
+TEST(Elastica, SelfCrossingAgreesWithTestingEveryPair) {
+  const auto every_pair = [](const Eigen::Matrix2Xd& curve) {
+    const auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q,
+                           const Eigen::Vector2d& r) {
+      const double v = (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+      return (v > 0.0) - (v < 0.0);
+    };
+    for (Eigen::Index i = 0; i + 1 < curve.cols(); ++i)
+      for (Eigen::Index j = i + 2; j + 1 < curve.cols(); ++j) {
+        const Eigen::Vector2d a = curve.col(i), b = curve.col(i + 1), c = curve.col(j),
+                              d = curve.col(j + 1);
+        if (orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0)
+          return true;
+      }
+    return false;
+  };
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int crossing = 0, clear = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int vertices = 4 + trial % 60;
+    const double turn = 0.05 + 0.5 * (trial % 7);  // largest turn per vertex, rad
+    Eigen::Matrix2Xd curve(2, vertices);
+    curve.col(0).setZero();
+    double angle = 0.0;
+    for (int k = 1; k < vertices; ++k) {
+      angle += turn * unit(random);
+      const double length = trial % 11 == 0 && k % 5 == 0 ? 0.0 : 1.0 + 0.5 * unit(random);
+      curve.col(k) = curve.col(k - 1) + length * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    }
+    const bool expected = every_pair(curve);
+    ASSERT_EQ(polyline_crosses_itself(curve), expected) << "trial " << trial;
+    (expected ? crossing : clear) += 1;
+  }
+  EXPECT_GT(crossing, 300);
+  EXPECT_GT(clear, 300);
+  // Hairpins whose arc turns by pi + excess in 16 chords, then run straight back 12 units: they
+  // cross their first segment only when they turn by more than a half turn, just past it here.
+  const auto hairpin = [](double excess) {
+    Eigen::Matrix2Xd curve(2, 20);
+    curve.col(0) << 0.0, 0.0;
+    for (int k = 0; k <= 16; ++k) {
+      const double a = -pi / 2 + (pi + excess) * k / 16.0;
+      curve.col(1 + k) << 10.0 + std::cos(a), 1.0 + std::sin(a);
+    }
+    const double back = pi / 2 + excess;  // the direction after the arc
+    curve.col(18) = curve.col(17) + 12.0 * Eigen::Vector2d(-std::sin(back), std::cos(back));
+    curve.col(19) = curve.col(18) + Eigen::Vector2d(0.0, -1.0);
+    return curve;
+  };
+  EXPECT_TRUE(polyline_crosses_itself(hairpin(0.3)));
+  EXPECT_FALSE(polyline_crosses_itself(hairpin(-0.3)));
+}
+
 }  // namespace
 }  // namespace fprm
