@@ -1,9 +1,11 @@
 // The planner's parts with the exact elastica: its equilibria as polylines of one vertex count,
 // continued along the branch they are on, slid along like the Bézier midline, and a path of them
 // re-checked by validate_elastica_path, which catches a wrong wrench, a coarse midline and a jump
-// between branches.
+// between branches, and a blend that leaves the elastic limits.
 
 #include <gtest/gtest.h>
+
+#include <numbers>
 
 #include "fprm/geometry/obstacle_assembly.hpp"
 #include "fprm/mechanics/elastica_shape.hpp"
@@ -223,6 +225,34 @@ TEST(ElasticaPlanning, ValidatorCatchesAMovedMidlineACoarseOneAndAJump) {
   EXPECT_FALSE(mentions(report, 5, "equilibrium"));
   EXPECT_TRUE(mentions(report, 4, "does not stay on one equilibrium branch"));
   EXPECT_TRUE(mentions(scene.validate(jump, jump_starts), 4, "more than the resolution"));
+}
+
+// Two U-turns of the belt, one bowed up and its mirror image bowed down: each a valid waypoint,
+// but between them the vertex-by-vertex blend folds the U flat, its polyline turning by a half
+// turn over ever shorter chords, so the step is refused for its blend's curvature (besides its
+// length and branch).
+TEST(ElasticaPlanning, ValidatorRefusesAStepWhoseBlendLeavesTheElasticLimits) {
+  const PushedBuckle scene;
+  const ElasticaSolver exact(scene.plate, elastica_shape_options(scene.plate, 128));
+  std::vector<Configuration> turns;
+  std::vector<StartWrench> starts;
+  for (const double side : {1.0, -1.0}) {
+    Configuration c;
+    c.grasp = Grasp{0.05, side * 0.2, side * std::numbers::pi};
+    c.pose.translation << 0.0, 0.0, 0.5;
+    const ShapeResult solved = scene.solver.solve(c.grasp);
+    ASSERT_TRUE(solved.admissible) << side;
+    c.shape = solved.shape;
+    const ElasticaSolution e = exact.solve(c.grasp, c.shape);
+    starts.push_back({e.curvature[0], e.force});
+    turns.push_back(c);
+    const PathReport alone = scene.validate({c}, {starts.back()});
+    ASSERT_TRUE(alone.valid()) << side << ": " << alone.problems.front().what;
+  }
+  const PathReport report = scene.validate(turns, starts);
+  EXPECT_TRUE(mentions(report, 0, "the step to waypoint 1 may leave the elastic limits"))
+      << report.problems.front().what;
+  EXPECT_TRUE(mentions(report, 0, "curvature up to"));
 }
 
 }  // namespace
