@@ -34,15 +34,26 @@ const Eigen::MatrixXd& uniform_bernstein_values(int degree, int samples) {
   entry.degree = degree;
   entry.samples = samples;
   entry.last_use = clock;
-  Eigen::ArrayXd u = Eigen::ArrayXd::Zero(samples);
-  for (int j = 1; j < samples; ++j) u[j] = static_cast<double>(j) / (samples - 1);
-  const Eigen::ArrayXd v = 1.0 - u;
-  // Column i holds B_degree^i at every sample, the same recurrence as bernstein_values.
-  auto b = entry.values.setZero(samples, degree + 1).array();
-  b.col(0).setOnes();
-  for (int d = 1; d <= degree; ++d) {
-    for (int i = d; i >= 1; --i) b.col(i) = v * b.col(i) + u * b.col(i - 1);
-    b.col(0) *= v;
+  // B_degree^i(u) = C(degree, i) u^i (1 - u)^(degree - i) from running powers: a product of
+  // positive factors, accurate to a few units in the last place with no cancellation, exact at
+  // both ends, and about degree / 4 times cheaper than the triangular recurrence. Tables are
+  // rebuilt whenever the self-contact search asks for a new count, thousands of times in a planning
+  // run.
+  Eigen::VectorXd binomial(degree + 1);
+  binomial[0] = 1.0;
+  for (int i = 1; i <= degree; ++i) binomial[i] = binomial[i - 1] * (degree - i + 1) / i;
+  entry.values.resize(samples, degree + 1);
+  Eigen::VectorXd rising(degree + 1), falling(degree + 1);
+  for (int j = 0; j < samples; ++j) {
+    const double u = samples > 1 ? static_cast<double>(j) / (samples - 1) : 0.0;
+    const double v = 1.0 - u;
+    rising[0] = falling[0] = 1.0;
+    for (int i = 1; i <= degree; ++i) {
+      rising[i] = rising[i - 1] * u;
+      falling[i] = falling[i - 1] * v;
+    }
+    for (int i = 0; i <= degree; ++i)
+      entry.values(j, i) = binomial[i] * rising[i] * falling[degree - i];
   }
   return entry.values;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "fprm/geometry/uniform_bernstein.hpp"
 #include "tests/support/eigen_compare.hpp"
 
 namespace fprm {
@@ -75,6 +76,32 @@ TEST(BezierCurve, DerivativesBeyondTheDegreeVanish) {
   std::mt19937 rng(3);
   const BezierCurve cubic(random_points(4, rng));
   EXPECT_TRUE(test::near(cubic.evaluate(0.3, 4), Eigen::Vector2d::Zero(), 0.0));
+}
+
+// The tabulated values against bernstein_basis's recurrence at every sample, exact at the ends,
+// for the degrees a plate can have and sample counts the self-contact search asks for.
+TEST(UniformBernstein, TableMatchesTheBasisAndIsExactAtTheEnds) {
+  for (const int degree : {0, 1, 2, 7, 15, 17, 30, 62})
+    for (const int samples : {1, 2, 7, 129, 1001}) {
+      const Eigen::MatrixXd& table = uniform_bernstein_values(degree, samples);
+      ASSERT_EQ(table.rows(), samples);
+      ASSERT_EQ(table.cols(), degree + 1);
+      for (int j = 0; j < samples; ++j) {
+        const double u = samples > 1 ? static_cast<double>(j) / (samples - 1) : 0.0;
+        const Eigen::VectorXd basis = bernstein_basis(degree, u);
+        for (int i = 0; i <= degree; ++i)
+          ASSERT_NEAR(table(j, i), basis[i], 1e-14 * std::max(1.0, basis[i]))
+              << degree << " " << samples << " " << j << " " << i;
+        ASSERT_NEAR(table.row(j).sum(), 1.0, 1e-13);
+      }
+      EXPECT_EQ(table(0, 0), 1.0);
+      if (samples > 1) {
+        EXPECT_EQ(table(samples - 1, degree), 1.0);
+      }
+      if (degree > 0) {
+        EXPECT_EQ(table(0, degree), 0.0);
+      }
+    }
 }
 
 }  // namespace
