@@ -2,9 +2,11 @@
 
 namespace fprm {
 
-LocalPath EdgeValidator::plan(const Roadmap& roadmap, std::size_t from, std::size_t to) const {
+LocalPath EdgeValidator::plan(const Roadmap& roadmap, std::size_t from, std::size_t to,
+                              const TerminationCondition* stop) const {
   plans_.fetch_add(1, std::memory_order_relaxed);
-  LocalPath path = planner_.plan(roadmap.node(from).configuration, roadmap.node(to).configuration);
+  LocalPath path =
+      planner_.plan(roadmap.node(from).configuration, roadmap.node(to).configuration, stop);
   if (path.success()) successes_.fetch_add(1, std::memory_order_relaxed);
   solves_.fetch_add(path.solves, std::memory_order_relaxed);
   return path;

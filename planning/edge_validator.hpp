@@ -18,8 +18,9 @@ class EdgeValidator {
   /// `planner` must outlive the validator.
   explicit EdgeValidator(const LocalPlanner& planner) : planner_(planner) {}
 
-  /// LocalPlanner::plan() from node `from` of `roadmap` to node `to`, counted.
-  LocalPath plan(const Roadmap& roadmap, std::size_t from, std::size_t to) const;
+  /// LocalPlanner::plan() from node `from` of `roadmap` to node `to` (with `stop`), counted.
+  LocalPath plan(const Roadmap& roadmap, std::size_t from, std::size_t to,
+                 const TerminationCondition* stop = nullptr) const;
 
   struct Counts {
     std::uint64_t plans = 0, successes = 0, solves = 0;

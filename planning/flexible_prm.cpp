@@ -223,19 +223,19 @@ void FlexiblePrm::tree_round(const TerminationCondition& condition) {
   const std::size_t other = goal_first ? query_->start : query_->goal;
   const std::size_t from = nearest_tree_node(target, grown);
   std::optional<Configuration> reached =
-      trees_.explore(roadmap_.node(from).configuration, target, engine, metric);
+      trees_.explore(roadmap_.node(from).configuration, target, engine, metric, &condition);
   if (!reached) return;
   const std::size_t tip = add_tree_node(from, std::move(*reached));
   std::size_t toward = nearest_tree_node(roadmap_.node(tip).configuration, other);
   while (!condition.out_of_time()) {
     const Configuration& here = roadmap_.node(toward).configuration;
     if (metric.distance(here, roadmap_.node(tip).configuration) <= trees_.range()) {
-      if (edges_.plan(roadmap_, toward, tip).success()) roadmap_.add_edge(toward, tip);
+      if (edges_.plan(roadmap_, toward, tip, &condition).success()) roadmap_.add_edge(toward, tip);
       return;
     }
     bool whole = false;
     std::optional<Configuration> next =
-        trees_.step(here, roadmap_.node(tip).configuration, metric, &whole);
+        trees_.step(here, roadmap_.node(tip).configuration, metric, &whole, &condition);
     if (!next) return;
     toward = add_tree_node(toward, std::move(*next));
     if (!whole) return;

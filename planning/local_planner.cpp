@@ -27,6 +27,8 @@ std::string_view to_string(LocalPlanOutcome outcome) {
       return "snap-through";
     case LocalPlanOutcome::shape_mismatch:
       return "shape mismatch";
+    case LocalPlanOutcome::stopped:
+      return "stopped";
   }
   return "unknown";
 }
@@ -53,10 +55,10 @@ LocalPlanner::LocalPlanner(const Plate& plate, const ShapeSolver& solver,
                            const ConfigurationValidator& validator, LocalPlannerOptions options)
     : plate_(plate), solver_(solver), validator_(validator), options_(with_cap(options)) {}
 
-LocalPath LocalPlanner::extend(const Configuration& from, const Grasp& grasp,
-                               const Pose& pose) const {
+LocalPath LocalPlanner::extend(const Configuration& from, const Grasp& grasp, const Pose& pose,
+                               const TerminationCondition* stop) const {
   double margin = 0.0;
-  return follow(from, grasp, pose, RigidCheck::valid_prefix, margin);
+  return follow(from, grasp, pose, RigidCheck::valid_prefix, margin, stop);
 }
 
 double LocalPlanner::known_margin(const Configuration& configuration, double& margin) const {
@@ -65,7 +67,8 @@ double LocalPlanner::known_margin(const Configuration& configuration, double& ma
 }
 
 LocalPath LocalPlanner::follow(const Configuration& from, const Grasp& grasp, const Pose& pose,
-                               RigidCheck check, double& margin) const {
+                               RigidCheck check, double& margin,
+                               const TerminationCondition* stop) const {
   LocalPath path;
   path.configurations.push_back(from);
   // `from` is valid (the precondition), so its margin is computed only where a certificate
@@ -74,13 +77,14 @@ LocalPath LocalPlanner::follow(const Configuration& from, const Grasp& grasp, co
   margin = kUnknownMargin;
   path.outcome = rigid_phase(from, pose, check, path.configurations, margin);
   if (path.outcome == LocalPlanOutcome::success)
-    path.outcome = grasp_phase(grasp, path.configurations, margin, path.solves);
+    path.outcome = grasp_phase(grasp, path.configurations, margin, path.solves, stop);
   return path;
 }
 
-LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to) const {
+LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to,
+                             const TerminationCondition* stop) const {
   double margin = 0.0;
-  LocalPath path = follow(from, to.grasp, to.pose, RigidCheck::all_coarse_to_fine, margin);
+  LocalPath path = follow(from, to.grasp, to.pose, RigidCheck::all_coarse_to_fine, margin, stop);
   if (!path.success()) return path;
   const Configuration& reached = path.configurations.back();
   const double gap = displacement_bound(plate_, reached, to);
@@ -179,7 +183,8 @@ bool LocalPlanner::RigidCertification::certify(std::size_t i, std::size_t j) {
 }
 
 LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Configuration>& out,
-                                           double& margin, std::size_t& solves) const {
+                                           double& margin, std::size_t& solves,
+                                           const TerminationCondition* stop) const {
   const Configuration start = out.back();  // the shape of `from`, at the target pose
   const double L = plate_.length;
   const double grasp_length =
@@ -203,6 +208,7 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Conf
     return true;
   };
   while (s < 1.0) {
+    if (stop && stop->out_of_time()) return LocalPlanOutcome::stopped;
     const Configuration& current = out.back();
     const double s_next = std::min(1.0, s + h);
     Configuration candidate;

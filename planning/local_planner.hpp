@@ -10,6 +10,7 @@
 #include "fprm/planning/configuration_validator.hpp"
 #include "fprm/planning/planner_options.hpp"
 #include "fprm/planning/shape_solver.hpp"
+#include "fprm/planning/termination_condition.hpp"
 
 namespace fprm {
 
@@ -22,6 +23,7 @@ enum class LocalPlanOutcome {
   snap_through,          ///< the equilibrium jumps: the shape moves by more than the resolution,
                          ///< or a step is not reversible, however small the grasp step
   shape_mismatch,        ///< the branch followed ends in another shape than the target node's
+  stopped,               ///< the planner's time ran out or it was cancelled during the grasp phase
 };
 
 std::string_view to_string(LocalPlanOutcome outcome);
@@ -61,14 +63,20 @@ class LocalPlanner {
   LocalPlanner(const Plate& plate, const ShapeSolver& solver,
                const ConfigurationValidator& validator, LocalPlannerOptions options);
 
-  /// Precondition: `from` and `to` are valid equilibrium configurations (roadmap nodes).
-  LocalPath plan(const Configuration& from, const Configuration& to) const;
+  /// Precondition: `from` and `to` are valid equilibrium configurations (roadmap nodes). With
+  /// `stop`, the grasp phase ends (LocalPlanOutcome::stopped) once stop->out_of_time(): a grasp
+  /// phase through a tight passage, its steps certified by ever deeper bisections, can take
+  /// seconds, and the planner's time budget must hold within one of its steps.
+  LocalPath plan(const Configuration& from, const Configuration& to,
+                 const TerminationCondition* stop = nullptr) const;
 
   /// Steps 1 and 2 of plan() toward `grasp` and `pose`, without a target shape: the plate ends
   /// on whatever branch it follows. Stops at the first failure; the configurations returned are
   /// all checked (valid, admissible, within the resolution of each other), so the last one is a
   /// configuration reachable from `from` (used by the enhancement's random walks).
-  LocalPath extend(const Configuration& from, const Grasp& grasp, const Pose& pose) const;
+  /// `stop` as for plan(); a stopped extension keeps the configurations checked so far.
+  LocalPath extend(const Configuration& from, const Grasp& grasp, const Pose& pose,
+                   const TerminationCondition* stop = nullptr) const;
 
   const LocalPlannerOptions& options() const { return options_; }
 
@@ -85,9 +93,9 @@ class LocalPlanner {
   LocalPlanOutcome rigid_phase(const Configuration& from, const Pose& target, RigidCheck check,
                                std::vector<Configuration>& out, double& margin) const;
   LocalPath follow(const Configuration& from, const Grasp& grasp, const Pose& pose,
-                   RigidCheck check, double& margin) const;
+                   RigidCheck check, double& margin, const TerminationCondition* stop) const;
   LocalPlanOutcome grasp_phase(const Grasp& target, std::vector<Configuration>& out, double& margin,
-                               std::size_t& solves) const;
+                               std::size_t& solves, const TerminationCondition* stop) const;
 
   // Bisection of the rigid phase's pose grid: certify(i, j) proves the motion from grid[i] to
   // grid[j] valid, computing margins of middle poses where the ends' do not suffice, and

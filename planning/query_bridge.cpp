@@ -44,13 +44,17 @@ void QueryBridge::bridge(std::size_t start, std::size_t goal,
        begin < pairs.size() && !roadmap_.same_component(start, goal) && !condition.out_of_time();
        begin += wave_size) {
     const std::size_t end = std::min(pairs.size(), begin + wave_size);
-    std::vector<char> success(end - begin, 0);
+    std::vector<LocalPlanOutcome> outcome(end - begin);
     tbb::parallel_for(begin, end, [&](std::size_t i) {
-      success[i - begin] = edges_.plan(roadmap_, pairs[i].first, pairs[i].second).success();
+      outcome[i - begin] =
+          edges_.plan(roadmap_, pairs[i].first, pairs[i].second, &condition).outcome;
     });
     for (std::size_t i = begin; i < end; ++i) {
-      roadmap_.record_attempt(pairs[i].first, pairs[i].second, success[i - begin]);
-      if (success[i - begin]) roadmap_.add_edge(pairs[i].first, pairs[i].second);
+      // A plan cut short by the deadline says nothing about the pair.
+      if (outcome[i - begin] == LocalPlanOutcome::stopped) continue;
+      const bool success = outcome[i - begin] == LocalPlanOutcome::success;
+      roadmap_.record_attempt(pairs[i].first, pairs[i].second, success);
+      if (success) roadmap_.add_edge(pairs[i].first, pairs[i].second);
     }
   }
 }

@@ -31,8 +31,8 @@ Configuration QueryTrees::target(std::mt19937_64& engine) const {
 
 std::optional<Configuration> QueryTrees::step(const Configuration& from,
                                               const Configuration& target,
-                                              const ConfigurationMetric& metric,
-                                              bool* whole) const {
+                                              const ConfigurationMetric& metric, bool* whole,
+                                              const TerminationCondition* stop) const {
   // The rigid baseline keeps the grasp (and so the shape) of every node, bit for bit.
   Configuration aim = target;
   if (context_.options.rigid) aim.grasp = from.grasp;
@@ -40,20 +40,21 @@ std::optional<Configuration> QueryTrees::step(const Configuration& from,
   if (!(distance > 0.0)) return std::nullopt;
   const double s = std::min(1.0, range_ / distance);
   const Grasp grasp = context_.options.rigid ? from.grasp : interpolate(from.grasp, aim.grasp, s);
-  return extension(from, grasp, interpolate(from.pose, aim.pose, s), whole);
+  return extension(from, grasp, interpolate(from.pose, aim.pose, s), whole, stop);
 }
 
 std::optional<Configuration> QueryTrees::explore(const Configuration& from,
                                                  const Configuration& target,
                                                  std::mt19937_64& engine,
-                                                 const ConfigurationMetric& metric) const {
+                                                 const ConfigurationMetric& metric,
+                                                 const TerminationCondition* stop) const {
   if (context_.options.rigid || context_.options.tree_steps != TreeSteps::wrench)
-    return step(from, target, metric);
+    return step(from, target, metric, nullptr, stop);
   Eigen::Vector3d draw;
   for (int i = 0; i < 3; ++i) draw[i] = uniform(engine, -1.0, 1.0);
   const double fraction = uniform(engine, 0.0, 1.0);
   const std::optional<StartWrench> start = wrench_.fit(from.grasp, from.shape);
-  if (!start) return step(from, target, metric);
+  if (!start) return step(from, target, metric, nullptr, stop);
   // The pose's share of the metric distance: the grasp held.
   const double pose_distance = metric.distance(from, Configuration{from.grasp, target.pose, {}});
   const double s = pose_distance > 0.0 ? std::min(1.0, fraction * range_ / pose_distance) : 0.0;
@@ -67,15 +68,16 @@ std::optional<Configuration> QueryTrees::explore(const Configuration& from,
     draw *= 0.5;
     aim.grasp = wrench_.aim(*start, draw);
   }
-  if (too_long()) return step(from, target, metric);
-  return extension(from, aim.grasp, aim.pose);
+  if (too_long()) return step(from, target, metric, nullptr, stop);
+  return extension(from, aim.grasp, aim.pose, nullptr, stop);
 }
 
 std::optional<Configuration> QueryTrees::extension(const Configuration& from, const Grasp& grasp,
-                                                   const Pose& pose, bool* whole) const {
+                                                   const Pose& pose, bool* whole,
+                                                   const TerminationCondition* stop) const {
   std::uint64_t solves = 0;
   std::optional<Configuration> reached =
-      replayed_extension(context_.planner, from, grasp, pose, solves, whole);
+      replayed_extension(context_.planner, from, grasp, pose, solves, whole, stop);
   solves_.fetch_add(solves, std::memory_order_relaxed);
   return reached;
 }

@@ -28,9 +28,11 @@ class QueryTrees {
   /// configuration it reached, if it moved and the local planner replays it from `from`. The
   /// rigid baseline steps in pose only.
   /// With `whole`, sets it to whether the step reached its aim (RRT-Connect's "advanced"; a
-  /// blocked step that kept a prefix did not).
+  /// blocked step that kept a prefix did not). With `stop`, the local plans end once it is out
+  /// of time.
   std::optional<Configuration> step(const Configuration& from, const Configuration& target,
-                                    const ConfigurationMetric& metric, bool* whole = nullptr) const;
+                                    const ConfigurationMetric& metric, bool* whole = nullptr,
+                                    const TerminationCondition* stop = nullptr) const;
 
   /// A round's step from `from` toward `target`, as PlannerOptions::tree_steps says. Wrench
   /// steps: the grasp goes to WrenchStep::aim() of the wrench fitted to `from` with a uniform
@@ -40,8 +42,8 @@ class QueryTrees {
   /// draw still too long after its halvings: step(). Draws from `engine` in wrench steps only: the
   /// three coordinates of the draw, then the pose's fraction.
   std::optional<Configuration> explore(const Configuration& from, const Configuration& target,
-                                       std::mt19937_64& engine,
-                                       const ConfigurationMetric& metric) const;
+                                       std::mt19937_64& engine, const ConfigurationMetric& metric,
+                                       const TerminationCondition* stop = nullptr) const;
 
   /// The longest step (m of the metric): planner_tuning::kTreeStepResolutions resolutions.
   double range() const { return range_; }
@@ -52,7 +54,8 @@ class QueryTrees {
  private:
   // The motion from `from` to (grasp, pose), followed with LocalPlanner::extend().
   std::optional<Configuration> extension(const Configuration& from, const Grasp& grasp,
-                                         const Pose& pose, bool* whole = nullptr) const;
+                                         const Pose& pose, bool* whole,
+                                         const TerminationCondition* stop) const;
 
   MoveContext context_;
   double range_;

@@ -40,7 +40,7 @@ MoveChain RandomWalk::walk(const Configuration& origin, std::mt19937_64& engine,
     std::uint64_t solves = 0;
     bool reached = false;
     std::optional<Configuration> end =
-        replayed_extension(context_.planner, current, grasp, pose, solves, &reached);
+        replayed_extension(context_.planner, current, grasp, pose, solves, &reached, &condition);
     solves_.fetch_add(solves, std::memory_order_relaxed);
     if (end) {
       current = std::move(*end);

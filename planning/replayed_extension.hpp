@@ -14,10 +14,13 @@ namespace fprm {
 /// extend() plus the end-shape test, passed at distance zero); if it was blocked on the way,
 /// the last configuration reached if the local planner connects it from `from` on its own
 /// terms; nothing if it did not move or that fails. `solves` grows by the equilibria solved.
-/// `reached_target` (if given) says whether extend() reached the target.
+/// `reached_target` (if given) says whether extend() reached the target. With `stop`, both
+/// local plans end once it is out of time (LocalPlanner::extend()); a stopped replay keeps
+/// nothing.
 std::optional<Configuration> replayed_extension(const LocalPlanner& planner,
                                                 const Configuration& from, const Grasp& grasp,
                                                 const Pose& pose, std::uint64_t& solves,
-                                                bool* reached_target = nullptr);
+                                                bool* reached_target = nullptr,
+                                                const TerminationCondition* stop = nullptr);
 
 }  // namespace fprm

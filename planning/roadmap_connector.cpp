@@ -160,10 +160,12 @@ void RoadmapConnector::connect(const std::vector<std::size_t>& nodes,
       if (attempts) *attempts += wave.size();
       std::vector<LocalPlanOutcome> outcome(wave.size());
       tbb::parallel_for(std::size_t{0}, wave.size(), [&](std::size_t i) {
-        outcome[i] = edges_.plan(roadmap_, v, wave[i]).outcome;
+        outcome[i] = edges_.plan(roadmap_, v, wave[i], &condition).outcome;
       });
       // The memo is written in order after each wave, so what a wave sees is thread-independent.
       for (std::size_t i = 0; i < wave.size(); ++i) {
+        // A plan cut short by the deadline says nothing about the pair.
+        if (outcome[i] == LocalPlanOutcome::stopped) continue;
         const bool success = outcome[i] == LocalPlanOutcome::success;
         roadmap_.record_attempt(v, wave[i], success);
         if (success) roadmap_.add_edge(v, wave[i]);

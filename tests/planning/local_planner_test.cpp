@@ -76,6 +76,29 @@ TEST_F(LocalPlannerTest, FreeSpaceSucceedsWithinResolution) {
   expect_dense_and_valid(back, validator, to, from);
 }
 
+// The planner's deadline reaches into a grasp phase: once it has passed, plan() and extend()
+// stop before their next grasp step, extend() keeping what it had checked; a limit that is not
+// reached changes nothing.
+TEST_F(LocalPlannerTest, AGraspPhaseStopsAtThePlannersDeadline) {
+  const BoxWorldValidator validator(plate, open_world());
+  const LocalPlanner planner(plate, solver, validator, options);
+  const Configuration from = node({0.38, 0.0, 0.0}, {0, 0, 0}, {0, 0, 0});
+  const Configuration to = node({0.30, 0.05, 0.4}, {0.1, -0.05, 0.2}, {0.3, -0.2, 0.5});
+  const TerminationCondition passed = TerminationCondition::after_seconds(0.0);
+  const LocalPath stopped = planner.plan(from, to, &passed);
+  EXPECT_EQ(stopped.outcome, LocalPlanOutcome::stopped) << to_string(stopped.outcome);
+  EXPECT_EQ(stopped.solves, 0u);
+  const LocalPath extended = planner.extend(from, to.grasp, to.pose, &passed);
+  EXPECT_EQ(extended.outcome, LocalPlanOutcome::stopped);
+  ASSERT_GE(extended.configurations.size(), 2u);  // the rigid phase's poses, all checked
+  EXPECT_TRUE(test::near(extended.configurations.back().shape, from.shape, 0.0));
+  EXPECT_TRUE(validator.is_valid(extended.configurations.back()));
+  const TerminationCondition later = TerminationCondition::after_seconds(3600.0);
+  const LocalPath planned = planner.plan(from, to, &later);
+  ASSERT_TRUE(planned.success()) << to_string(planned.outcome);
+  EXPECT_EQ(planned.configurations.size(), planner.plan(from, to).configurations.size());
+}
+
 TEST_F(LocalPlannerTest, RigidMotionThroughWallFailsBeforeAnyMechanics) {
   BoxWorld world = open_world();
   world.obstacles.emplace_back(Eigen::Vector3d(0.6, -1, -1), Eigen::Vector3d(0.65, 1, 1));
