@@ -95,14 +95,18 @@ LocalPath LocalPlanner::plan(const Configuration& from, const Configuration& to,
     // The last small step onto the node's own shape is certified like every other.
     CertificateOptions certificate;
     certificate.cap = options_.certificate_cap;
+    certificate.stop = stop;
     const double to_margin = validator_.margin(to, options_.certificate_cap);
-    if (!blend_admissible(plate_, solver_, reached, to) ||
-        !certify_motion(plate_, validator_, reached, known_margin(reached, margin), to, to_margin,
-                        certificate)
-             .certified)
-      path.outcome = LocalPlanOutcome::deformation_invalid;
-    else
+    const bool admissible = blend_admissible(plate_, solver_, reached, to);
+    const MotionCertificate proof =
+        admissible ? certify_motion(plate_, validator_, reached, known_margin(reached, margin), to,
+                                    to_margin, certificate)
+                   : MotionCertificate{};
+    if (proof.certified)
       path.configurations.push_back(to);
+    else
+      path.outcome =
+          proof.stopped ? LocalPlanOutcome::stopped : LocalPlanOutcome::deformation_invalid;
   }
   return path;
 }
@@ -193,6 +197,7 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Conf
   if (grasp_length == 0.0) return LocalPlanOutcome::success;
   CertificateOptions certificate;
   certificate.cap = options_.certificate_cap;
+  certificate.stop = stop;
   if (!(known_margin(start, margin) >= 0.0)) return LocalPlanOutcome::rigid_motion_invalid;
   // Conservative advancement: `margin` is a lower bound of the current configuration's margin
   // (its own, or what is left of the last computed one after the motion since), and a step
@@ -255,6 +260,8 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Conf
                       .certified;
     }
     if (!certified) {
+      // A proof the deadline cut short says nothing about the step.
+      if (stop && stop->out_of_time()) return LocalPlanOutcome::stopped;
       if (!shrink(0.5)) return LocalPlanOutcome::deformation_invalid;
       continue;
     }

@@ -32,6 +32,10 @@ struct Bisection {
       }
       return true;
     }
+    if (options.stop && options.stop->out_of_time()) {
+      result.stopped = true;
+      return false;
+    }
     if (depth >= options.max_depth) {
       result.least_margin = bound;
       result.where = 0.5 * (s0 + s1);

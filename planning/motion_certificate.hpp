@@ -9,6 +9,7 @@
 
 #include "fprm/planning/configuration.hpp"
 #include "fprm/planning/configuration_validator.hpp"
+#include "fprm/planning/termination_condition.hpp"
 
 namespace fprm {
 
@@ -20,6 +21,9 @@ struct CertificateOptions {
   /// Halvings of a step before its motion is declared uncertifiable: the bound is then too
   /// close to the obstacles at a scale of 2^-max_depth of the step.
   int max_depth = 16;
+  /// The planner's deadline: once stop->out_of_time(), the bisection gives up (not certified,
+  /// MotionCertificate::stopped). Near an obstacle a certificate can take 2^max_depth margins.
+  const TerminationCondition* stop = nullptr;
 };
 
 /// What certify_motion proved.
@@ -31,6 +35,7 @@ struct MotionCertificate {
   double least_margin = std::numeric_limits<double>::infinity();
   double where = 0.0;           ///< fraction s of the motion at which least_margin holds
   bool invalid_sample = false;  ///< not certified because a configuration met is invalid
+  bool stopped = false;         ///< not certified because CertificateOptions::stop ran out
   std::size_t evaluations = 0;  ///< configurations of the motion whose margin was computed
 };
 

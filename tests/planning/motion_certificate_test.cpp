@@ -141,6 +141,33 @@ TEST(MotionCertificateTest, GrazingWithinTheClearanceIsRefused) {
   }
 }
 
+// The grazing slide certified 4 mm above the cube needs halvings; with the planner's deadline
+// passed the bisection gives up at its first, not certified and saying why.
+TEST(MotionCertificateTest, APassedDeadlineStopsTheBisection) {
+  const CubeScene scene;
+  Configuration a;
+  a.grasp = Grasp{0.399, 0.0, 0.0};
+  a.shape = scene.solver.solve(a.grasp).shape;
+  a.pose.translation = Eigen::Vector3d(-0.5, 0.0, 0.05 + 0.5 * scene.plate.thickness + 0.004);
+  Configuration b = a;
+  b.pose.translation.x() = 0.1;
+  const double ma = scene.validator.margin(a, scene.cap), mb = scene.validator.margin(b, scene.cap);
+  CertificateOptions options;
+  options.cap = scene.cap;
+  const MotionCertificate proof =
+      certify_motion(scene.plate, scene.validator, a, ma, b, mb, options);
+  ASSERT_TRUE(proof.certified);
+  ASSERT_GT(proof.evaluations, 0u);
+  EXPECT_FALSE(proof.stopped);
+  const TerminationCondition passed = TerminationCondition::after_seconds(0.0);
+  options.stop = &passed;
+  const MotionCertificate cut = certify_motion(scene.plate, scene.validator, a, ma, b, mb, options);
+  EXPECT_FALSE(cut.certified);
+  EXPECT_TRUE(cut.stopped);
+  EXPECT_FALSE(cut.invalid_sample);
+  EXPECT_EQ(cut.evaluations, 0u);
+}
+
 TEST(MotionCertificateTest, BlendedSelfDistance) {
   ControlPoints flat(2, 5);
   flat << 0, 0.1, 0.2, 0.3, 0.4, 0, 0, 0, 0, 0;
