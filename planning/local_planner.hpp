@@ -2,6 +2,7 @@
 /// The quasi-static local planner of f-PRM (paper section 3.1): rigid motion first, then the grasp
 /// path, each sample an equilibrium warm-started from the previous one.
 
+#include <cstddef>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -25,6 +26,9 @@ enum class LocalPlanOutcome {
   shape_mismatch,        ///< the branch followed ends in another shape than the target node's
   stopped,               ///< the planner's time ran out or it was cancelled during the grasp phase
 };
+
+/// The number of LocalPlanOutcome values, for tables indexed by outcome.
+inline constexpr std::size_t kLocalPlanOutcomes = std::size_t(LocalPlanOutcome::stopped) + 1;
 
 std::string_view to_string(LocalPlanOutcome outcome);
 

@@ -49,8 +49,7 @@ class LocalPlannerMotionValidator : public ompl::base::MotionValidator {
   const PlateStateSpace& plate_space_;
   const LocalPlanner& planner_;
   mutable std::atomic<std::uint64_t> motions_{0}, valid_motions_{0}, invalid_targets_{0};
-  mutable std::array<std::atomic<std::uint64_t>, std::size_t(LocalPlanOutcome::shape_mismatch) + 1>
-      outcomes_{};
+  mutable std::array<std::atomic<std::uint64_t>, kLocalPlanOutcomes> outcomes_{};
 };
 
 }  // namespace fprm::ompl_bridge
