@@ -7,6 +7,7 @@
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/geometry/input_text.hpp"
 #include "fprm/mechanics/elastica_midline.hpp"
+#include "fprm/mechanics/plate_shape.hpp"
 
 namespace fprm {
 
@@ -27,9 +28,8 @@ int elastica_shape_segments(const Plate& plate, double tolerance) {
   if (!(tolerance > floor))
     throw InputError("", "chordal_tolerance", number_text(tolerance),
                      "must exceed the elastica's node accuracy " + number_text(floor) + " m");
-  const double longest_chord = std::sqrt(8.0 * (tolerance - floor) / plate.curvature_limit());
   int segments = kMinShapeSegments;
-  while (plate.length / segments > longest_chord) {
+  while (polyline_shape_error(plate, segments + 1) > tolerance) {
     if (segments >= kMaxElasticaShapeSegments)
       throw InputError("", "chordal_tolerance", number_text(tolerance),
                        "needs more than " + std::to_string(kMaxElasticaShapeSegments) +

@@ -49,6 +49,16 @@ PlanarFrame continue_on_circle(const PlanarFrame& from, double curvature, double
   return to;
 }
 
+// Signed curvature of either model's shape at the first (true) or second edge: the Bezier
+// curve's, or the turning of the polyline's two end segments per their mean length.
+double end_curvature(const Plate& plate, const ControlPoints& shape, bool first) {
+  if (!shapes_are_polylines(plate)) return signed_curvature(BezierCurve(shape), first ? 0.0 : 1.0);
+  const Eigen::Index k = first ? 0 : shape.cols() - 3;
+  const Eigen::Vector2d e1 = shape.col(k + 1) - shape.col(k);
+  const Eigen::Vector2d e2 = shape.col(k + 2) - shape.col(k + 1);
+  return turning_angle(e1, e2) / (0.5 * (e1.norm() + e2.norm()));
+}
+
 // The midline as a slide follows it, for either model's shape (plate_shape.hpp): cumulative
 // chord lengths of the Bezier curve sampled at uniform parameters, or of the polyline's
 // vertices, locate an arc length along it; its frame there is evaluated on the curve, or
@@ -91,16 +101,6 @@ class MidlineTrack {
     const double angle = std::atan2(tangent.y(), tangent.x());
     const double turns = std::round((angle_hint - angle) / (2.0 * std::numbers::pi));
     return {point, angle + 2.0 * std::numbers::pi * turns};
-  }
-
-  // Signed curvature at the first (true) or second edge: the Bezier curve's, or the turning of
-  // the polyline's two end segments per their mean length.
-  double end_curvature(bool first) const {
-    if (curve_) return signed_curvature(*curve_, first ? 0.0 : 1.0);
-    const Eigen::Index k = first ? 0 : points_.cols() - 3;
-    const Eigen::Vector2d e1 = points_.col(k + 1) - points_.col(k);
-    const Eigen::Vector2d e2 = points_.col(k + 2) - points_.col(k + 1);
-    return turning_angle(e1, e2) / (0.5 * (e1.norm() + e2.norm()));
   }
 
  private:
@@ -149,7 +149,7 @@ SlideTarget slide_target(const Plate& plate, const Configuration& configuration,
                          SlideLead lead) {
   const MidlineTrack track(plate, configuration.shape);
   const auto lead_curvature = [&](bool first) {
-    return lead == SlideLead::on_circle ? track.end_curvature(first) : 0.0;
+    return lead == SlideLead::on_circle ? end_curvature(plate, configuration.shape, first) : 0.0;
   };
   const PlanarFrame first{Eigen::Vector2d::Zero(), 0.0};
   const PlanarFrame second = second_edge(configuration.grasp);
@@ -165,7 +165,7 @@ SlideTarget slide_target(const Plate& plate, const Configuration& configuration,
 }
 
 double slide_step_length(const Plate& plate, const Configuration& configuration, double swing) {
-  const double curvature = MidlineTrack(plate, configuration.shape).end_curvature(true);
+  const double curvature = end_curvature(plate, configuration.shape, true);
   return swing / (1.0 + std::abs(curvature) * plate.length);
 }
 
