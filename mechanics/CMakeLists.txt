@@ -9,6 +9,8 @@ fprm_add_module(mechanics
     default_start.cpp
     default_start.hpp
     elastic_energy.cpp
+    moment_hessian.cpp
+    moment_hessian.hpp
     elastica_shooting.cpp
     elastica_shooting.hpp
     wrench_sampler.cpp

@@ -4,68 +4,31 @@
 #include <stdexcept>
 #include <string>
 
+#include "fprm/mechanics/moment_hessian.hpp"
+
 namespace fprm {
 
 namespace {
 
-using Vector4 = Eigen::Vector4d;
-using Matrix4 = Eigen::Matrix4d;
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// Energy density per unit area at one node and, when asked, its gradient and Hessian with respect
-// to the node variables v = (t_x, t'_x, t_z, t'_z) (this order keeps the x1 and x3 blocks apart).
-struct NodeDensity {
-  double bending = 0.0;     // chi^2 = c^2 / s^3 with c = t × t', s = |t|^2
-  double stretching = 0.0;  // eps^2 with eps = |t|/L - 1
-  Vector4 gradient;         // d(Kb chi^2 + Ks eps^2)/dv
-  Matrix4 hessian;
+// Columns of the per-call scratch (one row per node). The node variables v = (t_x, t'_x, t_z,
+// t'_z) come in pairs (t_x, t'_x) and (t_z, t'_z) so that each pair is one contiguous column of
+// 2N values, the product of the stacked basis with a coordinate row of the control points; the
+// weighted gradient and rate likewise, for the transposed products. From kH0: the node Hessian's
+// entries (kNodeHessianEntries); from kR0: the weighted node Hessian times a motion's node
+// variables (from kV0); then per-node intermediates; from kWeighted: the entries times the
+// node weights.
+// clang-format off
+enum Column : int {
+  kTx, kDx, kTz, kDz,
+  kG0, kG1, kG2, kG3,
+  kH0,
+  kR0 = kH0 + kNodeHessianColumns, kR1, kR2, kR3,
+  kV0, kV1, kV2, kV3,
+  kS, kC, kInvR, kInvS3, kEps, kPhiC, kPhiS, kPsiS, kAlpha, kBeta, kGamma,
+  kWeighted,
+  kColumns = kWeighted + kNodeHessianColumns
 };
-
-// One square root and one division per node: they dominate the cost of a node otherwise.
-NodeDensity node_density(double tx, double dx, double tz, double dz, double inv_length, double kb,
-                         double ks, bool want_gradient, bool want_hessian) {
-  NodeDensity out;
-  const double s = tx * tx + tz * tz;
-  const double c = tx * dz - tz * dx;
-  const double r = std::sqrt(s);
-  const double inv_r = 1.0 / r;
-  const double inv_s = inv_r * inv_r;
-  const double inv_s3 = inv_s * inv_s * inv_s;
-  const double eps = r * inv_length - 1.0;
-  out.bending = c * c * inv_s3;
-  out.stretching = eps * eps;
-  if (!want_gradient && !want_hessian) return out;
-
-  const Vector4 grad_c(dz, -tz, -dx, tx);
-  const Vector4 grad_s(2.0 * tx, 0.0, 2.0 * tz, 0.0);
-  // phi = c^2 s^-3: d phi = 2 c s^-3 dc - 3 c^2 s^-4 ds.
-  const double phi_c = 2.0 * c * inv_s3;
-  const double phi_s = -3.0 * c * c * inv_s3 * inv_s;
-  // psi = (sqrt(s)/L - 1)^2: d psi / ds = eps / (L r), d2 psi / ds2 = 1 / (2 L r^3).
-  const double psi_s = eps * inv_length * inv_r;
-  out.gradient = kb * (phi_c * grad_c + phi_s * grad_s) + ks * psi_s * grad_s;
-  if (!want_hessian) return out;
-
-  const double psi_ss = 0.5 * inv_length * inv_r * inv_s;
-  const double phi_cc = 2.0 * inv_s3;
-  const double phi_cs = -6.0 * c * inv_s3 * inv_s;
-  const double phi_ss = 12.0 * c * c * inv_s3 * inv_s * inv_s;
-  const Matrix4 cross = grad_c * grad_s.transpose();
-  Matrix4 h = kb * (phi_cc * grad_c * grad_c.transpose() + phi_cs * (cross + cross.transpose()) +
-                    phi_ss * grad_s * grad_s.transpose()) +
-              (ks * psi_ss) * grad_s * grad_s.transpose();
-  // Second derivatives of c (d2c/dt_x dt'_z = 1, d2c/dt'_x dt_z = -1) and of s (2 on t_x, t_z).
-  const double c_term = kb * phi_c;
-  h(0, 3) += c_term;
-  h(3, 0) += c_term;
-  h(1, 2) -= c_term;
-  h(2, 1) -= c_term;
-  const double s_term = 2.0 * (kb * phi_s + ks * psi_s);
-  h(0, 0) += s_term;
-  h(2, 2) += s_term;
-  out.hessian = h;
-  return out;
-}
+// clang-format on
 
 }  // namespace
 
@@ -88,13 +51,13 @@ ElasticEnergy::ElasticEnergy(const Plate& plate, const QuadratureRule& rule)
     throw std::invalid_argument("ElasticEnergy: empty quadrature rule or nodes without weights");
   const int n = plate.degree();
   const int nodes = static_cast<int>(rule.nodes.size());
-  weights_.resize(2 * nodes, n + 1);
+  basis_.resize(2 * nodes, n + 1);
   node_weights_.resize(nodes);
   const double scale = plate.width * plate.length;
   for (int j = 0; j < nodes; ++j) {
     const double u = rule.nodes[j];
-    weights_.row(2 * j) = bernstein_basis(n, u, 1).transpose();
-    weights_.row(2 * j + 1) = bernstein_basis(n, u, 2).transpose();
+    basis_.row(j) = bernstein_basis(n, u, 1).transpose();
+    basis_.row(nodes + j) = bernstein_basis(n, u, 2).transpose();
     node_weights_[j] = scale * rule.weights[j];
   }
   const double nu = plate.material.poisson_ratio;
@@ -102,6 +65,12 @@ ElasticEnergy::ElasticEnergy(const Plate& plate, const QuadratureRule& rule)
   const double thickness = plate.thickness;
   bending_modulus_ = e * thickness * thickness * thickness / 24.0;
   stretching_modulus_ = e * thickness / 2.0;
+  // The per-node products take per node 2 m^2 multiply-adds for the x3 x1 block, m (m + 1) for
+  // the two triangles and 12 m for the weighted blocks times the basis rows.
+  const double m = free_points_;
+  const double per_node_operations = nodes * (2.0 * m * m + m * (m + 1.0) + 12.0 * m);
+  auto moments = std::make_shared<const MomentHessian>(n, rule.nodes, node_weights_);
+  if (moments->operations() < per_node_operations) moment_hessian_ = std::move(moments);
 }
 
 EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gradient,
@@ -113,106 +82,128 @@ EnergyParts ElasticEnergy::integrate(const ControlPoints& p, Eigen::VectorXd* gr
       throw std::invalid_argument("ElasticEnergy: expected " +
                                   std::to_string(plate_.control_points) + " control points, got " +
                                   std::to_string(points->cols()));
-  // One pass over the nodes on raw arrays for the energy, the gradient and its rate (for these
-  // small sizes, loops the compiler vectorizes beat Eigen's products with their packing); the
-  // Hessian, the bulk of the work (nodes x free points^2), is left to matrix products, which
-  // Eigen blocks for registers.
-  const int nodes = quadrature_nodes();
+  // Every step is an operation on whole columns of node values (products with the stacked basis,
+  // or element-wise), which the compiler and Eigen vectorize across the nodes.
+  const Eigen::Index nodes = quadrature_nodes();
   const int m = free_points_;
-  const int count = plate_.control_points;
-  // Gradient entries are accumulated over all control points or the free ones only; `first`
-  // is the first point whose derivative is kept.
-  const int kept = all_points ? count : m;
-  const int first = all_points ? 0 : 2;
-  double* grad_x = nullptr;
-  double* grad_z = nullptr;
-  if (gradient) {
-    gradient->setZero(2 * kept);
-    grad_x = gradient->data();
-    grad_z = grad_x + kept;
-  }
-  double* rate_x = nullptr;
-  double* rate_z = nullptr;
-  if (gradient_rate) {
-    gradient_rate->setZero(2 * m);
-    rate_x = gradient_rate->data();
-    rate_z = rate_x + m;
-  }
-  // Rows 2j, 2j+1: the weighted node Hessian's blocks (x1 x1 | x3 x1 | x3 x3) times the free
-  // points' basis rows at node j (a = d/du B, then b = d2/du2 B), so that each block of H is
-  // (free basis)^T times a block of this.
-  RowMatrix node_hessian(hessian ? 2 * nodes : 0, 3 * m);
-  const double* x = p.data();  // column-major 2 x (n+1): x1 of P_i at x[2i], x3 at x[2i+1]
-  const double* y = motion ? motion->data() : nullptr;
+  const bool want_hessian = hessian || gradient_rate;
+  Eigen::MatrixXd scratch(nodes, kColumns);
+  const auto pair = [&](int first) {  // columns first, first + 1 as one vector of 2N
+    return Eigen::Map<Eigen::VectorXd>(scratch.col(first).data(), 2 * nodes);
+  };
+  const auto col = [&](int c) { return scratch.col(c).array(); };
+  pair(kTx).noalias() = basis_ * p.row(0).transpose();
+  pair(kTz).noalias() = basis_ * p.row(1).transpose();
+  const auto tx = col(kTx), dx = col(kDx), tz = col(kTz), dz = col(kDz);
+  const auto w = node_weights_.array();
   const double inv_length = 1.0 / plate_.length;
+  const double kb = bending_modulus_, ks = stretching_modulus_;
+
+  // chi^2 = c^2 / s^3 with c = t × t', s = |t|^2; eps = |t|/L - 1. One square root and one
+  // division per node.
+  col(kS) = tx * tx + tz * tz;
+  col(kC) = tx * dz - tz * dx;
+  col(kInvR) = col(kS).sqrt().inverse();
+  col(kInvS3) = col(kInvR).square().cube();
+  col(kEps) = col(kS) * col(kInvR) * inv_length - 1.0;
+  const auto c = col(kC), inv_r = col(kInvR), inv_s3 = col(kInvS3), eps = col(kEps);
   EnergyParts parts;
-  for (int j = 0; j < nodes; ++j) {
-    const double* a = weights_.data() + (2 * j) * count;  // d/du B_n^i(u_j)
-    const double* b = a + count;                          // d2/du2 B_n^i(u_j)
-    double tx = 0.0, tz = 0.0, dx = 0.0, dz = 0.0;
-    for (int i = 0; i < count; ++i) {
-      tx += a[i] * x[2 * i];
-      tz += a[i] * x[2 * i + 1];
-      dx += b[i] * x[2 * i];
-      dz += b[i] * x[2 * i + 1];
-    }
-    const double w = node_weights_[j];
-    const NodeDensity d =
-        node_density(tx, dx, tz, dz, inv_length, bending_modulus_, stretching_modulus_,
-                     gradient != nullptr, hessian != nullptr || gradient_rate != nullptr);
-    parts.bending += w * bending_modulus_ * d.bending;
-    parts.stretching += w * stretching_modulus_ * d.stretching;
-    if (gradient) {
-      const Vector4 g = w * d.gradient;
-      const double* ak = a + first;
-      const double* bk = b + first;
-      for (int k = 0; k < kept; ++k) {
-        grad_x[k] += g[0] * ak[k] + g[1] * bk[k];
-        grad_z[k] += g[2] * ak[k] + g[3] * bk[k];
-      }
-    }
-    if (gradient_rate) {
-      // The node variables' rate along the motion, through the node Hessian, spread over the
-      // free points like the gradient.
-      Vector4 v = Vector4::Zero();  // (t_x, t'_x, t_z, t'_z) rates
-      for (int i = 0; i < count; ++i) {
-        v[0] += a[i] * y[2 * i];
-        v[1] += b[i] * y[2 * i];
-        v[2] += a[i] * y[2 * i + 1];
-        v[3] += b[i] * y[2 * i + 1];
-      }
-      const Vector4 r = w * (d.hessian * v);
-      const double* af = a + 2;
-      const double* bf = b + 2;
-      for (int k = 0; k < m; ++k) {
-        rate_x[k] += r[0] * af[k] + r[1] * bf[k];
-        rate_z[k] += r[2] * af[k] + r[3] * bf[k];
-      }
-    }
-    if (hessian) {
-      const Matrix4 hn = w * d.hessian;
-      const auto basis = weights_.block(2 * j, 2, 2, m);
-      auto rows = node_hessian.middleRows(2 * j, 2);
-      rows.leftCols(m).noalias() = hn.topLeftCorner<2, 2>() * basis;
-      rows.middleCols(m, m).noalias() = hn.bottomLeftCorner<2, 2>() * basis;
-      rows.rightCols(m).noalias() = hn.bottomRightCorner<2, 2>() * basis;
-    }
+  parts.bending = kb * (w * c.square() * inv_s3).sum();
+  parts.stretching = ks * (w * eps.square()).sum();
+  if (!gradient && !want_hessian) return parts;
+
+  // phi = c^2 s^-3: d phi = 2 c s^-3 dc - 3 c^2 s^-4 ds; psi = (sqrt(s)/L - 1)^2:
+  // d psi / ds = eps / (L r). grad c = (t'_z, -t_z, -t'_x, t_x), grad s = (2 t_x, 0, 2 t_z, 0).
+  col(kPhiC) = 2.0 * c * inv_s3;
+  col(kPhiS) = -3.0 * c.square() * inv_s3 * inv_r.square();
+  col(kPsiS) = eps * inv_length * inv_r;
+  const auto phi_c = col(kPhiC), phi_s = col(kPhiS), psi_s = col(kPsiS);
+  if (gradient) {
+    col(kG0) = w * (kb * (phi_c * dz + 2.0 * phi_s * tx) + 2.0 * ks * psi_s * tx);
+    col(kG1) = w * (-kb * phi_c * tz);
+    col(kG2) = w * (kb * (-phi_c * dx + 2.0 * phi_s * tz) + 2.0 * ks * psi_s * tz);
+    col(kG3) = w * (kb * phi_c * tx);
+    const int kept = all_points ? plate_.control_points : m;
+    const auto rows = basis_.middleCols(all_points ? 0 : 2, kept).transpose();
+    gradient->resize(2 * kept);
+    gradient->head(kept).noalias() = rows * pair(kG0);
+    gradient->tail(kept).noalias() = rows * pair(kG2);
   }
-  const auto free_basis = weights_.middleCols(2, m);
-  if (hessian) {
-    // H_x3x1 in full, of H_x1x1 and H_x3x3 only the lower triangles (mirrored after, so that H
-    // is exactly symmetric); H_x1x3 is H_x3x1 transposed.
-    Eigen::MatrixXd& h = *hessian;
-    h.resize(2 * m, 2 * m);
-    const auto basis_t = free_basis.transpose();
-    h.bottomLeftCorner(m, m).noalias() = basis_t * node_hessian.middleCols(m, m);
-    h.topRightCorner(m, m) = h.bottomLeftCorner(m, m).transpose();
-    for (const int first : {0, m}) {
-      auto block = h.block(first, first, m, m);
-      block.triangularView<Eigen::Lower>() =
-          basis_t * node_hessian.middleCols(first == 0 ? 0 : 2 * m, m);
-      block.triangularView<Eigen::StrictlyUpper>() = block.transpose();
-    }
+  if (!want_hessian) return parts;
+
+  // The node Hessian: alpha grad c grad c^T + beta (grad c grad s^T + grad s grad c^T) + gamma
+  // grad s grad s^T, plus the second derivatives of c (d2c/dt_x dt'_z = 1, d2c/dt'_x dt_z = -1)
+  // and of s (2 on t_x and t_z), each times its coefficient.
+  const auto inv_s = inv_r.square();
+  col(kAlpha) = 2.0 * kb * inv_s3;
+  col(kBeta) = -6.0 * kb * c * inv_s3 * inv_s;
+  col(kGamma) =
+      12.0 * kb * c.square() * inv_s3 * inv_s.square() + 0.5 * ks * inv_length * inv_r * inv_s;
+  const auto alpha = col(kAlpha), beta = col(kBeta), gamma = col(kGamma);
+  const auto s_term = 2.0 * (kb * phi_s + ks * psi_s);
+  const auto c_term = kb * phi_c;
+  // The ten entries, in kNodeHessianEntries order.
+  col(kH0 + 0) = alpha * dz * dz + 4.0 * beta * dz * tx + 4.0 * gamma * tx * tx + s_term;      // 00
+  col(kH0 + 1) = alpha * dx * dx - 4.0 * beta * dx * tz + 4.0 * gamma * tz * tz + s_term;      // 22
+  col(kH0 + 2) = -alpha * dx * dz + 2.0 * beta * (tz * dz - dx * tx) + 4.0 * gamma * tz * tx;  // 20
+  col(kH0 + 3) = -alpha * dz * tz - 2.0 * beta * tx * tz;                                      // 01
+  col(kH0 + 4) = -alpha * dx * tx + 2.0 * beta * tz * tx;                                      // 23
+  col(kH0 + 5) = alpha * dx * tz - 2.0 * beta * tz * tz - c_term;                              // 21
+  col(kH0 + 6) = alpha * tx * dz + 2.0 * beta * tx * tx + c_term;                              // 30
+  col(kH0 + 7) = alpha * tz * tz;                                                              // 11
+  col(kH0 + 8) = alpha * tx * tx;                                                              // 33
+  col(kH0 + 9) = -alpha * tx * tz;                                                             // 31
+  const auto entry = [&](int k) { return col(kH0 + k); };
+
+  if (gradient_rate) {
+    // The node variables' rate along the motion, through the node Hessian, spread over the free
+    // points like the gradient.
+    pair(kV0).noalias() = basis_ * motion->row(0).transpose();
+    pair(kV2).noalias() = basis_ * motion->row(1).transpose();
+    const auto v0 = col(kV0), v1 = col(kV1), v2 = col(kV2), v3 = col(kV3);
+    col(kR0) = w * (entry(0) * v0 + entry(3) * v1 + entry(2) * v2 + entry(6) * v3);
+    col(kR1) = w * (entry(3) * v0 + entry(7) * v1 + entry(5) * v2 + entry(9) * v3);
+    col(kR2) = w * (entry(2) * v0 + entry(5) * v1 + entry(1) * v2 + entry(4) * v3);
+    col(kR3) = w * (entry(6) * v0 + entry(9) * v1 + entry(4) * v2 + entry(8) * v3);
+    const auto rows = basis_.middleCols(2, m).transpose();
+    gradient_rate->resize(2 * m);
+    gradient_rate->head(m).noalias() = rows * pair(kR0);
+    gradient_rate->tail(m).noalias() = rows * pair(kR2);
+  }
+  if (!hessian) return parts;
+
+  if (moment_hessian_) {
+    moment_hessian_->assemble(scratch.middleCols(kH0, kNodeHessianColumns), *hessian);
+    return parts;
+  }
+  // Per-node products: the weighted node Hessian's blocks (x1 x1 | x3 x1 | x3 x3) times the
+  // free basis, rows 0..N-1 for the first-derivative variable of each block's column, N..2N-1
+  // for the second; then each block of H is (free basis)^T times a block of this. H_x3x1 in
+  // full, of H_x1x1 and H_x3x3 only the lower triangles (mirrored after, so that H is exactly
+  // symmetric); H_x1x3 is H_x3x1 transposed.
+  const auto first = basis_.block(0, 2, nodes, m);
+  const auto second = basis_.block(nodes, 2, nodes, m);
+  for (int k = 0; k < kNodeHessianColumns; ++k) col(kWeighted + k) = w * entry(k);
+  const auto weighted = [&](int k) { return scratch.col(kWeighted + k).asDiagonal(); };
+  Eigen::MatrixXd node_hessian(2 * nodes, 3 * m);
+  // Block columns: (x1 x1: rows t_x, t'_x) (x3 x1: rows t_z, t'_z against t_x, t'_x) (x3 x3).
+  constexpr int kBlocks[3][4] = {{0, 3, 3, 7}, {2, 5, 6, 9}, {1, 4, 4, 8}};
+  for (int block = 0; block < 3; ++block) {
+    const int* e = kBlocks[block];  // (row t, col t), (row t, col t'), (row t', col t), (t', t')
+    node_hessian.block(0, block * m, nodes, m).noalias() =
+        weighted(e[0]) * first + weighted(e[1]) * second;
+    node_hessian.block(nodes, block * m, nodes, m).noalias() =
+        weighted(e[2]) * first + weighted(e[3]) * second;
+  }
+  const auto basis_t = basis_.middleCols(2, m).transpose();
+  Eigen::MatrixXd& h = *hessian;
+  h.resize(2 * m, 2 * m);
+  h.bottomLeftCorner(m, m).noalias() = basis_t * node_hessian.middleCols(m, m);
+  h.topRightCorner(m, m) = h.bottomLeftCorner(m, m).transpose();
+  for (const int block : {0, 2}) {
+    auto target = h.block(block == 0 ? 0 : m, block == 0 ? 0 : m, m, m);
+    target.triangularView<Eigen::Lower>() = basis_t * node_hessian.middleCols(block * m, m);
+    target.triangularView<Eigen::StrictlyUpper>() = target.transpose();
   }
   return parts;
 }

@@ -2,12 +2,15 @@
 /// Elastic energy of the Bézier plate (paper eqs. 1–5) and its analytic derivatives.
 
 #include <Eigen/Core>
+#include <memory>
 
 #include "fprm/geometry/bezier_curve.hpp"
 #include "fprm/mechanics/plate.hpp"
 #include "fprm/mechanics/quadrature.hpp"
 
 namespace fprm {
+
+class MomentHessian;
 
 /// The two parts of the elastic energy, J.
 struct EnergyParts {
@@ -86,12 +89,15 @@ class ElasticEnergy {
   Plate plate_;
   int intervals_;
   int free_points_;  // n - 3
-  // Row 2j holds d/du B_n^i(u_j), row 2j+1 holds d2/du2 B_n^i(u_j), i = 0..n: (2N) x (n+1),
-  // row-major so one node's two rows are contiguous.
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weights_;
+  // Row j holds d/du B_n^i(u_j), row N + j holds d2/du2 B_n^i(u_j), i = 0..n: (2N) x (n+1), so
+  // that one product with a coordinate row of the control points gives (t, t') at every node.
+  Eigen::MatrixXd basis_;
   Eigen::VectorXd node_weights_;  // quadrature weights times W L, size N (nodes)
   double bending_modulus_;        // E h^3 / (24 (1 - nu^2)), J (per unit area per chi^2 in 1/m^2)
   double stretching_modulus_;     // E h / (2 (1 - nu^2)), J/m^2 (per unit area per eps^2)
+  // The Hessian from moments, where it takes fewer operations than the per-node products (from
+  // about 12 control points on); null otherwise.
+  std::shared_ptr<const MomentHessian> moment_hessian_;
 };
 
 }  // namespace fprm

@@ -6,6 +6,7 @@ fprm_add_test_suite(fprm_mechanics_tests
     convergence_test.cpp
     default_quadrature_test.cpp
     elastic_energy_test.cpp
+    moment_hessian_test.cpp
     elastic_limits_test.cpp
     elastic_limits_along_blend_test.cpp
     elastica_midline_test.cpp
