@@ -38,6 +38,7 @@ fprm_add_module(mechanics
     elastica_shape.hpp
     plate_shape.hpp
     wrench_sampler.hpp
+    earlier_shape.hpp
     elastic_energy.hpp
     elastic_limits.hpp
     elastic_limits_along_blend.hpp

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "fprm/geometry/input_error.hpp"
@@ -46,6 +47,22 @@ ElasticEnergy energy_for(const Plate& plate, const SolveOptions& options) {
   const SelectedQuadrature rule = selected_quadrature(options, plate.control_points);
   return rule.gauss ? ElasticEnergy(plate, gauss_legendre_rule(rule.spans, rule.points))
                     : ElasticEnergy(plate, rule.intervals);
+}
+
+// r such that `next` - `current` = -r (`earlier` - `current`), r > 0: the three grasps on one
+// line, `current` between the other two, in the metric (x1, x3, L theta); none otherwise.
+std::optional<double> step_ratio(double length, const Grasp& earlier, const Grasp& current,
+                                 const Grasp& next) {
+  const Eigen::Vector3d back(earlier.x1 - current.x1, earlier.x3 - current.x3,
+                             length * (earlier.theta - current.theta));
+  const Eigen::Vector3d ahead(next.x1 - current.x1, next.x3 - current.x3,
+                              length * (next.theta - current.theta));
+  const double back_squared = back.squaredNorm();
+  if (!(back_squared > 0.0)) return std::nullopt;
+  const double ratio = -ahead.dot(back) / back_squared;
+  if (!(ratio > 0.0) || (ahead + ratio * back).norm() > tuning::kCollinearGrasps * ahead.norm())
+    return std::nullopt;
+  return ratio;
 }
 
 }  // namespace
@@ -97,7 +114,16 @@ void EquilibriumSolver::require_point_count(const ControlPoints& points) const {
 
 ControlPoints EquilibriumSolver::predicted_start(const Grasp& grasp,
                                                  const ControlPoints& warm_start,
-                                                 const Grasp& warm_grasp) const {
+                                                 const Grasp& warm_grasp,
+                                                 const EarlierShape* earlier) const {
+  bool second_order = false;
+  return predict(grasp, warm_start, warm_grasp, earlier, second_order);
+}
+
+ControlPoints EquilibriumSolver::predict(const Grasp& grasp, const ControlPoints& warm_start,
+                                         const Grasp& warm_grasp, const EarlierShape* earlier,
+                                         bool& second_order) const {
+  second_order = false;
   require_point_count(warm_start);
   ControlPoints before = warm_start;
   apply_grasp(plate_, warm_grasp, before);
@@ -110,11 +136,32 @@ ControlPoints EquilibriumSolver::predicted_start(const Grasp& grasp,
     energy_.evaluate(before, &gradient, &hessian);
   const Eigen::LLT<Eigen::MatrixXd> cholesky(hessian);
   if (cholesky.info() != Eigen::Success) return after;
+  const Eigen::VectorXd q = energy_.free_coordinates_of(before);
+  const double longest = tuning::kMaxPredictorStep * plate_.length;
+  if (earlier) {
+    require_point_count(earlier->shape);
+    if (const auto ratio = step_ratio(plate_.length, earlier->grasp, warm_grasp, grasp)) {
+      const double r2 = *ratio * *ratio;
+      ControlPoints earlier_points = earlier->shape;
+      apply_grasp(plate_, earlier->grasp, earlier_points);
+      ControlPoints earlier_motion = before;
+      apply_grasp(plate_, earlier->grasp, earlier_motion);
+      earlier_motion -= before;
+      const Eigen::VectorXd start =
+          (1.0 - r2) * q + r2 * energy_.free_coordinates_of(earlier_points) -
+          cholesky.solve((1.0 - r2) * gradient +
+                         energy_.gradient_rate(before, motion - r2 * earlier_motion));
+      if ((start - q).lpNorm<Eigen::Infinity>() <= longest) {
+        energy_.set_free_coordinates(start, after);
+        second_order = true;
+        return after;
+      }
+    }
+  }
   Eigen::VectorXd step = -cholesky.solve(gradient + energy_.gradient_rate(before, motion));
   const double move = step.lpNorm<Eigen::Infinity>();
-  const double longest = tuning::kMaxPredictorStep * plate_.length;
   if (move > longest) step *= longest / move;
-  energy_.set_free_coordinates(energy_.free_coordinates_of(before) + step, after);
+  energy_.set_free_coordinates(q + step, after);
   return after;
 }
 
@@ -122,6 +169,19 @@ Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& wa
                                      const Grasp& warm_grasp) const {
   if (options_.method != Minimizer::newton) return solve(grasp, warm_start);
   return solve(grasp, predicted_start(grasp, warm_start, warm_grasp));
+}
+
+Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& warm_start,
+                                     const Grasp& warm_grasp, const EarlierShape& earlier) const {
+  if (options_.method != Minimizer::newton) return solve(grasp, warm_start);
+  bool second_order = false;
+  const ControlPoints start = predict(grasp, warm_start, warm_grasp, &earlier, second_order);
+  if (!second_order) return solve(grasp, start);
+  // A second-order start a little off the equilibrium can compress the plate's midline, and the
+  // membrane compression then makes the Hessian there indefinite (measured on the belt at 4 mm /
+  // 0.04 rad steps): the first-order start costs less than the trust-region steps from it.
+  return minimize_from(grasp, start, options_.step_tolerance * plate_.length,
+                       [&] { return predicted_start(grasp, warm_start, warm_grasp); });
 }
 
 Equilibrium EquilibriumSolver::solve_to_accuracy(const Grasp& grasp,
@@ -137,8 +197,9 @@ Equilibrium EquilibriumSolver::solve(const Grasp& grasp, const ControlPoints& wa
   return minimize_from(grasp, warm_start, options_.step_tolerance * plate_.length);
 }
 
-Equilibrium EquilibriumSolver::minimize_from(const Grasp& grasp, const ControlPoints& warm_start,
-                                             double step_tolerance) const {
+Equilibrium EquilibriumSolver::minimize_from(
+    const Grasp& grasp, const ControlPoints& warm_start, double step_tolerance,
+    const std::function<ControlPoints()>& fallback_start) const {
   Equilibrium result;
   result.grasp = grasp;
   result.control_points = warm_start;
@@ -155,6 +216,12 @@ Equilibrium EquilibriumSolver::minimize_from(const Grasp& grasp, const ControlPo
       options_.gradient_tolerance * plate_.bending_stiffness() / (length * length);
   settings.step_tolerance = step_tolerance;
   settings.fresh_hessian = !options_.chord_steps;
+  if (fallback_start)
+    settings.fallback_start = [&] {
+      ControlPoints start = fallback_start();
+      apply_grasp(plate_, grasp, start);
+      return start;
+    };
   const MinimizerOutcome outcome =
       newton ? newton_minimize(energy_, settings, result.control_points)
              : conjugate_gradient_minimize(energy_, settings, result.control_points);

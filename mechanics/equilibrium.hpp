@@ -4,10 +4,12 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/earlier_shape.hpp"
 #include "fprm/mechanics/elastic_energy.hpp"
 #include "fprm/mechanics/elastica_model.hpp"
 #include "fprm/mechanics/grasp.hpp"
@@ -143,6 +145,11 @@ class EquilibriumSolver {
   /// start. Throws InputError if the column count is not n+1.
   Equilibrium solve(const Grasp& grasp, const ControlPoints& warm_start,
                     const Grasp& warm_grasp) const;
+  /// The same continuation when the equilibrium before `warm_start` on the same straight grasp
+  /// path is known too: Newton starts from predicted_start() with `earlier`, a second-order
+  /// prediction. Same branch and same result, to the solver tolerance.
+  Equilibrium solve(const Grasp& grasp, const ControlPoints& warm_start, const Grasp& warm_grasp,
+                    const EarlierShape& earlier) const;
 
   /// solve(grasp, warm_start, warm_grasp) stopped as soon as a Newton step at a
   /// positive-definite Hessian moves no free coordinate by more than `accuracy` (m; then the
@@ -161,8 +168,19 @@ class EquilibriumSolver {
   /// of the free points beyond tuning::kMaxPredictorStep L are scaled down to that (near a fold
   /// the sensitivity grows without bound). Returns warm_start itself, with the new grasp's
   /// points, when H is not positive definite (not a stable equilibrium: no tangent to follow).
+  ///
+  /// With `earlier`, the equilibrium q- of the grasp before warm_grasp on the same straight
+  /// grasp path, the prediction is corrected by that step's own error: on the path, with the new
+  /// grasp r times as far from warm_grasp as the earlier one on the other side, the predictor's
+  /// error grows like r^2, so the start is the prediction plus r^2 (q- minus the prediction
+  /// for the earlier grasp). Its error is third order. Since dg is linear in the motion, this
+  /// is one pass too: (1 - r^2) q + r^2 q- - H^-1 ((1 - r^2) g + dg(M - r^2 M-)), M and M- the
+  /// grasped points' motions to the new and the earlier grasp. If the three grasps are not on
+  /// one line in that order, or the start would move further than the first-order one may, the
+  /// first-order prediction is returned.
   ControlPoints predicted_start(const Grasp& grasp, const ControlPoints& warm_start,
-                                const Grasp& warm_grasp) const;
+                                const Grasp& warm_grasp,
+                                const EarlierShape* earlier = nullptr) const;
 
   /// dU/d(x1, x3, theta) of the grasp at an equilibrium (N, N, N·m), by the envelope theorem:
   /// the gradient over P(n-1) and Pn (gradient_all) times their derivatives w.r.t. the grasp.
@@ -171,9 +189,14 @@ class EquilibriumSolver {
 
  private:
   // Minimizes from `start` (its grasped points set from `grasp`), Newton stopping at steps of
-  // at most `step_tolerance` m.
-  Equilibrium minimize_from(const Grasp& grasp, const ControlPoints& start,
-                            double step_tolerance) const;
+  // at most `step_tolerance` m; from `fallback_start()` instead if set and the Hessian at
+  // `start` is not positive definite.
+  Equilibrium minimize_from(const Grasp& grasp, const ControlPoints& start, double step_tolerance,
+                            const std::function<ControlPoints()>& fallback_start = {}) const;
+  // predicted_start(), telling whether the second-order prediction was taken.
+  ControlPoints predict(const Grasp& grasp, const ControlPoints& warm_start,
+                        const Grasp& warm_grasp, const EarlierShape* earlier,
+                        bool& second_order) const;
   // Throws InputError unless `points` has n+1 columns.
   void require_point_count(const ControlPoints& points) const;
 

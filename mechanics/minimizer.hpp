@@ -2,6 +2,7 @@
 // Common settings and outcome of the equilibrium minimizers (internal header, not installed).
 
 #include <Eigen/Core>
+#include <functional>
 
 #include "fprm/geometry/bezier_curve.hpp"
 #include "fprm/mechanics/elastic_energy.hpp"
@@ -15,6 +16,9 @@ struct MinimizerSettings {
   double step_tolerance = 0.0;      ///< m: Newton only, stop when the Newton step is this short
   /// Newton only: true evaluates the Hessian at every iterate (no chord steps).
   bool fresh_hessian = false;
+  /// Newton only: if set and the Hessian at the start is not positive definite, the iteration
+  /// starts again from the shape this returns (its four fixed points set), once.
+  std::function<ControlPoints()> fallback_start;
 };
 
 /// What a minimizer returns besides the control points it moved; the gradient and the Hessian

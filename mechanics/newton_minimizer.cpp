@@ -77,12 +77,20 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
   // evaluated again where the iteration stops, so the result is judged by its own Hessian.
   bool hessian_current = true;
   bool convex = false;
+  std::function<ControlPoints()> fallback = settings.fallback_start;
   for (;;) {
     // At a positive-definite Hessian: the Newton step with a backtracking (Armijo) line search.
     // Else: the trust-region step from the eigendecomposition, which escapes saddles.
     if (hessian_current) {
       cholesky.compute(out.hessian);
       convex = cholesky.info() == Eigen::Success;
+      if (!convex && out.iterations == 0 && fallback) {
+        points = fallback();
+        fallback = nullptr;
+        q = energy.free_coordinates_of(points);
+        out.energy = energy.evaluate(points, &out.gradient, &out.hessian);
+        continue;
+      }
     }
     if (convex) {
       step = -cholesky.solve(out.gradient);

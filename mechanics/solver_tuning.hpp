@@ -48,6 +48,11 @@ inline constexpr double kChordContraction = 0.25;
 // so ordinary predictions stay far below this.
 inline constexpr double kMaxPredictorStep = 0.1;
 
+// How far (relative to the new step) the new grasp may lie off the line through the earlier
+// grasp and the warm start's for the second-order predictor: well above the roundoff of
+// grasps interpolated on one line (~1e-16), well below any turn of a grasp path.
+inline constexpr double kCollinearGrasps = 1e-9;
+
 // Hessian eigenvalues within this fraction of the largest |eigenvalue| count as zero. Assembly
 // roundoff is ~1e-16 of the largest entry times a few node sums; genuine small eigenvalues go
 // far lower than one might expect: thin-plate bending modes sit ~1e-9 below the stretching

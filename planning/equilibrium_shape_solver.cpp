@@ -32,8 +32,10 @@ ShapeResult EquilibriumShapeSolver::compute(const Grasp& grasp,
 
 ShapeResult EquilibriumShapeSolver::compute_continued(const Grasp& grasp,
                                                       const ControlPoints& warm_start,
-                                                      const Grasp& warm_grasp) const {
-  return judged(grasp, solver_.solve(grasp, warm_start, warm_grasp));
+                                                      const Grasp& warm_grasp,
+                                                      const EarlierShape* earlier) const {
+  return judged(grasp, earlier ? solver_.solve(grasp, warm_start, warm_grasp, *earlier)
+                               : solver_.solve(grasp, warm_start, warm_grasp));
 }
 
 bool EquilibriumShapeSolver::compute_continues_to(const Grasp& grasp,

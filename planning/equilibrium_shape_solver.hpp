@@ -28,7 +28,8 @@ class EquilibriumShapeSolver final : public ShapeSolver {
   ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const override;
   /// Predictor–corrector continuation: EquilibriumSolver::solve(grasp, warm_start, warm_grasp).
   ShapeResult compute_continued(const Grasp& grasp, const ControlPoints& warm_start,
-                                const Grasp& warm_grasp) const override;
+                                const Grasp& warm_grasp,
+                                const EarlierShape* earlier) const override;
   /// Converged, stable and within the tolerance; the elastic limits and self-contact are not
   /// checked (they are the expected shape's, already admissible, to within the tolerance).
   bool compute_continues_to(const Grasp& grasp, const ControlPoints& warm_start,

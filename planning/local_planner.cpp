@@ -219,7 +219,12 @@ LocalPlanOutcome LocalPlanner::grasp_phase(const Grasp& target, std::vector<Conf
     Configuration candidate;
     candidate.grasp = s_next == 1.0 ? target : interpolate(start.grasp, target, s_next);
     candidate.pose = start.pose;
-    ShapeResult solved = solver_.solve(candidate.grasp, current.shape, current.grasp);
+    // After the first step the path's equilibrium before `current` lets the solver
+    // extrapolate to second order; the grasp path is one straight line.
+    const std::size_t count = out.size();
+    ShapeResult solved = s > 0.0 ? solver_.solve(candidate.grasp, current.shape, current.grasp,
+                                                 {out[count - 2].shape, out[count - 2].grasp})
+                                 : solver_.solve(candidate.grasp, current.shape, current.grasp);
     ++solves;
     if (!solved.admissible) return LocalPlanOutcome::inadmissible;
     candidate.shape = std::move(solved.shape);

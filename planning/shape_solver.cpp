@@ -17,7 +17,13 @@ ShapeResult ShapeSolver::solve(const Grasp& grasp, const ControlPoints& warm_sta
 ShapeResult ShapeSolver::solve(const Grasp& grasp, const ControlPoints& warm_start,
                                const Grasp& warm_grasp) const {
   solves_.fetch_add(1, std::memory_order_relaxed);
-  return compute_continued(grasp, warm_start, warm_grasp);
+  return compute_continued(grasp, warm_start, warm_grasp, nullptr);
+}
+
+ShapeResult ShapeSolver::solve(const Grasp& grasp, const ControlPoints& warm_start,
+                               const Grasp& warm_grasp, const EarlierShape& earlier) const {
+  solves_.fetch_add(1, std::memory_order_relaxed);
+  return compute_continued(grasp, warm_start, warm_grasp, &earlier);
 }
 
 bool ShapeSolver::continues_to(const Grasp& grasp, const ControlPoints& warm_start,
@@ -30,12 +36,13 @@ bool ShapeSolver::continues_to(const Grasp& grasp, const ControlPoints& warm_sta
 bool ShapeSolver::compute_continues_to(const Grasp& grasp, const ControlPoints& warm_start,
                                        const Grasp& warm_grasp, const ControlPoints& expected,
                                        double tolerance) const {
-  const ShapeResult result = compute_continued(grasp, warm_start, warm_grasp);
+  const ShapeResult result = compute_continued(grasp, warm_start, warm_grasp, nullptr);
   return result.admissible && max_control_point_distance(result.shape, expected) <= tolerance;
 }
 
 ShapeResult ShapeSolver::compute_continued(const Grasp& grasp, const ControlPoints& warm_start,
-                                           const Grasp& /*warm_grasp*/) const {
+                                           const Grasp& /*warm_grasp*/,
+                                           const EarlierShape* /*earlier*/) const {
   return compute(grasp, &warm_start);
 }
 

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/earlier_shape.hpp"
 #include "fprm/mechanics/grasp.hpp"
 
 namespace fprm {
@@ -38,6 +39,11 @@ class ShapeSolver {
   /// predictor–corrector continuation).
   ShapeResult solve(const Grasp& grasp, const ControlPoints& warm_start,
                     const Grasp& warm_grasp) const;
+  /// The same continuation along a straight grasp path whose equilibrium before `warm_start` is
+  /// `earlier`: the same branch and shape, within the solver's tolerance, but an implementation
+  /// may extrapolate to second order (EquilibriumShapeSolver does).
+  ShapeResult solve(const Grasp& grasp, const ControlPoints& warm_start, const Grasp& warm_grasp,
+                    const EarlierShape& earlier) const;
 
   /// Whether continuing from `warm_start`, the equilibrium of `warm_grasp`, to `grasp` ends at
   /// a stable equilibrium within `tolerance` (largest control-point distance, m) of `expected`:
@@ -63,10 +69,11 @@ class ShapeSolver {
  protected:
   /// `warm_start` is null for a cold solve.
   virtual ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const = 0;
-  /// Continuation from the equilibrium `warm_start` of `warm_grasp`; the default ignores
-  /// warm_grasp (the plain warm start, compute(grasp, &warm_start)).
+  /// Continuation from the equilibrium `warm_start` of `warm_grasp`, with the path's earlier
+  /// equilibrium or null; the default ignores warm_grasp and earlier (the plain warm start,
+  /// compute(grasp, &warm_start)).
   virtual ShapeResult compute_continued(const Grasp& grasp, const ControlPoints& warm_start,
-                                        const Grasp& warm_grasp) const;
+                                        const Grasp& warm_grasp, const EarlierShape* earlier) const;
   /// continues_to() without the count; the default is compute_continued() and the comparison.
   virtual bool compute_continues_to(const Grasp& grasp, const ControlPoints& warm_start,
                                     const Grasp& warm_grasp, const ControlPoints& expected,

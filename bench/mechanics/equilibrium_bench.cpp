@@ -130,6 +130,45 @@ SolveOptions planner_options() {
   return options;
 }
 
+// Along a straight grasp path of 16 equal planner steps (1 mm less x1 and 0.01 rad more theta,
+// times range 2, from the grasp), as the local planner walks it: each solve continues from the
+// one just solved, with (range 3 = 1) or without the one before that for the second-order
+// predictor (the first step has none). Reported per solve.
+void walk(benchmark::State& state) {
+  const EquilibriumSolver solver(belt(static_cast<int>(state.range(0))), planner_options());
+  const Grasp grasp = kGrasps[state.range(1)];
+  const double scale = static_cast<double>(state.range(2));
+  const bool second_order = state.range(3) == 1;
+  constexpr int kSteps = 16;
+  std::vector<Grasp> grasps;
+  for (int k = 0; k <= kSteps; ++k)
+    grasps.push_back({grasp.x1 - 0.001 * scale * k, grasp.x3, grasp.theta + 0.01 * scale * k});
+  const Equilibrium start = solver.solve(grasps[0]);
+  std::vector<Equilibrium> path(kSteps + 1);
+  double iterations = 0.0, solves = 0.0;
+  bool admissible = true;
+  for (auto _ : state) {
+    path[0] = start;
+    for (int k = 1; k <= kSteps; ++k) {
+      const ControlPoints& from = path[k - 1].control_points;
+      path[k] = second_order && k >= 2 ? solver.solve(grasps[k], from, grasps[k - 1],
+                                                      {path[k - 2].control_points, grasps[k - 2]})
+                                       : solver.solve(grasps[k], from, grasps[k - 1]);
+      iterations += path[k].iterations;
+      admissible = admissible && path[k].converged && path[k].stable;
+    }
+    solves += kSteps;
+    benchmark::DoNotOptimize(path[kSteps].energy.total());
+  }
+  state.counters["us_per_solve"] =
+      benchmark::Counter(1e-6 * solves, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["iterations_per_solve"] = iterations / std::max(solves, 1.0);
+  state.counters["converged"] = admissible;
+  state.counters["quadrature_nodes"] = solver.energy().quadrature_nodes();
+  state.SetLabel(second_order ? "ours: the planner's along a path, second-order predictor"
+                              : "ours: the planner's along a path, first-order predictor");
+}
+
 int count_of(const benchmark::State& state) { return static_cast<int>(state.range(0)); }
 
 void BM_EnergyGradientHessian(benchmark::State& state) {
@@ -179,6 +218,7 @@ void BM_NewtonWarmPlannerComposite(benchmark::State& state) {
   warm(state, composite(planner_options(), count_of(state)), true,
        "predictor warm, Cholesky test (the planner's)");
 }
+void BM_NewtonWalkPlanner(benchmark::State& state) { walk(state); }
 void BM_ConjugateGradientWarm(benchmark::State& state) {
   warm(state, Minimizer::conjugate_gradient, Quadrature::simpson, false);
 }
@@ -255,6 +295,15 @@ void planner_warm_steps(benchmark::internal::Benchmark* b) {
     for (const int scale : {1, 4}) b->Args({24, grasp, scale});
 }
 
+// Walks: the planner's rows, each without and with the second-order predictor.
+void walk_steps(benchmark::internal::Benchmark* b) {
+  for (const int count : {8, 16, 24})
+    for (const int grasp : {0, 1})
+      for (const int scale : {1, 4})
+        for (const int second_order : {0, 1}) b->Args({count, grasp, scale, second_order});
+  b->Unit(benchmark::kMicrosecond);
+}
+
 void paper_warm_steps(benchmark::internal::Benchmark* b) {
   for (const int grasp : {0, 1}) b->Args({8, grasp, 1});
   b->Unit(benchmark::kMicrosecond);
@@ -272,6 +321,7 @@ BENCHMARK(BM_NewtonWarmGauss)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmPredictorGauss)->Apply(warm_steps);
 BENCHMARK(BM_NewtonWarmPlanner)->Apply(planner_warm_steps);
 BENCHMARK(BM_NewtonWarmPlannerComposite)->Apply(warm_steps);
+BENCHMARK(BM_NewtonWalkPlanner)->Apply(walk_steps);
 // CG needs thousands of iterations beyond 8 control points (tens of ms to seconds per solve),
 // so only the paper's count is timed.
 BENCHMARK(BM_ConjugateGradientCold)->Apply(paper_counts);

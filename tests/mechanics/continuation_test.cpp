@@ -1,8 +1,10 @@
 // Predictor–corrector continuation (EquilibriumSolver::solve(grasp, warm_start, warm_grasp)):
-// the predictor is a first-order tangent, and the corrected result is the plain warm start's,
-// fold included.
+// the predictor is a first-order tangent, or of second order with the path's earlier
+// equilibrium, and the corrected result is the plain warm start's, fold included.
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
 
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "fprm/mechanics/equilibrium.hpp"
+#include "fprm/mechanics/minimizer.hpp"
 #include "tests/support/eigen_compare.hpp"
 
 namespace fprm {
@@ -155,6 +158,135 @@ TEST(Continuation, FallsBackToThePlainWarmStartWithoutAStableStartOrForConjugate
   EXPECT_TRUE(
       test::near(cg.solve(stepped, start.control_points, Grasp{0.4, 0.05, 0.5}).control_points,
                  cg.solve(stepped, start.control_points).control_points, 0.0));
+}
+
+// On a straight grasp path (x1 down, x3 up, theta up), with the equilibrium one step before
+// the warm start known: the second-order prediction's error is third order in the step (halving
+// it divides the error by about 8), also when the new step is twice or half the earlier one,
+// and far below the first-order prediction's.
+TEST(Continuation, SecondOrderPredictorErrorIsThirdOrderInTheGraspStep) {
+  for (const int count : {8, 16}) {
+    const Plate plate = belt(count);
+    const EquilibriumSolver solver(plate);
+    const Grasp grasp{0.4, 0.05, 0.5};
+    const Equilibrium from = solver.solve(grasp);
+    ASSERT_TRUE(from.converged && from.stable);
+    for (const double ratio : {1.0, 2.0, 0.5}) {
+      std::vector<double> errors;
+      for (const double scale : {4.0, 2.0, 1.0}) {
+        const auto at = [&](double k) {
+          return Grasp{grasp.x1 - 0.001 * scale * k, grasp.x3 + 0.0005 * scale * k,
+                       grasp.theta + 0.01 * scale * k};
+        };
+        const Equilibrium earlier = solver.solve(at(-1.0), from.control_points, grasp);
+        const Equilibrium exact = solver.solve(at(ratio), from.control_points, grasp);
+        ASSERT_TRUE(earlier.converged && earlier.stable && exact.converged && exact.stable);
+        const EarlierShape before{earlier.control_points, at(-1.0)};
+        const ControlPoints second =
+            solver.predicted_start(at(ratio), from.control_points, grasp, &before);
+        const ControlPoints first = solver.predicted_start(at(ratio), from.control_points, grasp);
+        const double error = curve_distance(second, exact.control_points);
+        std::printf("second-order predictor n+1=%d, ratio %.1f, step x%.0f: %.2e m (first %.2e)\n",
+                    count, ratio, scale, error, curve_distance(first, exact.control_points));
+        EXPECT_LT(error, 0.1 * curve_distance(first, exact.control_points));
+        errors.push_back(error);
+      }
+      for (std::size_t i = 1; i < errors.size(); ++i) {
+        EXPECT_GT(errors[i - 1] / errors[i], 6.0) << count << " ratio " << ratio;
+        EXPECT_LT(errors[i - 1] / errors[i], 10.0) << count << " ratio " << ratio;
+      }
+    }
+  }
+}
+
+// The second-order prediction needs the three grasps on one line, the warm start's between the
+// others; otherwise it is the first-order one, bit for bit.
+TEST(Continuation, SecondOrderPredictorNeedsThreeGraspsInALine) {
+  const Plate plate = belt(16);
+  const EquilibriumSolver solver(plate);
+  const Grasp grasp{0.4, 0.05, 0.5}, next = step_from(grasp, 1.0);
+  const Equilibrium from = solver.solve(grasp);
+  const ControlPoints first = solver.predicted_start(next, from.control_points, grasp);
+  const Grasp off_line{grasp.x1 - 0.001, grasp.x3 + 0.001, grasp.theta - 0.01};
+  const Grasp same_side = step_from(grasp, 0.5);
+  for (const Grasp& earlier_grasp : {off_line, same_side, grasp}) {
+    const Equilibrium earlier = solver.solve(earlier_grasp, from.control_points, grasp);
+    const EarlierShape before{earlier.control_points, earlier_grasp};
+    EXPECT_TRUE(
+        test::near(solver.predicted_start(next, from.control_points, grasp, &before), first, 0.0));
+  }
+  const Grasp behind = step_from(grasp, -1.0);
+  const Equilibrium earlier = solver.solve(behind, from.control_points, grasp);
+  const EarlierShape before{earlier.control_points, behind};
+  EXPECT_FALSE(
+      test::near(solver.predicted_start(next, from.control_points, grasp, &before), first, 1e-9));
+}
+
+// Along the path of the test above, each step with the equilibrium two steps back: the same
+// shapes, to the solver's tolerance, and the same verdicts as the first-order continuation.
+TEST(Continuation, SecondOrderAlongAGraspPathGivesTheFirstOrdersShapes) {
+  for (const int count : {8, 16, 24}) {
+    const Plate plate = belt(count);
+    SolveOptions options;
+    options.compute_min_eigenvalue = false;
+    const EquilibriumSolver solver(plate, options);
+    const Grasp from{0.4, 0.05, 0.5}, to{0.3, 0.15, 1.5};
+    const int steps = 25;
+    std::vector<Grasp> grasps;
+    for (int k = 0; k <= steps; ++k) {
+      const double s = static_cast<double>(k) / steps;
+      grasps.push_back({from.x1 + s * (to.x1 - from.x1), from.x3 + s * (to.x3 - from.x3),
+                        from.theta + s * (to.theta - from.theta)});
+    }
+    std::vector<Equilibrium> first{solver.solve(from)}, second{first[0]};
+    int first_iterations = 0, second_iterations = 0;
+    double worst = 0.0;
+    for (int k = 1; k <= steps; ++k) {
+      first.push_back(solver.solve(grasps[k], first[k - 1].control_points, grasps[k - 1]));
+      second.push_back(k == 1 ? first[1]
+                              : solver.solve(grasps[k], second[k - 1].control_points, grasps[k - 1],
+                                             {second[k - 2].control_points, grasps[k - 2]}));
+      ASSERT_TRUE(first[k].converged && second[k].converged) << count << " step " << k;
+      EXPECT_EQ(first[k].stable, second[k].stable) << count << " step " << k;
+      worst = std::max(worst,
+                       (first[k].control_points - second[k].control_points).cwiseAbs().maxCoeff());
+      first_iterations += first[k].iterations;
+      second_iterations += second[k].iterations;
+    }
+    std::printf(
+        "path n+1=%d: iterations first-order %d, second-order %d, largest difference %.1e L\n",
+        count, first_iterations, second_iterations, worst / plate.length);
+    EXPECT_LT(worst, 1e-7 * plate.length) << count;
+    EXPECT_LT(second_iterations, first_iterations) << count;
+  }
+}
+
+// Newton from a start whose Hessian is indefinite (the straight plate under end-shortening, a
+// saddle) with a fallback start: the iteration is the one from the fallback, bit for bit.
+TEST(Continuation, AnIndefiniteStartGivesWayToTheFallback) {
+  const Plate plate = belt(16);
+  const EquilibriumSolver solver(plate);
+  const ElasticEnergy& energy = solver.energy();
+  const Grasp shortened{0.45, 0.0, 0.0};
+  ControlPoints straight(2, 16);
+  for (int i = 0; i < 16; ++i) straight.col(i) << 0.45 * i / 15.0, 0.0;
+  apply_grasp(plate, shortened, straight);
+  Eigen::VectorXd gradient;
+  Eigen::MatrixXd hessian;
+  energy.evaluate(straight, &gradient, &hessian);
+  ASSERT_NE(Eigen::LLT<Eigen::MatrixXd>(hessian).info(), Eigen::Success);
+  MinimizerSettings settings;
+  settings.max_iterations = 100;
+  settings.gradient_tolerance = 1e-6 * plate.bending_stiffness() / (plate.length * plate.length);
+  settings.step_tolerance = 1e-10 * plate.length;
+  ControlPoints direct = solver.default_start(shortened);
+  const MinimizerOutcome expected = newton_minimize(energy, settings, direct);
+  ASSERT_TRUE(expected.converged);
+  settings.fallback_start = [&] { return solver.default_start(shortened); };
+  ControlPoints from_saddle = straight;
+  const MinimizerOutcome outcome = newton_minimize(energy, settings, from_saddle);
+  EXPECT_EQ(outcome.iterations, expected.iterations);
+  EXPECT_TRUE(test::near(from_saddle, direct, 0.0));
 }
 
 // The planner's fast path (predictor, chord steps, derivatives remembered from the previous

@@ -99,6 +99,87 @@ TEST_F(LocalPlannerTest, AGraspPhaseStopsAtThePlannersDeadline) {
   EXPECT_EQ(planned.configurations.size(), planner.plan(from, to).configurations.size());
 }
 
+bool same_grasp(const Grasp& a, const Grasp& b) {
+  return a.x1 == b.x1 && a.x3 == b.x3 && a.theta == b.theta;
+}
+
+// Records the grasp steps' continuations (not the branch tests) of a ToyShapeSolver.
+class RecordingSolver final : public ShapeSolver {
+ public:
+  struct Step {
+    Grasp grasp, warm_grasp;
+    bool has_earlier = false;
+    Grasp earlier_grasp;
+    ControlPoints earlier_shape;
+  };
+  explicit RecordingSolver(const Plate& plate) : inner_(plate) {}
+  mutable std::vector<Step> steps;
+
+ protected:
+  ShapeResult compute(const Grasp& grasp, const ControlPoints* warm_start) const override {
+    return warm_start ? inner_.solve(grasp, *warm_start) : inner_.solve(grasp);
+  }
+  ShapeResult compute_continued(const Grasp& grasp, const ControlPoints& warm_start,
+                                const Grasp& warm_grasp,
+                                const EarlierShape* earlier) const override {
+    Step step{grasp, warm_grasp, earlier != nullptr, {}, {}};
+    if (earlier) {
+      step.earlier_grasp = earlier->grasp;
+      step.earlier_shape = earlier->shape;
+    }
+    steps.push_back(step);
+    return inner_.solve(grasp, warm_start, warm_grasp);
+  }
+  bool compute_continues_to(const Grasp& grasp, const ControlPoints& warm_start,
+                            const Grasp& warm_grasp, const ControlPoints& expected,
+                            double tolerance) const override {
+    return inner_.continues_to(grasp, warm_start, warm_grasp, expected, tolerance);
+  }
+
+ private:
+  test::ToyShapeSolver inner_;
+};
+
+// A grasp phase's first step continues from the start alone; every later one also gets the
+// equilibrium before the one it continues from: the path's configuration just before, on the
+// same straight grasp line.
+TEST_F(LocalPlannerTest, GraspStepsAfterTheFirstKnowTheEquilibriumBefore) {
+  const BoxWorldValidator validator(plate, open_world());
+  const RecordingSolver recording(plate);
+  const LocalPlanner planner(plate, recording, validator, options);
+  const Configuration from = node({0.38, 0.0, 0.0}, {0, 0, 0}, {0, 0, 0});
+  const Configuration to = node({0.30, 0.05, 0.4}, {0.1, -0.05, 0.2}, {0.3, -0.2, 0.5});
+  const LocalPath path = planner.plan(from, to);
+  ASSERT_TRUE(path.success()) << to_string(path.outcome);
+  const std::vector<RecordingSolver::Step>& steps = recording.steps;
+  ASSERT_GE(steps.size(), 5u);
+  EXPECT_FALSE(steps.front().has_earlier);
+  std::size_t with_earlier = 0;
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    const RecordingSolver::Step& step = steps[i];
+    if (!step.has_earlier) continue;
+    ++with_earlier;
+    // The warm start's configuration and the one before it, consecutive on the path.
+    std::size_t k = 1;
+    while (k < path.configurations.size() &&
+           !same_grasp(path.configurations[k].grasp, step.warm_grasp))
+      ++k;
+    ASSERT_LT(k, path.configurations.size()) << "step " << i;
+    const Configuration& before = path.configurations[k - 1];
+    EXPECT_TRUE(same_grasp(before.grasp, step.earlier_grasp)) << "step " << i;
+    EXPECT_TRUE(test::near(before.shape, step.earlier_shape, 0.0)) << "step " << i;
+    const Eigen::Vector3d back(step.earlier_grasp.x1 - step.warm_grasp.x1,
+                               step.earlier_grasp.x3 - step.warm_grasp.x3,
+                               step.earlier_grasp.theta - step.warm_grasp.theta);
+    const Eigen::Vector3d ahead(step.grasp.x1 - step.warm_grasp.x1,
+                                step.grasp.x3 - step.warm_grasp.x3,
+                                step.grasp.theta - step.warm_grasp.theta);
+    EXPECT_LT(back.cross(ahead).norm(), 1e-12 * back.norm() * ahead.norm()) << "step " << i;
+    EXPECT_LT(back.dot(ahead), 0.0) << "step " << i;
+  }
+  EXPECT_EQ(with_earlier, steps.size() - 1);
+}
+
 TEST_F(LocalPlannerTest, RigidMotionThroughWallFailsBeforeAnyMechanics) {
   BoxWorld world = open_world();
   world.obstacles.emplace_back(Eigen::Vector3d(0.6, -1, -1), Eigen::Vector3d(0.65, 1, 1));
