@@ -39,6 +39,19 @@ constexpr std::array<int, 5> kTableKind = {kFirstFirst, kFirstSecond, kFirstSeco
 // Index of an entry's first moment beyond row + column: the two stencils' offsets.
 constexpr std::array<int, 3> kMomentOffset = {2, 1, 0};
 
+// out[i] += sum_s c[s stride + i] moments[i + s] for i < count: one column of a block, its
+// coefficient rows `stride` apart; a fixed width, so the sums over s unroll and the loop over i
+// vectorizes.
+template <int Width>
+void add_terms(const double* __restrict c, const double* __restrict moments, double* __restrict out,
+               int count, int stride) {
+  for (int i = 0; i < count; ++i) {
+    double sum = out[i];
+    for (int s = 0; s < Width; ++s) sum += c[s * stride + i] * moments[i + s];
+    out[i] = sum;
+  }
+}
+
 }  // namespace
 
 MomentHessian::MomentHessian(int degree, const std::vector<double>& nodes,
@@ -130,14 +143,20 @@ void MomentHessian::assemble(const Eigen::MatrixXd& node_hessian, Eigen::MatrixX
   // `column` of the block whose rows start at `out`.
   const auto add = [&](int t, int function, int column, int first, double* out) {
     const int kind = kTableKind[t];
-    const int width = kWidth[kind];
     const double* moments =
         mom.col(kFirstColumn[kind] + function).data() + column + kMomentOffset[kind] + first;
-    const double* c = tables_[t].data() + column * width * m + first;
-    Eigen::Map<Eigen::ArrayXd> target(out + first, m - first);
-    for (int s = 0; s < width; ++s, c += m)
-      target += Eigen::Map<const Eigen::ArrayXd>(c, m - first) *
-                Eigen::Map<const Eigen::ArrayXd>(moments + s, m - first);
+    const double* c = tables_[t].data() + column * kWidth[kind] * m + first;
+    switch (kWidth[kind]) {
+      case 3:
+        add_terms<3>(c, moments, out + first, m - first, m);
+        break;
+      case 4:
+        add_terms<4>(c, moments, out + first, m - first, m);
+        break;
+      default:
+        add_terms<5>(c, moments, out + first, m - first, m);
+        break;
+    }
   };
   // The x1 x1 and x3 x3 blocks (function 0, then 1, of each kind): their lower triangles,
   // mirrored so that they are exactly symmetric.
