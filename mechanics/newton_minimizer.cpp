@@ -77,16 +77,16 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
   // evaluated again where the iteration stops, so the result is judged by its own Hessian.
   bool hessian_current = true;
   bool convex = false;
-  std::function<ControlPoints()> fallback = settings.fallback_start;
+  bool may_fall_back = static_cast<bool>(settings.fallback_start);
   for (;;) {
     // At a positive-definite Hessian: the Newton step with a backtracking (Armijo) line search.
     // Else: the trust-region step from the eigendecomposition, which escapes saddles.
     if (hessian_current) {
       cholesky.compute(out.hessian);
       convex = cholesky.info() == Eigen::Success;
-      if (!convex && out.iterations == 0 && fallback) {
-        points = fallback();
-        fallback = nullptr;
+      if (!convex && out.iterations == 0 && may_fall_back) {
+        points = settings.fallback_start();
+        may_fall_back = false;
         q = energy.free_coordinates_of(points);
         out.energy = energy.evaluate(points, &out.gradient, &out.hessian);
         continue;

@@ -48,12 +48,13 @@ TEST(MomentHessian, EntriesAreTheTenOfASymmetricFourByFour) {
 
 // Random node Hessians (entries of either sign and of scales 1e-6 to 1e6, like the bending and
 // stretching parts) on the solver's Gauss rule, a composite one and Simpson's, whose end nodes
-// sit at u = 0 and 1: the moments give the per-node sum to roundoff, exactly symmetric.
+// sit at u = 0 and 1, up to degree 38, the highest whose moments the solver's rule represents:
+// the moments give the per-node sum to roundoff, exactly symmetric.
 TEST(MomentHessian, GivesThePerNodeSumOnEveryRule) {
   std::mt19937 engine(7);
   std::uniform_real_distribution<double> value(-1.0, 1.0);
   std::uniform_int_distribution<int> scale(-6, 6);
-  for (int degree = 4; degree <= 24; ++degree) {
+  for (int degree = 4; degree <= 38; ++degree) {
     const std::vector<QuadratureRule> rules = {gauss_legendre_rule(1, 3 * (degree + 1)),
                                                gauss_legendre_rule(2 * (degree + 1), 4),
                                                simpson_rule(12 * (degree + 1))};
