@@ -137,6 +137,15 @@ TEST(ElasticEnergy, GradientRateAlongAMotionMatchesCentralDifferences) {
       energy.evaluate(p - step * motion, &down, nullptr);
       EXPECT_TRUE(test::relatively_near(rate, (up - down) / (2.0 * step), 1e-6))
           << count << " control points, h = " << thickness;
+      // A grasp step's motion: only P(n-1) and Pn move, one of them along x1 only.
+      ControlPoints step_motion = ControlPoints::Zero(2, count);
+      step_motion.col(count - 1) = motion.col(count - 1);
+      step_motion(0, count - 2) = motion(0, count - 2);
+      energy.evaluate(p + step * step_motion, &up, nullptr);
+      energy.evaluate(p - step * step_motion, &down, nullptr);
+      EXPECT_TRUE(test::relatively_near(energy.gradient_rate(p, step_motion),
+                                        (up - down) / (2.0 * step), 1e-6))
+          << count << " control points, h = " << thickness << ", a grasp step";
     }
   }
 }
