@@ -65,6 +65,19 @@ std::optional<double> step_ratio(double length, const Grasp& earlier, const Gras
   return ratio;
 }
 
+// The Cholesky stability test's factor (SolveOptions::compute_min_eigenvalue = false): of
+// H - kEigenvalueFloor trace(H) I, none unless that is positive definite. The same factor is the
+// predictor's H^-1 at an equilibrium; the shift moves its tangent by ~1e-4 in the softest mode.
+StabilityFactor stability_factor(const Eigen::MatrixXd& hessian) {
+  const double shift = tuning::kEigenvalueFloor * hessian.trace();
+  if (!(shift > 0.0)) return std::nullopt;
+  Eigen::MatrixXd shifted = hessian;
+  shifted.diagonal().array() -= shift;
+  Eigen::LLT<Eigen::MatrixXd> factor(shifted);
+  if (factor.info() != Eigen::Success) return std::nullopt;
+  return factor;
+}
+
 }  // namespace
 
 int default_simpson_intervals(int control_points) { return std::max(64, 12 * control_points); }
@@ -131,11 +144,13 @@ ControlPoints EquilibriumSolver::predict(const Grasp& grasp, const ControlPoints
   apply_grasp(plate_, grasp, after);
   const ControlPoints motion = after - before;  // nonzero at P(n-1) and Pn only
   Eigen::VectorXd gradient;
-  Eigen::MatrixXd hessian;
-  if (!recall_equilibrium(identity_, before, gradient, hessian))
+  StabilityFactor cholesky;
+  if (!recall_equilibrium(identity_, before, gradient, cholesky)) {
+    Eigen::MatrixXd hessian;
     energy_.evaluate(before, &gradient, &hessian);
-  const Eigen::LLT<Eigen::MatrixXd> cholesky(hessian);
-  if (cholesky.info() != Eigen::Success) return after;
+    cholesky = stability_factor(hessian);
+  }
+  if (!cholesky) return after;
   const Eigen::VectorXd q = energy_.free_coordinates_of(before);
   const double longest = tuning::kMaxPredictorStep * plate_.length;
   if (earlier) {
@@ -149,8 +164,8 @@ ControlPoints EquilibriumSolver::predict(const Grasp& grasp, const ControlPoints
       earlier_motion -= before;
       const Eigen::VectorXd start =
           (1.0 - r2) * q + r2 * energy_.free_coordinates_of(earlier_points) -
-          cholesky.solve((1.0 - r2) * gradient +
-                         energy_.gradient_rate(before, motion - r2 * earlier_motion));
+          cholesky->solve((1.0 - r2) * gradient +
+                          energy_.gradient_rate(before, motion - r2 * earlier_motion));
       if ((start - q).lpNorm<Eigen::Infinity>() <= longest) {
         energy_.set_free_coordinates(start, after);
         second_order = true;
@@ -158,7 +173,7 @@ ControlPoints EquilibriumSolver::predict(const Grasp& grasp, const ControlPoints
       }
     }
   }
-  Eigen::VectorXd step = -cholesky.solve(gradient + energy_.gradient_rate(before, motion));
+  Eigen::VectorXd step = -cholesky->solve(gradient + energy_.gradient_rate(before, motion));
   const double move = step.lpNorm<Eigen::Infinity>();
   if (move > longest) step *= longest / move;
   energy_.set_free_coordinates(q + step, after);
@@ -225,9 +240,12 @@ Equilibrium EquilibriumSolver::minimize_from(
   const MinimizerOutcome outcome =
       newton ? newton_minimize(energy_, settings, result.control_points)
              : conjugate_gradient_minimize(energy_, settings, result.control_points);
-  // Both are evaluated at the result (MinimizerOutcome), for a continuation from it.
-  if (newton)
-    remember_equilibrium(identity_, result.control_points, outcome.gradient, outcome.hessian);
+  // Both are evaluated at the result (MinimizerOutcome); the stability test's factor serves the
+  // verdict and a continuation from the result.
+  const StabilityFactor factor = newton || !options_.compute_min_eigenvalue
+                                     ? stability_factor(outcome.hessian)
+                                     : StabilityFactor{};
+  if (newton) remember_equilibrium(identity_, result.control_points, outcome.gradient, factor);
 
   result.energy = energy_.parts(result.control_points);
   result.converged = outcome.converged;
@@ -241,10 +259,7 @@ Equilibrium EquilibriumSolver::minimize_from(
     result.stable = lambda[0] > tuning::kEigenvalueFloor * lambda.cwiseAbs().maxCoeff();
   } else {
     result.min_hessian_eigenvalue = std::numeric_limits<double>::quiet_NaN();
-    Eigen::MatrixXd shifted = outcome.hessian;
-    const double shift = tuning::kEigenvalueFloor * shifted.trace();
-    shifted.diagonal().array() -= shift;
-    result.stable = shift > 0.0 && Eigen::LLT<Eigen::MatrixXd>(shifted).info() == Eigen::Success;
+    result.stable = factor.has_value();
   }
   return result;
 }

@@ -161,13 +161,14 @@ class EquilibriumSolver {
 
   /// The predictor of the continuation (first-order tangent): with q the free coordinates of
   /// `warm_start` (its grasped points set from `warm_grasp`), g and H the gradient and Hessian
-  /// there and dg the change of g when the grasped points move from warm_grasp to `grasp`
+  /// there (H^-1 by the Cholesky stability test's factor of H - 1e-14 trace(H) I) and dg the
+  /// change of g when the grasped points move from warm_grasp to `grasp`
   /// (d2U/(dq dP) times that motion, linear in it), the start is q - H^-1 (g + dg): the
   /// equilibrium's sensitivity dq/dgrasp = -H^-1 d(dU/dq)/dgrasp applied to the grasp step, plus
   /// the Newton correction of any residual g. Its error is second order in the grasp step. Moves
   /// of the free points beyond tuning::kMaxPredictorStep L are scaled down to that (near a fold
   /// the sensitivity grows without bound). Returns warm_start itself, with the new grasp's
-  /// points, when H is not positive definite (not a stable equilibrium: no tangent to follow).
+  /// points, when that factor does not exist (not a stable equilibrium: no tangent to follow).
   ///
   /// With `earlier`, the equilibrium q- of the grasp before warm_grasp on the same straight
   /// grasp path, the prediction is corrected by that step's own error: on the path, with the new

@@ -16,7 +16,7 @@ struct Entry {
   std::uint64_t used = 0;    // when last remembered or recalled
   ControlPoints points;
   Eigen::VectorXd gradient;
-  Eigen::MatrixXd hessian;
+  StabilityFactor factor;
 };
 
 struct Recent {
@@ -34,7 +34,7 @@ std::uint64_t new_solver_identity() {
 }
 
 void remember_equilibrium(std::uint64_t solver, const ControlPoints& points,
-                          const Eigen::VectorXd& gradient, const Eigen::MatrixXd& hessian) {
+                          const Eigen::VectorXd& gradient, const StabilityFactor& factor) {
   // The least recently used entry gives way: a start used again and again (a fan of steps
   // from one equilibrium) stays.
   Entry* entry = &recent.entries[0];
@@ -44,16 +44,16 @@ void remember_equilibrium(std::uint64_t solver, const ControlPoints& points,
   entry->used = ++recent.clock;
   entry->points = points;
   entry->gradient = gradient;
-  entry->hessian = hessian;
+  entry->factor = factor;
 }
 
 bool recall_equilibrium(std::uint64_t solver, const ControlPoints& points,
-                        Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian) {
+                        Eigen::VectorXd& gradient, StabilityFactor& factor) {
   for (Entry& entry : recent.entries)
     if (entry.solver == solver && entry.points.cols() == points.cols() && entry.points == points) {
       entry.used = ++recent.clock;
       gradient = entry.gradient;
-      hessian = entry.hessian;
+      factor = entry.factor;
       return true;
     }
   return false;

@@ -1,11 +1,14 @@
 #pragma once
-// The gradient and Hessian at the last few equilibria each thread solved (internal header, not
-// installed): a continuation step starts from one of them (the planner steps on from the
-// previous result, and its branch test starts from the one just solved), so its predictor
-// finds them here instead of evaluating them again (docs/mechanics.md, "Continuation").
+// The gradient and the stability test's Cholesky factor at the last few equilibria each thread
+// solved (internal header, not installed): a continuation step starts from one of them (the
+// planner steps on from the previous result, and its branch test starts from the one just
+// solved), so its predictor finds them here instead of evaluating and factoring again
+// (docs/mechanics.md, "Solving fast along grasp paths").
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 
 #include "fprm/geometry/bezier_curve.hpp"
 
@@ -15,16 +18,20 @@ namespace fprm {
 /// for every construction.
 std::uint64_t new_solver_identity();
 
-/// Remembers (on this thread) the gradient and the Hessian of solver `solver`'s energy at
-/// `points`, as that solver's energy evaluated them there; the least recently used of 4
-/// entries gives way.
-void remember_equilibrium(std::uint64_t solver, const ControlPoints& points,
-                          const Eigen::VectorXd& gradient, const Eigen::MatrixXd& hessian);
+/// The Cholesky factor of the stability test at a point, or none where the shifted Hessian is not
+/// positive definite.
+using StabilityFactor = std::optional<Eigen::LLT<Eigen::MatrixXd>>;
 
-/// The gradient and Hessian remembered on this thread for exactly these control points (every
-/// coordinate equal) and this solver, or false. A hit is bit for bit what an evaluation there
+/// Remembers (on this thread) the gradient of solver `solver`'s energy at `points` and the
+/// stability factor of its Hessian there, as that solver computed them; the least recently used
+/// of 4 entries gives way.
+void remember_equilibrium(std::uint64_t solver, const ControlPoints& points,
+                          const Eigen::VectorXd& gradient, const StabilityFactor& factor);
+
+/// The gradient and factor remembered on this thread for exactly these control points (every
+/// coordinate equal) and this solver, or false. A hit is bit for bit what computing them there
 /// would give, so results never depend on it.
 bool recall_equilibrium(std::uint64_t solver, const ControlPoints& points,
-                        Eigen::VectorXd& gradient, Eigen::MatrixXd& hessian);
+                        Eigen::VectorXd& gradient, StabilityFactor& factor);
 
 }  // namespace fprm
