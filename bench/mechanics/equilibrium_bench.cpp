@@ -5,8 +5,10 @@
 //            previous shape moved along the equilibrium's grasp sensitivity); BM_NewtonWarmPlanner
 //            adds the planner's Cholesky stability test (no eigendecomposition), also at 24
 //            points. Every warm row repeats one step from one equilibrium, so from the second
-//            solve on the predictor finds the gradient and Hessian at its start remembered, as
-//            the planner's steps along an edge (each from the result before) do.
+//            solve on the predictor finds the gradient and stability factor at its start
+//            remembered, as the planner's steps along an edge (each from the result before) do.
+//            BM_NewtonWalkPlanner walks a straight grasp path as the local planner does, with
+//            the first-order predictor or the second-order one (docs/mechanics.md), per solve.
 //   before:  *Composite rows: the Gauss–Legendre rule fprm used before (4 points on each of
 //            2 (n+1) equal spans, 8 (n+1) nodes) instead of the default one span of 3 (n+1).
 // Every row's label names its configuration. Spring-steel belt L = 0.5 m, W = 0.06 m,
