@@ -127,7 +127,8 @@ double MomentHessian::operations() const {
   return moments + 12.0 * m * (m + 1.0) + 16.0 * m * m;
 }
 
-void MomentHessian::assemble(const Eigen::MatrixXd& node_hessian, Eigen::MatrixXd& hessian) const {
+void MomentHessian::assemble(Eigen::Ref<const Eigen::MatrixXd> node_hessian,
+                             Eigen::MatrixXd& hessian) const {
   const int m = free_points_;
   // All ten functions against u^l (1-u)^(2n-2-l); the lower degrees follow from
   // u^l (1-u)^(d-1-l) = u^(l+1) (1-u)^(d-1-l) + u^l (1-u)^(d-l), one pass per degree.

@@ -50,7 +50,7 @@ class MomentHessian {
   /// `node_hessian` (nodes x kNodeHessianColumns, column-major): the node Hessians' entries,
   /// without the quadrature weight. Writes the (2(n-3))^2 Hessian over the free coordinates
   /// (x1 block, then x3 block), exactly symmetric.
-  void assemble(const Eigen::MatrixXd& node_hessian, Eigen::MatrixXd& hessian) const;
+  void assemble(Eigen::Ref<const Eigen::MatrixXd> node_hessian, Eigen::MatrixXd& hessian) const;
 
  private:
   int free_points_;  // n - 3
