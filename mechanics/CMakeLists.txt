@@ -27,6 +27,8 @@ fprm_add_module(mechanics
     recent_equilibria.cpp
     recent_equilibria.hpp
     solver_tuning.hpp
+    stability_factor.cpp
+    stability_factor.hpp
     grasp.cpp
     material.cpp
     plate.cpp

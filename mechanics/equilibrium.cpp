@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "fprm/geometry/input_error.hpp"
 #include "fprm/mechanics/default_start.hpp"
@@ -63,19 +64,6 @@ std::optional<double> step_ratio(double length, const Grasp& earlier, const Gras
   if (!(ratio > 0.0) || (ahead + ratio * back).norm() > tuning::kCollinearGrasps * ahead.norm())
     return std::nullopt;
   return ratio;
-}
-
-// The Cholesky stability test's factor (SolveOptions::compute_min_eigenvalue = false): of
-// H - kEigenvalueFloor trace(H) I, none unless that is positive definite. The same factor is the
-// predictor's H^-1 at an equilibrium; the shift moves its tangent by ~1e-4 in the softest mode.
-StabilityFactor stability_factor(const Eigen::MatrixXd& hessian) {
-  const double shift = tuning::kEigenvalueFloor * hessian.trace();
-  if (!(shift > 0.0)) return std::nullopt;
-  Eigen::MatrixXd shifted = hessian;
-  shifted.diagonal().array() -= shift;
-  Eigen::LLT<Eigen::MatrixXd> factor(shifted);
-  if (factor.info() != Eigen::Success) return std::nullopt;
-  return factor;
 }
 
 }  // namespace
@@ -237,12 +225,13 @@ Equilibrium EquilibriumSolver::minimize_from(
       apply_grasp(plate_, grasp, start);
       return start;
     };
-  const MinimizerOutcome outcome =
+  MinimizerOutcome outcome =
       newton ? newton_minimize(energy_, settings, result.control_points)
              : conjugate_gradient_minimize(energy_, settings, result.control_points);
   // Both are evaluated at the result (MinimizerOutcome); the stability test's factor serves the
   // verdict and a continuation from the result.
-  const StabilityFactor factor = newton || !options_.compute_min_eigenvalue
+  const StabilityFactor factor = newton ? std::move(outcome.factor)
+                                 : !options_.compute_min_eigenvalue
                                      ? stability_factor(outcome.hessian)
                                      : StabilityFactor{};
   if (newton) remember_equilibrium(identity_, result.control_points, outcome.gradient, factor);

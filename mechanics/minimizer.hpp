@@ -6,6 +6,7 @@
 
 #include "fprm/geometry/bezier_curve.hpp"
 #include "fprm/mechanics/elastic_energy.hpp"
+#include "fprm/mechanics/stability_factor.hpp"
 
 namespace fprm {
 
@@ -30,6 +31,8 @@ struct MinimizerOutcome {
   double energy = 0.0;
   Eigen::VectorXd gradient;
   Eigen::MatrixXd hessian;
+  /// Newton only: the stability test's factor of that Hessian (stability_factor()).
+  StabilityFactor factor;
 };
 
 /// Newton's method: at a positive-definite Hessian the Newton step (Cholesky) with a

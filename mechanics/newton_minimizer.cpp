@@ -1,6 +1,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "fprm/mechanics/hessian_modification.hpp"
 #include "fprm/mechanics/line_search.hpp"
@@ -77,13 +78,19 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
   // evaluated again where the iteration stops, so the result is judged by its own Hessian.
   bool hessian_current = true;
   bool convex = false;
+  // At a Hessian evaluated to judge a stop, the stability test's factor (stability_factor.hpp)
+  // serves the last step too, so the verdict needs no factorization of its own. Elsewhere Newton
+  // steps at any positive-definite Hessian.
+  bool judging_stop = false, judged = false;
   bool may_fall_back = static_cast<bool>(settings.fallback_start);
   for (;;) {
     // At a positive-definite Hessian: the Newton step with a backtracking (Armijo) line search.
     // Else: the trust-region step from the eigendecomposition, which escapes saddles.
     if (hessian_current) {
-      cholesky.compute(out.hessian);
-      convex = cholesky.info() == Eigen::Success;
+      judged = judging_stop && factor_shifted_hessian(out.hessian, cholesky);
+      judging_stop = false;
+      if (!judged) cholesky.compute(out.hessian);
+      convex = judged || cholesky.info() == Eigen::Success;
       if (!convex && out.iterations == 0 && may_fall_back) {
         points = settings.fallback_start();
         may_fall_back = false;
@@ -102,6 +109,7 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
         // of the chord regime.
         energy.evaluate(points, nullptr, &out.hessian);
         hessian_current = true;
+        judging_stop = stop;
         continue;
       }
       if (stop) {
@@ -164,6 +172,9 @@ MinimizerOutcome newton_minimize(const ElasticEnergy& energy, const MinimizerSet
     }
   }
   if (!hessian_current) energy.evaluate(points, nullptr, &out.hessian);  // the iteration cap
+  // A converged stop judged on the shifted factor has the stability test's factor already.
+  out.factor = out.converged && judged ? StabilityFactor(std::move(cholesky))
+                                       : stability_factor(out.hessian);
   return out;
 }
 

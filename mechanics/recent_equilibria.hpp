@@ -5,22 +5,17 @@
 // solved), so its predictor finds them here instead of evaluating and factoring again
 // (docs/mechanics.md, "Solving fast along grasp paths").
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <cstdint>
-#include <optional>
 
 #include "fprm/geometry/bezier_curve.hpp"
+#include "fprm/mechanics/stability_factor.hpp"
 
 namespace fprm {
 
 /// A solver's identity for the memo: equal for copies of one solver (same energy), distinct
 /// for every construction.
 std::uint64_t new_solver_identity();
-
-/// The Cholesky factor of the stability test at a point, or none where the shifted Hessian is not
-/// positive definite.
-using StabilityFactor = std::optional<Eigen::LLT<Eigen::MatrixXd>>;
 
 /// Remembers (on this thread) the gradient of solver `solver`'s energy at `points` and the
 /// stability factor of its Hessian there, as that solver computed them; the least recently used

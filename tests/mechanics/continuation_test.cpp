@@ -289,6 +289,38 @@ TEST(Continuation, AnIndefiniteStartGivesWayToTheFallback) {
   EXPECT_TRUE(test::near(from_saddle, direct, 0.0));
 }
 
+// Newton's factor at the result, from which the planner's predictor steps on, is the stability
+// test's factor of the Hessian there bit for bit, whether the iteration stopped after chord steps
+// (on the Hessian it evaluated to judge the stop, factored with the test's shift) or not.
+TEST(Continuation, TheFactorAtTheResultIsTheStabilityTestsFactor) {
+  for (const int count : {8, 16, 24}) {
+    const Plate plate = belt(count);
+    const EquilibriumSolver solver(plate);
+    const ElasticEnergy& energy = solver.energy();
+    MinimizerSettings settings;
+    settings.max_iterations = 100;
+    settings.gradient_tolerance = 1e-8 * plate.bending_stiffness() / (plate.length * plate.length);
+    settings.step_tolerance = 1e-9 * plate.length;
+    for (const Grasp& grasp : {Grasp{0.4, 0.05, 0.5}, Grasp{0.45, 0.0, 0.0}}) {
+      Equilibrium previous = solver.solve(grasp);
+      Grasp at = grasp;
+      for (int k = 0; k < 6; ++k) {
+        const Grasp next = step_from(at, 1.0);
+        ControlPoints points = solver.predicted_start(next, previous.control_points, at);
+        apply_grasp(plate, next, points);
+        const MinimizerOutcome outcome = newton_minimize(energy, settings, points);
+        ASSERT_TRUE(outcome.converged && outcome.factor) << count << " step " << k;
+        const StabilityFactor expected = stability_factor(outcome.hessian);
+        ASSERT_TRUE(expected);
+        EXPECT_TRUE(test::near(outcome.factor->matrixLLT(), expected->matrixLLT(), 0.0))
+            << count << " step " << k;
+        previous.control_points = points;
+        at = next;
+      }
+    }
+  }
+}
+
 // The planner's fast path (predictor, chord steps, derivatives remembered from the previous
 // result) against plain Newton (a fresh Hessian at every iterate, nothing remembered: another
 // solver) from the same equilibrium: the same equilibrium to the solver's tolerance and the
