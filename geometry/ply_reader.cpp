@@ -224,7 +224,13 @@ class BodyReader {
     unsigned char raw[8] = {};
     if (!in_.read(reinterpret_cast<char*>(raw), type.bytes)) ended(where);
     const bool big = format_ == Format::binary_big_endian;
-    if (big != (std::endian::native == std::endian::big)) std::reverse(raw, raw + type.bytes);
+    if (big != (std::endian::native == std::endian::big)) {
+      // Byte by byte into a copy: GCC 12 vectorizes std::reverse on this buffer and then warns,
+      // wrongly, that it writes past it (-Wstringop-overflow with AVX2).
+      unsigned char swapped[8] = {};
+      for (int i = 0; i < type.bytes; ++i) swapped[i] = raw[type.bytes - 1 - i];
+      std::memcpy(raw, swapped, sizeof raw);
+    }
     const auto as = [&raw]<typename T>(T) {
       T value;
       std::memcpy(&value, raw, sizeof value);

@@ -142,10 +142,16 @@ double ReferenceEnergy::evaluate(const Eigen::Matrix2Xd& nodes, Eigen::VectorXd&
     const Vector2 u = e / r;
     const Vector2 ge = k * (r - l) * u;
     const Matrix2 he = k * (u * u.transpose() + (r - l) / r * (identity - u * u.transpose()));
+    // Fixed-size blocks, not the comma initializer: its dynamic blocks let GCC 12 warn, wrongly,
+    // of a read past `ge` when it vectorizes with AVX (-Warray-bounds).
     Eigen::Matrix<double, 4, 1> g;
-    g << -ge, ge;
+    g.head<2>() = -ge;
+    g.tail<2>() = ge;
     Eigen::Matrix<double, 4, 4> h;
-    h << he, -he, -he, he;
+    h.topLeftCorner<2, 2>() = he;
+    h.topRightCorner<2, 2>() = -he;
+    h.bottomLeftCorner<2, 2>() = -he;
+    h.bottomRightCorner<2, 2>() = he;
     assembler.add<2>({i, i + 1}, g, h);
   }
 

@@ -48,9 +48,9 @@ void put(std::string& out, const std::string& type, double value, Format format)
   if (type == "float") store(static_cast<float>(value));
   if (type == "double") store(value);
   ASSERT_GT(bytes, 0) << type;
-  if ((format == Format::big) != (std::endian::native == std::endian::big))
-    std::reverse(raw, raw + bytes);
-  out.append(reinterpret_cast<const char*>(raw), static_cast<std::size_t>(bytes));
+  // Byte by byte: GCC 12 warns, wrongly, that a vectorized std::reverse of `raw` writes past it.
+  const bool swap = (format == Format::big) != (std::endian::native == std::endian::big);
+  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>(raw[swap ? bytes - 1 - i : i]));
 }
 
 // A unit tetrahedron scaled by 2 and shifted by -1 on x for the signed types (so that a sign
