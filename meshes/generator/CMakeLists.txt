@@ -22,3 +22,8 @@ fprm_set_warnings(fprm_generate_meshes)
 add_executable(fprm_generate_scenes generate_scenes.cpp)
 target_link_libraries(fprm_generate_scenes PRIVATE fprm_meshgen fprm::io)
 fprm_set_warnings(fprm_generate_scenes)
+
+# Compares a generated file with the committed one but for the last digits of its numbers
+# (the test fprm_bundled_meshes_up_to_date).
+add_executable(fprm_compare_generated compare_generated.cpp)
+fprm_set_warnings(fprm_compare_generated)

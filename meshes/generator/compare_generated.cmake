@@ -1,6 +1,9 @@
-# cmake -DGENERATOR=... -DCOMMITTED=<repo>/meshes -DOUTPUT=<scratch dir> -P compare_generated.cmake
-# Runs the generator into OUTPUT and fails unless it writes exactly the committed files of each
-# assembly directory, byte for byte (catches hand edits and forgotten scripts/generate-meshes).
+# cmake -DGENERATOR=... -DCOMPARER=... -DCOMMITTED=<repo>/meshes -DOUTPUT=<scratch dir>
+#       -P compare_generated.cmake
+# Runs the generator into OUTPUT and fails unless it writes the committed files of each assembly
+# directory, the same text with the same numbers but for their last digits (COMPARER,
+# compare_generated.cpp): catches hand edits and forgotten scripts/generate-meshes, while builds
+# for other instruction sets round the last digits differently.
 file(REMOVE_RECURSE ${OUTPUT})
 execute_process(COMMAND ${GENERATOR} ${OUTPUT} RESULT_VARIABLE status OUTPUT_QUIET)
 if(NOT status EQUAL 0)
@@ -12,8 +15,8 @@ foreach(assembly ${assemblies})
   file(GLOB committed RELATIVE ${COMMITTED} ${COMMITTED}/${assembly}/*.off
        ${COMMITTED}/${assembly}/scene.json)
   foreach(file ${generated} ${committed})
-    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUTPUT}/${file}
-                            ${COMMITTED}/${file} RESULT_VARIABLE differ)
+    execute_process(COMMAND ${COMPARER} ${OUTPUT}/${file} ${COMMITTED}/${file}
+                    RESULT_VARIABLE differ)
     if(differ)
       list(APPEND stale ${file})
     endif()
