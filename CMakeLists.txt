@@ -40,6 +40,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+include(cmake/FprmArch.cmake)
 include(cmake/FprmDependencies.cmake)
 include(cmake/FprmModule.cmake)
 

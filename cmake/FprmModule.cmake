@@ -13,6 +13,8 @@ function(fprm_add_module name)
     $<BUILD_INTERFACE:${FPRM_BUILD_INCLUDE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  # Users of the installed targets must agree on Eigen's alignment (cmake/FprmArch.cmake).
+  target_compile_definitions(${target} INTERFACE $<INSTALL_INTERFACE:${FPRM_EIGEN_ALIGNMENT}>)
   fprm_set_warnings(${target})
   install(TARGETS ${target} EXPORT fprmTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -22,6 +22,7 @@ fprm_add_module(geometry
     uniform_bernstein.cpp
   HEADERS
     bezier_curve.hpp
+    eigen_alignment.hpp
     collision_world.hpp
     input_error.hpp
     input_file.hpp

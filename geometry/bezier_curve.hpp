@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include "fprm/geometry/eigen_alignment.hpp"
+
 namespace fprm {
 
 /// Control points of a planar curve: column i is (x1, x3) of P_i, for i = 0..n (metres).

@@ -2,7 +2,8 @@
 /// Generated scene families with a witness path by construction (bench/scenes/generated/
 /// README.md): the witness, a quasi-static motion of stable equilibria, is built first; the
 /// obstacles are then placed so that the plate's solid keeps at least `margin` from them all
-/// along it. Reproducible: the same family, seed and margin give the same bytes.
+/// along it. Reproducible: the same family, seed and margin give the same bytes from the same
+/// build.
 
 #include <cstdint>
 #include <string>

@@ -84,7 +84,7 @@ def test_a_broken_path_file_is_a_value_error_naming_it(tmp_path):
 
 @pytest.fixture(scope="module")
 def turned():
-    """The open scene with a goal turned 1.5 rad: planned in one basic step of a few seconds."""
+    """The open scene with a goal turned 1.5 rad: planned in one basic step."""
     with open(OPEN_SCENE) as file:
         document = json.load(file)
     document["goal"]["translation"] = [0.1, 0.2, 0.05]
@@ -109,12 +109,20 @@ def test_an_exception_in_the_progress_callback_stops_the_planner_and_is_raised(t
         fprm.plan(turned, seed=4, max_time=60, progress=stop)
 
 
-def test_ctrl_c_stops_the_planner_with_keyboard_interrupt_and_keeps_the_roadmap(turned, tmp_path):
+def test_ctrl_c_stops_the_planner_with_keyboard_interrupt_and_keeps_the_roadmap(tmp_path):
+    # The turned goal at a resolution of L/1000: some 9 s of planning (measured), so the
+    # interrupt after 0.2 s always finds the planner running.
+    with open(OPEN_SCENE) as file:
+        document = json.load(file)
+    document["goal"]["translation"] = [0.1, 0.2, 0.05]
+    document["goal"]["rotation"] = [0, 0, 1.5]
+    document["planner"]["resolution"] = 0.0005
+    slow = fprm.make_scene(document, OPEN_SCENE)
     roadmap = tmp_path / "roadmap.json"
     timer = threading.Timer(0.2, _thread.interrupt_main)
     timer.start()
     with pytest.raises(KeyboardInterrupt):
-        fprm.plan(turned, seed=4, max_time=60, roadmap=str(roadmap))
+        fprm.plan(slow, seed=4, max_time=60, roadmap=str(roadmap))
     timer.join()
     assert roadmap.stat().st_size > 0
 
