@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "fprm/mechanics/grasp.hpp"
 #include "tests/support/eigen_compare.hpp"
@@ -130,22 +131,20 @@ TEST(ElasticEnergy, GradientRateAlongAMotionMatchesCentralDifferences) {
       const ElasticEnergy energy(plate, 64);
       const ControlPoints p = random_shape(plate, 5);
       const ControlPoints motion = random_shape(plate, 9) - random_shape(plate, 13);
-      Eigen::VectorXd up, down;
-      const Eigen::VectorXd rate = energy.gradient_rate(p, motion);
-      const double step = 1e-6;  // times a motion of ~3 % of L per coordinate
-      energy.evaluate(p + step * motion, &up, nullptr);
-      energy.evaluate(p - step * motion, &down, nullptr);
-      EXPECT_TRUE(test::relatively_near(rate, (up - down) / (2.0 * step), 1e-6))
-          << count << " control points, h = " << thickness;
-      // A grasp step's motion: only P(n-1) and Pn move, one of them along x1 only.
+      // Also a grasp step's motion: only P(n-1) and Pn move, one of them along x1 only.
       ControlPoints step_motion = ControlPoints::Zero(2, count);
       step_motion.col(count - 1) = motion.col(count - 1);
       step_motion(0, count - 2) = motion(0, count - 2);
-      energy.evaluate(p + step * step_motion, &up, nullptr);
-      energy.evaluate(p - step * step_motion, &down, nullptr);
-      EXPECT_TRUE(test::relatively_near(energy.gradient_rate(p, step_motion),
-                                        (up - down) / (2.0 * step), 1e-6))
-          << count << " control points, h = " << thickness << ", a grasp step";
+      const double step = 1e-6;  // times a motion of ~3 % of L per coordinate
+      for (const ControlPoints* along : {&motion, &std::as_const(step_motion)}) {
+        Eigen::VectorXd up, down;
+        energy.evaluate(p + step * *along, &up, nullptr);
+        energy.evaluate(p - step * *along, &down, nullptr);
+        EXPECT_TRUE(test::relatively_near(energy.gradient_rate(p, *along),
+                                          (up - down) / (2.0 * step), 1e-6))
+            << count << " control points, h = " << thickness
+            << (along == &motion ? "" : ", a grasp step");
+      }
     }
   }
 }
